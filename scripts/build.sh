@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# Configures and builds into build/ (Release, warnings on). Used by test.sh and demo.sh.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$root/build" -j"$(nproc)"
