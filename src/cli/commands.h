@@ -1,0 +1,21 @@
+// The subcommands of `vtolsim`, one file each. Each registers itself on the app and sets
+// the exit code it wants through the returned int of its callback (see main.cpp).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace vtol::cli {
+
+// Exit codes shared by every subcommand.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;   // the run itself failed (e.g. went non-finite)
+inline constexpr int kExitBadInput = 2;  // bad scene, table or log file; bad options
+
+// Each Add*Command registers a subcommand; its callback stores its exit code in *exit_code.
+void AddRunCommand(CLI::App& app, int* exit_code);
+void AddTable4Command(CLI::App& app, int* exit_code);
+#ifdef VTOL_HAVE_RENDER
+void AddRenderCommand(CLI::App& app, int* exit_code);
+#endif
+
+}  // namespace vtol::cli

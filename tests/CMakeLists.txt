@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(vtol_tests
+  test_main.cpp
+)
+target_link_libraries(vtol_tests PRIVATE vtol GTest::gtest Eigen3::Eigen)
+target_compile_options(vtol_tests PRIVATE ${VTOL_WARNINGS})
+target_compile_definitions(vtol_tests PRIVATE
+  VTOL_TEST_DATA_DIR="${VTOL_DATA_DIR}" VTOLSIM_EXE="$<TARGET_FILE:vtolsim>")
+gtest_discover_tests(vtol_tests DISCOVERY_TIMEOUT 60)
+
+if(TARGET vtol_render AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt")
+  add_subdirectory(render)
+endif()
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
