@@ -4,7 +4,7 @@ include(GoogleTest)
 add_executable(vtol_tests
   test_main.cpp
 )
-target_link_libraries(vtol_tests PRIVATE vtol GTest::gtest Eigen3::Eigen)
+target_link_libraries(vtol_tests PRIVATE vtol GTest::gtest_main Eigen3::Eigen)
 target_compile_options(vtol_tests PRIVATE ${VTOL_WARNINGS})
 target_compile_definitions(vtol_tests PRIVATE
   VTOL_TEST_DATA_DIR="${VTOL_DATA_DIR}" VTOLSIM_EXE="$<TARGET_FILE:vtolsim>")

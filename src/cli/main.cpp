@@ -1,0 +1,23 @@
+// vtolsim: automatic longitudinal guidance for a VTOL aircraft (TR-64), on the command line.
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "vtolsim: the TR-64 guided approach of the YHC-1A tandem-rotor helicopter, simulated"};
+  app.require_subcommand(1);
+  int exit_code = vtol::cli::kExitOk;
+  vtol::cli::AddRunCommand(app, &exit_code);
+  vtol::cli::AddTable4Command(app, &exit_code);
+#ifdef VTOL_HAVE_RENDER
+  vtol::cli::AddRenderCommand(app, &exit_code);
+#endif
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : vtol::cli::kExitBadInput;
+  }
+  return exit_code;
+}
