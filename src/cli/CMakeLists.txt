@@ -1,4 +1,4 @@
-add_executable(vtolsim main.cpp cmd_run.cpp cmd_table4.cpp)
+add_executable(vtolsim main.cpp common.cpp cmd_run.cpp cmd_table4.cpp)
 target_link_libraries(vtolsim PRIVATE vtol CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_options(vtolsim PRIVATE ${VTOL_WARNINGS})
 # The renderer is optional at build time so the simulation builds on its own.

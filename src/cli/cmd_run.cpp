@@ -1,6 +1,75 @@
+// vtolsim run SCENE.toml: fly one scene, write its log and summary.
+#include <fmt/core.h>
+
 #include "cli/commands.h"
+#include "cli/common.h"
+#include "io/run_outputs.h"
+#include "io/scene_file.h"
+#include "sim/run.h"
+
 namespace vtol::cli {
-void AddRunCommand(CLI::App& app, int* exit_code) {
-  app.add_subcommand("run", "(not yet implemented)")->callback([exit_code] { *exit_code = kExitFailure; });
+namespace {
+
+struct RunOptions {
+  std::string scene_path;
+  std::string out_dir;
+  int log_every = 1;
+  SceneOverrides overrides;
+  DataOption data;
+};
+
+void PrintResult(const sim::SceneDef& scene, const sim::RunResult& r,
+                 const std::filesystem::path& out) {
+  fmt::print("{}: {}\n", scene.name, sim::ToString(r.status));
+  if (r.status != sim::RunStatus::kReachedStop) {
+    fmt::print("  {}\n", r.reason);
+  } else {
+    const auto& e = r.terminal.errors;
+    fmt::print(
+        "  terminal at x = {:.1f} m, t = {:.2f} s: dh = {:+.3f} m, dVx = {:+.3f} m/s, "
+        "dVz = {:+.3f} m/s\n",
+        r.terminal.x_m, r.terminal.t_s, e.dh_m, e.dvx_mps, e.dvz_mps);
+    if (scene.expect) {
+      fmt::print(
+          "  report (Table 4, run {}):    dh = {:+.3f} m, dVx = {:+.3f} m/s, dVz = "
+          "{:+.3f} m/s\n",
+          scene.report_run, scene.expect->dh_m, scene.expect->dvx_mps, scene.expect->dvz_mps);
+    }
+  }
+  fmt::print(
+      "  fuel burned {:.2f} kg; collective on its limits {:.2f} s / {:.2f} s "
+      "(min/max); stick {:.2f} s / {:.2f} s; outside tables {:.2f} s\n",
+      r.fuel_burned_kg, r.limits.collective_min_s, r.limits.collective_max_s,
+      r.limits.longitudinal_min_s, r.limits.longitudinal_max_s, r.outside_table_s);
+  fmt::print("  wrote {}\n", out.string());
 }
+
+int Run(const RunOptions& o) {
+  sim::SceneDef scene = io::LoadScene(o.scene_path);
+  o.overrides.ApplyTo(scene);
+  const sim::SimModel model = sim::LoadModel(o.data.Resolve());
+  const sim::RunResult result = sim::RunScene(model, scene);
+  const std::filesystem::path out = o.out_dir.empty() ? "runs/" + scene.name : o.out_dir;
+  io::WriteRunDirectory(out, scene, result, o.log_every);
+  PrintResult(scene, result, out);
+  return result.status == sim::RunStatus::kReachedStop ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, int* exit_code) {
+  auto opts = std::make_shared<RunOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("run", "Fly one scene and write DIR/log.csv and DIR/summary.json");
+  cmd->add_option("scene", opts->scene_path, "Scene file (TOML), e.g. scenes/run11.toml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", opts->out_dir, "Output directory (default: runs/<scene name>)");
+  cmd->add_option("--log-every", opts->log_every, "Log every N-th step (the last always)")
+      ->check(CLI::PositiveNumber);
+  opts->overrides.AddTo(cmd);
+  opts->data.AddTo(cmd);
+  cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Run(*opts); }); });
+}
+
 }  // namespace vtol::cli

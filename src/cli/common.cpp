@@ -1,0 +1,47 @@
+#include "cli/common.h"
+
+#include <fmt/core.h>
+
+#include "cli/commands.h"
+#include "io/input_error.h"
+#include "io/scene_file.h"
+
+namespace vtol::cli {
+
+void SceneOverrides::AddTo(CLI::App* cmd) {
+  cmd->add_option("--trim-velocity", trim_velocity,
+                  "Velocity resolved into U_o, W_o (eqs. 24-25): 'inertial' (the report's "
+                  "literal reading, default) or 'air' (wind counted once)")
+      ->check(CLI::IsMember({"inertial", "air"}));
+  cmd->add_option("--dt", dt_s, "Override the scene's fixed step [s], 0 < dt <= 0.1")
+      ->check(CLI::Range(1e-6, 0.1));
+}
+
+void SceneOverrides::ApplyTo(sim::SceneDef& scene) const {
+  if (!trim_velocity.empty()) scene.aero.trim_velocity = io::ParseTrimVelocity(trim_velocity);
+  if (dt_s) scene.sim.dt_s = *dt_s;
+}
+
+void DataOption::AddTo(CLI::App* cmd) {
+  cmd->add_option("--data", dir,
+                  "Directory holding tables/ and scenes/ (default: $VTOLSIM_DATA, else the "
+                  "source tree)");
+}
+
+std::filesystem::path DataOption::Resolve() const {
+  return dir.empty() ? sim::DefaultDataDir() : std::filesystem::path(dir);
+}
+
+int Guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    fmt::print(stderr, "vtolsim: error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "vtolsim: failed: {}\n", e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace vtol::cli

@@ -1,0 +1,120 @@
+#include "io/run_outputs.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "io/scene_file.h"
+
+namespace vtol::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TemporarySibling(const fs::path& target) {
+  return target.parent_path() / fmt::format(".{}.tmp-{}", target.filename().string(), getpid());
+}
+
+nlohmann::json ErrorsJson(const sim::TerminalErrors& e) {
+  return {{"dh_m", e.dh_m}, {"dvx_mps", e.dvx_mps}, {"dvz_mps", e.dvz_mps}};
+}
+
+}  // namespace
+
+const std::vector<std::string>& LogColumns() {
+  static const std::vector<std::string> columns = {
+      "t_s",       "x_m",   "z_m",   "h_m",        "vx_mps",    "vz_mps",
+      "theta_deg", "q_dps", "de_cm", "dc_cm",      "mass_kg",   "vxc_mps",
+      "vzc_mps",   "zn_m",  "hn_m",  "vx_air_mps", "vz_air_mps"};
+  return columns;
+}
+
+void WriteLogCsv(std::ostream& out, const std::vector<sim::LogRow>& log, int every) {
+  const auto& columns = LogColumns();
+  for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
+  out << '\n';
+  std::string line;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    if (i % static_cast<std::size_t>(every) != 0 && i + 1 != log.size()) continue;
+    const sim::LogRow& r = log[i];
+    line = fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.t_s, r.x_m, r.z_m,
+                       r.h_m, r.vx_mps, r.vz_mps, r.theta_deg, r.q_dps, r.de_cm, r.dc_cm, r.mass_kg,
+                       r.vxc_mps, r.vzc_mps, r.zn_m, r.hn_m, r.vx_air_mps, r.vz_air_mps);
+    out << line;
+  }
+}
+
+nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& r) {
+  nlohmann::json j;
+  j["scene"] = scene.name;
+  j["description"] = scene.description;
+  if (scene.report_run) j["report_run"] = scene.report_run;
+  j["status"] = sim::ToString(r.status);
+  if (!r.reason.empty()) j["reason"] = r.reason;
+  j["settings"] = {{"dt_s", scene.sim.dt_s},
+                   {"stop_x_m", scene.sim.stop_x_m},
+                   {"trim_velocity", ToString(scene.aero.trim_velocity)}};
+  if (r.status == sim::RunStatus::kReachedStop) {
+    nlohmann::json t = ErrorsJson(r.terminal.errors);
+    t["x_m"] = r.terminal.x_m;
+    t["t_s"] = r.terminal.t_s;
+    t["h_m"] = r.terminal.h_m;
+    t["vx_mps"] = r.terminal.vx_mps;
+    t["vz_mps"] = r.terminal.vz_mps;
+    j["terminal"] = t;
+  } else {
+    j["terminal"] = nullptr;
+  }
+  j["report"] = scene.expect ? ErrorsJson(*scene.expect) : nlohmann::json(nullptr);
+  j["limits"] = {{"collective_min_s", r.limits.collective_min_s},
+                 {"collective_max_s", r.limits.collective_max_s},
+                 {"longitudinal_min_s", r.limits.longitudinal_min_s},
+                 {"longitudinal_max_s", r.limits.longitudinal_max_s}};
+  j["fuel_burned_kg"] = r.fuel_burned_kg;
+  j["outside_table_s"] = r.outside_table_s;
+  j["steps"] = r.steps;
+  return j;
+}
+
+void WriteFileAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = TemporarySibling(path);
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw std::runtime_error("cannot write " + path.string());
+    }
+  }
+  fs::rename(tmp, path);
+}
+
+void WriteRunDirectory(const fs::path& dir, const sim::SceneDef& scene,
+                       const sim::RunResult& result, int log_every) {
+  if (!dir.parent_path().empty()) fs::create_directories(dir.parent_path());
+  const fs::path tmp = TemporarySibling(dir);
+  std::error_code ignored;
+  fs::remove_all(tmp, ignored);
+  try {
+    fs::create_directory(tmp);
+    {
+      std::ofstream log(tmp / "log.csv", std::ios::binary);
+      WriteLogCsv(log, result.log, log_every);
+      std::ofstream summary(tmp / "summary.json", std::ios::binary);
+      summary << MakeSummary(scene, result).dump(2) << '\n';
+      if (!log || !summary) throw std::runtime_error("cannot write into " + tmp.string());
+    }
+    fs::remove_all(dir);
+    fs::rename(tmp, dir);
+  } catch (...) {
+    fs::remove_all(tmp, ignored);
+    throw;
+  }
+}
+
+}  // namespace vtol::io

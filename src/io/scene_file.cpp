@@ -1,0 +1,212 @@
+#include "io/scene_file.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "io/input_error.h"
+
+namespace vtol::io {
+namespace {
+
+// A closed or open interval a value must lie in, with the text the error shows.
+struct Range {
+  double lo, hi;
+  bool lo_open, hi_open;
+  bool Contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string Text() const {
+    std::ostringstream s;
+    s << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
+    return s.str();
+  }
+};
+constexpr Range Closed(double lo, double hi) {
+  return {lo, hi, false, false};
+}
+constexpr Range OpenClosed(double lo, double hi) {
+  return {lo, hi, true, false};
+}
+
+int LineOf(const toml::node& n) {
+  return static_cast<int>(n.source().begin.line);
+}
+
+// Reads the keys of one TOML table, remembering which it consumed so that anything left
+// over can be rejected as unknown.
+class TableReader {
+ public:
+  TableReader(const toml::table& table, const std::filesystem::path& file, std::string prefix)
+      : table_(table), file_(file), prefix_(std::move(prefix)) {}
+
+  double Number(const std::string& key, double fallback, const Range& range) {
+    const toml::node* n = Take(key);
+    if (!n) return fallback;
+    double v = 0;
+    if (auto i = n->as_integer()) {
+      v = static_cast<double>(i->get());
+    } else if (auto f = n->as_floating_point()) {
+      v = f->get();
+    } else {
+      Fail(*n, key, "must be a number");
+    }
+    if (!std::isfinite(v)) Fail(*n, key, "must be finite");
+    if (!range.Contains(v)) Fail(*n, key, "must lie in " + range.Text());
+    return v;
+  }
+
+  std::optional<double> OptionalNumber(const std::string& key) {
+    if (!table_.contains(key)) return std::nullopt;
+    return Number(key, 0, Closed(-1e9, 1e9));
+  }
+
+  int Integer(const std::string& key, int fallback, int lo, int hi) {
+    const toml::node* n = Take(key);
+    if (!n) return fallback;
+    auto i = n->as_integer();
+    if (!i) Fail(*n, key, "must be an integer");
+    if (i->get() < lo || i->get() > hi) {
+      Fail(*n, key, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    return static_cast<int>(i->get());
+  }
+
+  std::string String(const std::string& key, const std::string& fallback) {
+    const toml::node* n = Take(key);
+    if (!n) return fallback;
+    auto s = n->as_string();
+    if (!s) Fail(*n, key, "must be a string");
+    return s->get();
+  }
+
+  // A string that must be one of `options`.
+  std::string Choice(const std::string& key, const std::string& fallback,
+                     std::initializer_list<std::string> options) {
+    const toml::node* n = table_.get(key);
+    const std::string v = String(key, fallback);
+    if (std::find(options.begin(), options.end(), v) == options.end()) {
+      std::string list;
+      for (const auto& o : options) list += (list.empty() ? "\"" : ", \"") + o + "\"";
+      Fail(*n, key, "must be one of " + list + ", not \"" + v + "\"");
+    }
+    return v;
+  }
+
+  // A sub-table, or an empty one if absent.
+  const toml::table& Table(const std::string& key) {
+    const toml::node* n = Take(key);
+    if (!n) return empty_;
+    auto t = n->as_table();
+    if (!t) Fail(*n, key, "must be a table, [" + key + "]");
+    return *t;
+  }
+
+  void RejectUnknownKeys() const {
+    for (auto&& [key, node] : table_) {
+      const std::string k(key.str());
+      if (!used_.count(k)) Fail(node, k, "unknown key (see docs/SCENES.md for the keys)");
+    }
+  }
+
+  [[noreturn]] void Fail(const toml::node& n, const std::string& key,
+                         const std::string& reason) const {
+    throw InputError(file_, LineOf(n), "'" + prefix_ + key + "' " + reason);
+  }
+
+ private:
+  const toml::node* Take(const std::string& key) {
+    used_.insert(key);
+    return table_.get(key);
+  }
+
+  const toml::table& table_;
+  const std::filesystem::path& file_;
+  std::string prefix_;
+  std::set<std::string> used_;
+  toml::table empty_;
+};
+
+sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& file) {
+  sim::SceneDef d;
+  TableReader top(root, file, "");
+  d.name = top.String("name", file.stem().string());
+  d.description = top.String("description", "");
+  d.report_run = top.Integer("run", 0, 0, 999);
+
+  TableReader initial(top.Table("initial"), file, "initial.");
+  d.initial.altitude_offset_m = initial.Number("altitude_offset_m", 0, Closed(-240, 1000));
+  d.initial.vx_offset_mps = initial.Number("vx_offset_mps", 0, Closed(-20, 40));
+  d.initial.vz_offset_mps = initial.Number("vz_offset_mps", 0, Closed(-20, 20));
+  d.initial.mass_factor = initial.Number("mass_factor", 1, OpenClosed(0, 2));
+  initial.RejectUnknownKeys();
+
+  TableReader wind(top.Table("wind"), file, "wind.");
+  d.wind.wx_mps = wind.Number("wx_mps", 0, Closed(-40, 40));
+  d.wind.wz_mps = wind.Number("wz_mps", 0, Closed(-20, 20));
+  d.wind.wx_shear_per_s = wind.Number("wx_shear_per_s", 0, Closed(-1, 1));
+  wind.RejectUnknownKeys();
+
+  TableReader aero(top.Table("aero"), file, "aero.");
+  d.aero.trim_velocity =
+      ParseTrimVelocity(aero.Choice("trim_velocity", "inertial", {"inertial", "air"}));
+  aero.RejectUnknownKeys();
+
+  TableReader simt(top.Table("sim"), file, "sim.");
+  d.sim.dt_s = simt.Number("dt_s", 0.01, OpenClosed(0, 0.1));
+  d.sim.stop_x_m = simt.Number("stop_x_m", -600, Closed(-3400, -600));
+  d.sim.max_time_s = simt.Number("max_time_s", 600, OpenClosed(0, 3600));
+  simt.RejectUnknownKeys();
+
+  TableReader expect(top.Table("expect"), file, "expect.");
+  const auto dh = expect.OptionalNumber("dh_m");
+  const auto dvx = expect.OptionalNumber("dvx_mps");
+  const auto dvz = expect.OptionalNumber("dvz_mps");
+  expect.RejectUnknownKeys();
+  if (dh || dvx || dvz) {
+    if (!(dh && dvx && dvz)) {
+      throw InputError(file, 0, "[expect] needs all of dh_m, dvx_mps, dvz_mps, or none");
+    }
+    d.expect = sim::TerminalErrors{*dh, *dvx, *dvz};
+  }
+  top.RejectUnknownKeys();
+  return d;
+}
+
+}  // namespace
+
+aero::TrimVelocity ParseTrimVelocity(std::string_view text) {
+  if (text == "inertial") return aero::TrimVelocity::kInertial;
+  if (text == "air") return aero::TrimVelocity::kAir;
+  throw InputError("trim velocity must be \"inertial\" or \"air\", not \"" + std::string(text) +
+                   "\"");
+}
+
+const char* ToString(aero::TrimVelocity v) {
+  return v == aero::TrimVelocity::kAir ? "air" : "inertial";
+}
+
+sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, origin.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(origin, static_cast<int>(e.source().begin.line),
+                     "malformed TOML: " + std::string(e.description()));
+  }
+  return ReadScene(root, origin);
+}
+
+sim::SceneDef LoadScene(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseScene(text.str(), path);
+}
+
+}  // namespace vtol::io

@@ -1,0 +1,29 @@
+// Reads a scene TOML file into a validated sim::SceneDef. Keys (all optional, defaults in
+// sim/scene.h; docs/SCENES.md lists them with ranges):
+//   name, description, run
+//   [initial] altitude_offset_m, vx_offset_mps, vz_offset_mps, mass_factor
+//   [wind]    wx_mps, wz_mps, wx_shear_per_s
+//   [aero]    trim_velocity = "inertial" | "air"
+//   [sim]     dt_s, stop_x_m, max_time_s
+//   [expect]  dh_m, dvx_mps, dvz_mps   (all three or none)
+// An unknown key or table, a non-numeric or non-finite number, or a value out of range
+// throws InputError naming the file, the line and the key.
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+#include "sim/scene.h"
+
+namespace vtol::io {
+
+sim::SceneDef LoadScene(const std::filesystem::path& path);
+
+// The same, from text (for tests and for --set style overrides); `origin` names it in errors.
+sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin);
+
+// "inertial" | "air"; throws InputError otherwise.
+aero::TrimVelocity ParseTrimVelocity(std::string_view text);
+const char* ToString(aero::TrimVelocity v);
+
+}  // namespace vtol::io

@@ -1,0 +1,31 @@
+// The constant model of a simulation: everything loaded once from tables/ and shared,
+// read-only, by every run (MuJoCo's mjModel). The evolving state is sim::SimState.
+#pragma once
+
+#include <filesystem>
+
+#include "aero/near_trim.h"
+#include "fcs/control_law.h"
+#include "fcs/gains.h"
+#include "guidance/schedule.h"
+#include "tables/trim_table.h"
+#include "tables/vehicle.h"
+
+namespace vtol::sim {
+
+struct SimModel {
+  tables::VehicleData vehicle;          // Table B-I
+  tables::TrimTable trim;               // Tables B-II..B-IV
+  fcs::FcsGains gains;                  // Figure 4
+  guidance::GuidanceSchedule schedule;  // Table 3 (or another schedule)
+  aero::NearTrimConstants aero_constants;
+  fcs::ControlLimits limits;
+};
+
+// Loads tables/ under data_dir; throws InputError naming the first defective file.
+SimModel LoadModel(const std::filesystem::path& data_dir);
+
+// Where the tables are found: $VTOLSIM_DATA if set, else the source tree's (compiled in).
+std::filesystem::path DefaultDataDir();
+
+}  // namespace vtol::sim

@@ -1,0 +1,48 @@
+// A scene: one run's definition, as read from a TOML file in scenes/. Every field has a
+// default; io/scene_file.cpp validates each on load.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "aero/near_trim.h"
+#include "sim/wind.h"
+
+namespace vtol::sim {
+
+struct TerminalErrors {
+  double dh_m = 0;     // h - h_n at the stop range (positive: too high)
+  double dvx_mps = 0;  // V_x - V_xn
+  double dvz_mps = 0;  // V_z - V_zn (positive: descending too fast)
+};
+
+struct SceneDef {
+  std::string name = "unnamed";
+  std::string description;
+  int report_run = 0;  // TR-64 Table 4 run number, 0 if the scene is not one of them
+
+  // Offsets from the nominal start, the schedule's first point (x = -3500 m, 250 m,
+  // 25 m/s, level); the helicopter starts in trim at the offset velocity (eqs. 33-35).
+  struct Initial {
+    double altitude_offset_m = 0;
+    double vx_offset_mps = 0;
+    double vz_offset_mps = 0;  // positive: descending faster
+    double mass_factor = 1;    // initial mass / Table B-I operating mass
+  } initial;
+
+  WindModel wind;
+
+  struct Aero {
+    aero::TrimVelocity trim_velocity = aero::TrimVelocity::kInertial;
+  } aero;
+
+  struct Sim {
+    double dt_s = 0.01;
+    double stop_x_m = -600;   // start-flare range
+    double max_time_s = 600;  // a run that has not reached stop_x_m by then fails
+  } sim;
+
+  std::optional<TerminalErrors> expect;  // the report's Table 4 values, if any
+};
+
+}  // namespace vtol::sim

@@ -1,0 +1,95 @@
+#include "sim/simulation.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace vtol::sim {
+namespace {
+
+bool IsFinite(const plant::Kinematics& k) {
+  return std::isfinite(k.x_m) && std::isfinite(k.z_m) && std::isfinite(k.vx_mps) &&
+         std::isfinite(k.vz_mps) && std::isfinite(k.theta_rad) && std::isfinite(k.q_radps);
+}
+
+}  // namespace
+
+InitialCondition MakeInitialCondition(const SimModel& model, const SceneDef& scene) {
+  const guidance::GuidancePoint start = model.schedule.At(model.schedule.first_x_m());
+  InitialCondition ic;
+  ic.kin.x_m = start.x_m;
+  ic.kin.z_m = start.zn_m - scene.initial.altitude_offset_m;
+  ic.kin.vx_mps = start.vxcn_mps + scene.initial.vx_offset_mps;
+  ic.kin.vz_mps = start.vzcn_mps + scene.initial.vz_offset_mps;
+  const Wind wind = WindAt(scene.wind, -ic.kin.z_m);
+  const tables::TrimPoint trim =
+      model.trim.Lookup(ic.kin.vx_mps - wind.wx_mps, ic.kin.vz_mps - wind.wz_mps).trim;
+  ic.kin.theta_rad = trim.theta_o_rad;
+  ic.kin.q_radps = 0;
+  ic.state.fcs = fcs::TrimFcsState(model.gains, trim, ic.kin.z_m);
+  ic.state.mass_kg = model.vehicle.mass_kg * scene.initial.mass_factor;
+  return ic;
+}
+
+StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
+                            const plant::Kinematics& kin, const SimState& state) {
+  StepSignals s;
+  s.kin = kin;
+  // Sense: the wind at this altitude and the air-relative velocity.
+  s.wind = WindAt(scene.wind, -kin.z_m);
+  s.v_air_mps = {kin.vx_mps - s.wind.wx_mps, kin.vz_mps - s.wind.wz_mps};
+  // Guidance, eqs. (16)-(17), from the schedule at the current range.
+  s.nominal = model.schedule.At(kin.x_m);
+  s.command = guidance::ComputeVelocityCommand(s.nominal, kin.z_m);
+  // FCS, eqs. (30)-(32), saturated at the travel limits of Table B-I.
+  s.controls = fcs::EvaluateFcs(model.gains, model.limits, state.fcs,
+                                {s.command.vxc_mps, s.command.vzc_mps, kin.vx_mps, kin.vz_mps,
+                                 kin.theta_rad, kin.q_radps, kin.z_m});
+  // Aerodynamics, eqs. (20)-(25).
+  const bool trim_on_air = scene.aero.trim_velocity == aero::TrimVelocity::kAir;
+  const aero::EarthVector v_inertial{kin.vx_mps, kin.vz_mps};
+  s.loads = aero::ComputeNearTrimLoads(
+      model.trim, model.aero_constants,
+      {s.v_air_mps, trim_on_air ? s.v_air_mps : v_inertial, kin.theta_rad, kin.q_radps,
+       s.controls.de_cm, s.controls.dc_cm, state.mass_kg});
+  return s;
+}
+
+Simulation::Simulation(const SimModel& model, const SceneDef& scene)
+    : Simulation(model, scene, MakeInitialCondition(model, scene)) {}
+
+Simulation::Simulation(const SimModel& model, const SceneDef& scene, const InitialCondition& ic)
+    : model_(model),
+      scene_(scene),
+      state_(ic.state),
+      plant_(ic.state.mass_kg, model.vehicle.iyy_kgm2, model.aero_constants.gravity_mps2, ic.kin) {
+  signals_ = EvaluateSignals(model_, scene_, plant_.State(), state_);
+}
+
+bool Simulation::Step() {
+  const double dt = scene_.sim.dt_s;
+  // Plant: the loads of this state's signals, integrated by ODE over one step.
+  plant_.Step(signals_.loads.force_N, signals_.loads.moment_Nm, dt);
+  // FCS integrators, eqs. (27)-(29), and fuel burn, eq. (26): explicit Euler over the same
+  // step, from the rates at its start.
+  const fcs::FcsState& rate = signals_.controls.rate;
+  state_.fcs.vx_err_int_m += rate.vx_err_int_m * dt;
+  state_.fcs.theta_err_int_rad_s += rate.theta_err_int_rad_s * dt;
+  state_.fcs.vzc_int_m += rate.vzc_int_m * dt;
+  const double burned_kg = signals_.loads.lookup.trim.fuel_flow_kgps * dt;
+  state_.mass_kg -= burned_kg;
+  state_.fuel_burned_kg += burned_kg;
+  plant_.SetMass(state_.mass_kg);
+  state_.t_s += dt;
+  // Health: stop on a non-finite state rather than log garbage.
+  const plant::Kinematics kin = plant_.State();
+  if (!IsFinite(kin)) {
+    std::ostringstream why;
+    why << "state became non-finite at t = " << state_.t_s << " s";
+    failure_ = why.str();
+    return false;
+  }
+  signals_ = EvaluateSignals(model_, scene_, kin, state_);
+  return true;
+}
+
+}  // namespace vtol::sim

@@ -1,0 +1,73 @@
+// One simulated approach: the constant model, the evolving state, and the fixed step.
+// Step() reads top to bottom: sense, guidance, FCS, aero, plant, integrators, health.
+#pragma once
+
+#include <string>
+
+#include "aero/near_trim.h"
+#include "fcs/control_law.h"
+#include "guidance/schedule.h"
+#include "plant/kinematics.h"
+#include "plant/rigid_body.h"
+#include "sim/model.h"
+#include "sim/scene.h"
+#include "sim/wind.h"
+
+namespace vtol::sim {
+
+// What changes during a run besides the rigid body (which ODE holds, inside the plant).
+struct SimState {
+  double t_s = 0;
+  fcs::FcsState fcs;          // integrators of eqs. (27)-(29)
+  double mass_kg = 0;         // eq. (26)
+  double fuel_burned_kg = 0;  // integral of the fuel flow
+};
+
+// Everything one step computes from the state before integrating; the log records it.
+struct StepSignals {
+  plant::Kinematics kin;
+  Wind wind;
+  aero::EarthVector v_air_mps;  // inertial minus wind
+  guidance::GuidancePoint nominal;
+  guidance::VelocityCommand command;
+  fcs::FcsOutput controls;
+  aero::NearTrimLoads loads;
+};
+
+// The initial condition of a scene: trim flight (eqs. 33-35) at the nominal start offset
+// by the scene's initial errors.
+struct InitialCondition {
+  plant::Kinematics kin;
+  SimState state;
+};
+InitialCondition MakeInitialCondition(const SimModel& model, const SceneDef& scene);
+
+// The stages of a step before the plant, as one pure function of model, scene and state.
+StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
+                            const plant::Kinematics& kin, const SimState& state);
+
+class Simulation {
+ public:
+  Simulation(const SimModel& model, const SceneDef& scene);
+
+  // Advances one fixed step scene.sim.dt_s. Returns false, with failure() set, when the
+  // state becomes non-finite.
+  bool Step();
+
+  const SimState& state() const { return state_; }
+  const StepSignals& signals() const { return signals_; }  // at the current state
+  const plant::RigidBodyPlant& plant() const { return plant_; }
+  const std::string& failure() const { return failure_; }
+
+ private:
+  Simulation(const SimModel& model, const SceneDef& scene, const InitialCondition& ic);
+
+  const SimModel& model_;
+  SceneDef scene_;
+  SimState state_;
+  plant::RigidBodyPlant plant_;
+  StepSignals signals_;
+  std::string failure_;
+};
+
+}  // namespace vtol::sim
