@@ -2,9 +2,17 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(vtol_tests
-  test_main.cpp
+  helpers.cpp
+  test_tables.cpp
+  test_laws.cpp
+  test_trim_hold.cpp
+  test_bare_airframe.cpp
+  test_rk4_reference.cpp
+  test_fuel.cpp
+  test_table4.cpp
+  test_cli.cpp
 )
-target_link_libraries(vtol_tests PRIVATE vtol GTest::gtest_main Eigen3::Eigen)
+target_link_libraries(vtol_tests PRIVATE vtol GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(vtol_tests PRIVATE ${VTOL_WARNINGS})
 target_compile_definitions(vtol_tests PRIVATE
   VTOL_TEST_DATA_DIR="${VTOL_DATA_DIR}" VTOLSIM_EXE="$<TARGET_FILE:vtolsim>")

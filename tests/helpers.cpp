@@ -1,0 +1,73 @@
+#include "helpers.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/scene_file.h"
+
+namespace vtol::test {
+
+std::filesystem::path DataDir() {
+  return VTOL_TEST_DATA_DIR;
+}
+
+const sim::SimModel& Model() {
+  static const sim::SimModel model = sim::LoadModel(DataDir());
+  return model;
+}
+
+sim::SceneDef LoadSceneNamed(const std::string& file_name) {
+  return io::LoadScene(DataDir() / "scenes" / file_name);
+}
+
+sim::SimModel ModelWithConstantCommand(double vx_mps, double vz_mps, double z_m) {
+  sim::SimModel m = Model();
+  m.schedule = guidance::GuidanceSchedule::FromPoints({{-3500, z_m, vx_mps, vz_mps, 0, 0}}, "test");
+  return m;
+}
+
+CommandResult RunVtolsim(const std::string& args) {
+  const std::string command = std::string(VTOLSIM_EXE) + " " + args + " 2>&1 </dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) throw std::runtime_error("popen failed");
+  CommandResult r;
+  std::array<char, 4096> buffer{};
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TempDir::TempDir() {
+  static std::atomic<int> counter{0};
+  path_ = std::filesystem::temp_directory_path() /
+          ("vtol-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
+  std::filesystem::remove_all(path_);
+  std::filesystem::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path_, ignored);
+}
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void WriteFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+}  // namespace vtol::test

@@ -1,0 +1,44 @@
+// Shared test fixtures: the model loaded from the repository's tables, scenes by name,
+// and running the vtolsim executable.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "sim/model.h"
+#include "sim/scene.h"
+
+namespace vtol::test {
+
+std::filesystem::path DataDir();
+const sim::SimModel& Model();  // loaded once per test binary, shared read-only
+sim::SceneDef LoadSceneNamed(const std::string& file_name);  // from scenes/
+
+// A schedule that commands constant velocities (zero gains) from x = x_m onward, so a
+// simulation started on it starts in trim at that velocity.
+sim::SimModel ModelWithConstantCommand(double vx_mps, double vz_mps, double z_m);
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+// Runs `vtolsim ARGS` through the shell, with stdin closed.
+CommandResult RunVtolsim(const std::string& args);
+
+// A fresh empty directory under the test temp dir, removed when the object dies.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string ReadFile(const std::filesystem::path& path);
+void WriteFile(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace vtol::test
