@@ -1,21 +1,7 @@
-add_library(vtol STATIC
-  tables/csv.cpp
-  tables/breakpoints.cpp
-  tables/quantities.cpp
-  tables/trim_table.cpp
-  tables/vehicle.cpp
-  aero/near_trim.cpp
-  fcs/gains.cpp
-  fcs/control_law.cpp
-  guidance/schedule.cpp
-  plant/rigid_body.cpp
-  sim/model.cpp
-  sim/simulation.cpp
-  sim/run.cpp
-  sim/batch.cpp
-  io/scene_file.cpp
-  io/run_outputs.cpp
-)
+# The simulation library: every .cpp under src/ except the command line (src/cli/).
+file(GLOB_RECURSE VTOL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+list(FILTER VTOL_SOURCES EXCLUDE REGEX "/cli/")
+add_library(vtol STATIC ${VTOL_SOURCES})
 target_include_directories(vtol PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vtol
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads

@@ -1,17 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(vtol_tests
-  helpers.cpp
-  test_tables.cpp
-  test_laws.cpp
-  test_trim_hold.cpp
-  test_bare_airframe.cpp
-  test_rk4_reference.cpp
-  test_fuel.cpp
-  test_table4.cpp
-  test_cli.cpp
-)
+# Every test_*.cpp here is part of the one test binary.
+file(GLOB VTOL_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
+add_executable(vtol_tests helpers.cpp ${VTOL_TEST_SOURCES})
 target_link_libraries(vtol_tests PRIVATE vtol GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(vtol_tests PRIVATE ${VTOL_WARNINGS})
 target_compile_definitions(vtol_tests PRIVATE

@@ -1,4 +1,7 @@
-add_executable(vtolsim main.cpp common.cpp cmd_run.cpp cmd_table4.cpp)
+# vtolsim: main.cpp, common.cpp and one cmd_<name>.cpp per subcommand.
+file(GLOB VTOLSIM_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+list(FILTER VTOLSIM_SOURCES EXCLUDE REGEX "/cmd_render\\.cpp$")
+add_executable(vtolsim ${VTOLSIM_SOURCES})
 target_link_libraries(vtolsim PRIVATE vtol CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_options(vtolsim PRIVATE ${VTOL_WARNINGS})
 # The renderer is optional at build time so the simulation builds on its own.
