@@ -79,7 +79,8 @@ bool Simulation::Step() {
   state_.mass_kg -= burned_kg;
   state_.fuel_burned_kg += burned_kg;
   plant_.SetMass(state_.mass_kg);
-  state_.t_s += dt;
+  ++state_.steps;
+  state_.t_s = static_cast<double>(state_.steps) * dt;
   // Health: stop on a non-finite state rather than log garbage.
   const plant::Kinematics kin = plant_.State();
   if (!IsFinite(kin)) {

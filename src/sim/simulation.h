@@ -17,6 +17,7 @@ namespace vtol::sim {
 
 // What changes during a run besides the rigid body (which ODE holds, inside the plant).
 struct SimState {
+  long steps = 0;             // steps taken; t_s = steps * dt, free of summation drift
   double t_s = 0;
   fcs::FcsState fcs;          // integrators of eqs. (27)-(29)
   double mass_kg = 0;         // eq. (26)
