@@ -1,0 +1,52 @@
+# vtol_render: the offscreen renderer. It reads flight logs and never links the simulation
+# library (DESIGN.md: data flows one way).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(assimp REQUIRED)
+
+set(VTOL_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets" CACHE PATH "Directory holding the render assets")
+set(VTOL_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
+    "TrueType font for the overlay text")
+
+add_library(vtol_render STATIC
+  atomic_output.cpp
+  camera.cpp
+  flight_log.cpp
+  font.cpp
+  frame_renderer.cpp
+  frame_times.cpp
+  frame_writer.cpp
+  gl_context.cpp
+  gpu_model.cpp
+  image.cpp
+  math.cpp
+  model.cpp
+  overlay.cpp
+  overlay_painter.cpp
+  png_sequence.cpp
+  progress.cpp
+  render_target.cpp
+  shader_program.cpp
+  shaders.cpp
+  strip_chart.cpp
+  synthetic_log.cpp
+  video.cpp
+  video_encoder.cpp
+)
+target_include_directories(vtol_render PUBLIC "${CMAKE_SOURCE_DIR}")
+# Third-party headers are SYSTEM so that our warning flags apply to our code only.
+target_include_directories(vtol_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
+target_link_libraries(vtol_render
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE PkgConfig::OSMESA PkgConfig::STB assimp::assimp fmt::fmt)
+target_compile_options(vtol_render PRIVATE ${VTOL_WARNINGS})
+target_compile_definitions(vtol_render PRIVATE
+  VTOL_DEFAULT_ASSET_DIR="${VTOL_ASSET_DIR}" VTOL_DEFAULT_FONT_FILE="${VTOL_FONT_FILE}")
+
+# The asset generator: writes assets/helicopter.glb and assets/airfield.glb (committed).
+add_subdirectory(assetgen)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

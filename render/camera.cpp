@@ -1,0 +1,113 @@
+#include "render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtol::render {
+namespace {
+
+// The near plane: close enough for the cockpit view's rotor blades, and with reversed-Z
+// float depth the far range costs no precision.
+constexpr float kNear_m = 0.3f;
+// The control tower cab (see the airfield generator), and the height of the eye in it.
+const Vec3f kTowerEye_m(597.0f, 22.5f, -296.0f);
+// Pilot's eye in the body frame relative to the c.g.: right seat, 1.2 m above the cabin
+// floor, behind the windscreen (see the helicopter generator).
+const Vec3f kPilotEye_body_m(5.55f, -0.05f, 0.45f);
+
+}  // namespace
+
+std::optional<CameraKind> ParseCameraKind(const std::string& name) {
+  if (name == "chase") return CameraKind::kChase;
+  if (name == "side") return CameraKind::kSide;
+  if (name == "tower") return CameraKind::kTower;
+  if (name == "cockpit") return CameraKind::kCockpit;
+  return std::nullopt;
+}
+
+std::string CameraName(CameraKind kind) {
+  switch (kind) {
+    case CameraKind::kChase:
+      return "chase";
+    case CameraKind::kSide:
+      return "side";
+    case CameraKind::kTower:
+      return "tower";
+    case CameraKind::kCockpit:
+      return "cockpit";
+  }
+  return "?";
+}
+
+Mat4f AircraftPose::ModelToWorld() const {
+  return Translation(cg_m) * Rotation(Vec3f::UnitZ(), theta_rad);
+}
+
+AircraftPose PoseFromSample(const FlightSample& sample) {
+  AircraftPose pose;
+  pose.cg_m = Vec3f(static_cast<float>(sample.x_m),
+                    static_cast<float>(sample.h_m) + kCgAboveWheels_m, 0.0f);
+  pose.theta_rad = DegToRad(static_cast<float>(sample.theta_deg));
+  return pose;
+}
+
+std::optional<Vec2f> Camera::ProjectToPixel(const Vec3f& world_m, int width_px,
+                                            int height_px) const {
+  const Vec4f clip = ViewProjection() * Vec4f(world_m.x(), world_m.y(), world_m.z(), 1.0f);
+  if (clip.w() <= 0.0f) return std::nullopt;
+  const float ndc_x = clip.x() / clip.w(), ndc_y = clip.y() / clip.w();
+  return Vec2f((ndc_x * 0.5f + 0.5f) * static_cast<float>(width_px),
+               (0.5f - ndc_y * 0.5f) * static_cast<float>(height_px));
+}
+
+Camera MakeCamera(CameraKind kind, const AircraftPose& pose, float aspect) {
+  const Vec3f up = Vec3f::UnitY();
+  const Vec3f& cg = pose.cg_m;
+  Camera camera;
+  float fov_y_rad = DegToRad(45.0f);
+  switch (kind) {
+    case CameraKind::kChase: {
+      // Behind, above and off to starboard: the aircraft in three-quarter view with the
+      // runway beyond it. The eye never goes below 3 m, so it stays above the grass.
+      camera.eye_m = cg + Vec3f(-30.0f, 8.0f, 17.0f);
+      camera.eye_m.y() = std::max(camera.eye_m.y(), 3.0f);
+      camera.view = LookAt(camera.eye_m, cg + Vec3f(22.0f, -5.0f, 0.0f), up);
+      fov_y_rad = DegToRad(42.0f);
+      break;
+    }
+    case CameraKind::kSide: {
+      // 95 m abeam to starboard at the aircraft's height, looking along -Z so that x
+      // (downrange) increases to the right of the picture, as in the report's plots.
+      camera.eye_m = Vec3f(cg.x(), std::max(cg.y(), 2.0f), 95.0f);
+      camera.view = LookAt(camera.eye_m, Vec3f(cg.x(), camera.eye_m.y(), 0.0f), up);
+      fov_y_rad = DegToRad(24.0f);
+      break;
+    }
+    case CameraKind::kTower: {
+      // A cameraman in the tower: tracks the aircraft and zooms to keep ~80 m of sky around
+      // it in the frame, between a 3 deg telephoto and a 50 deg wide angle.
+      camera.eye_m = kTowerEye_m;
+      camera.view = LookAt(camera.eye_m, cg, up);
+      const float distance_m = (cg - camera.eye_m).norm();
+      fov_y_rad = std::clamp(2.0f * std::atan(40.0f / distance_m), DegToRad(3.0f), DegToRad(50.0f));
+      break;
+    }
+    case CameraKind::kCockpit: {
+      // The pilot looks along the body axis, 12 deg down: on a 6 deg glide slope that puts
+      // the touchdown point in the lower-middle of the view.
+      const Mat4f body = pose.ModelToWorld();
+      const Vec4f eye =
+          body * Vec4f(kPilotEye_body_m.x(), kPilotEye_body_m.y(), kPilotEye_body_m.z(), 1.0f);
+      camera.eye_m = eye.head<3>();
+      const float look_rad = pose.theta_rad - DegToRad(12.0f);
+      const Vec3f forward(std::cos(look_rad), std::sin(look_rad), 0.0f);
+      camera.view = LookAt(camera.eye_m, camera.eye_m + forward, up);
+      fov_y_rad = DegToRad(55.0f);
+      break;
+    }
+  }
+  camera.projection = PerspectiveReversedZ(fov_y_rad, aspect, kNear_m);
+  return camera;
+}
+
+}  // namespace vtol::render

@@ -1,0 +1,50 @@
+// Cameras: where the viewer stands for each frame, computed from the interpolated flight
+// state alone (so a frame depends only on its time). World frame as in math.h.
+//
+//   chase    behind, above and to starboard, following the aircraft
+//   side     abeam to starboard, perpendicular to the approach plane: the report's
+//            altitude-vs-range view, downrange to the right
+//   tower    fixed at the control tower's cab beside the runway, tracking and zooming
+//   cockpit  the pilot's eye, looking along the body axis and down at the runway ahead
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "render/flight_log.h"
+#include "render/math.h"
+
+namespace vtol::render {
+
+enum class CameraKind { kChase, kSide, kTower, kCockpit };
+
+std::optional<CameraKind> ParseCameraKind(const std::string& name);
+std::string CameraName(CameraKind kind);
+
+// The aircraft's placement: its c.g. (the model origin) and pitch.
+struct AircraftPose {
+  Vec3f cg_m = Vec3f::Zero();
+  float theta_rad = 0.0f;  // nose-up positive: a rotation about +Z (starboard)
+
+  Mat4f ModelToWorld() const;
+};
+
+// The log's x is downrange and h the altitude of the wheels above the runway, so the c.g.
+// sits kCgAboveWheels_m higher (at h = 0 the aircraft stands on its gear).
+inline constexpr float kCgAboveWheels_m = 2.0f;
+AircraftPose PoseFromSample(const FlightSample& sample);
+
+struct Camera {
+  Vec3f eye_m = Vec3f::Zero();
+  Mat4f view = Mat4f::Identity();
+  Mat4f projection = Mat4f::Identity();
+
+  Mat4f ViewProjection() const { return projection * view; }
+  // The pixel (x right, y down from the top-left, pixel centres at +0.5) where a world
+  // point appears, or nothing when it is behind the camera.
+  std::optional<Vec2f> ProjectToPixel(const Vec3f& world_m, int width_px, int height_px) const;
+};
+
+Camera MakeCamera(CameraKind kind, const AircraftPose& pose, float aspect);
+
+}  // namespace vtol::render

@@ -1,0 +1,63 @@
+// FlightLog: the time series the renderer draws, read from a run's log.csv (or filled in
+// memory by a caller), and FlightSample, the state at one instant interpolated from it.
+//
+// Columns are read by name; unknown columns are ignored. Required: t_s, x_m, theta_deg and
+// h_m (or z_m, altitude = -z_m). Optional columns missing from the file are NaN and shown
+// as "--" in the overlay. Frames (report frame): x downrange, negative before touchdown;
+// altitude h up; V_z positive in descent; theta nose-up positive.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vtol::render {
+
+struct FlightLog {
+  std::string source;              // file name, for messages
+  std::vector<double> t_s;         // time, strictly increasing
+  std::vector<double> x_m;         // downrange position; touchdown point at 0
+  std::vector<double> h_m;         // altitude above the runway
+  std::vector<double> theta_deg;   // pitch attitude, nose-up positive
+  std::vector<double> vx_mps;      // horizontal velocity (NaN if not logged)
+  std::vector<double> vz_mps;      // vertical velocity, positive in descent (NaN if absent)
+  std::vector<double> de_cm;       // longitudinal stick (NaN if absent)
+  std::vector<double> dc_cm;       // collective stick (NaN if absent)
+  std::vector<double> hn_m;        // nominal-path altitude at this x (NaN if absent)
+  std::vector<std::string> phase;  // phase label per row; empty if the log has none
+
+  std::size_t size() const { return t_s.size(); }
+};
+
+struct FlightSample {
+  double t_s = 0.0;
+  double x_m = 0.0;
+  double h_m = 0.0;
+  double theta_deg = 0.0;
+  double vx_mps = 0.0;
+  double vz_mps = 0.0;
+  double de_cm = 0.0;
+  double dc_cm = 0.0;
+  double hn_m = 0.0;
+  std::string phase;
+};
+
+// Reads `path` (a log.csv, or a run directory containing one). Throws Error naming the
+// file, line and column for a missing file, a missing required column, a malformed or
+// non-finite number, a short row, time not increasing, or fewer than two rows.
+FlightLog ReadFlightLog(const std::filesystem::path& path);
+
+// Checks an in-memory log as ReadFlightLog checks a file (equal lengths, finite required
+// channels, increasing time, at least two rows). Throws Error.
+void ValidateFlightLog(const FlightLog& log);
+
+// The state at t_s, linearly interpolated between the bracketing rows (clamped at the
+// ends). The phase is the logged label of the earlier row, or DerivePhase when absent.
+FlightSample SampleAt(const FlightLog& log, double t_s);
+
+// The approach phase implied by position when the log does not say: the nominal profile's
+// segments (level to x = -3000 m, transition to -2600 m, glide slope to -600 m, flare).
+std::string DerivePhase(double x_m, double h_m);
+
+}  // namespace vtol::render

@@ -1,0 +1,211 @@
+#include "render/frame_renderer.h"
+
+#include <cmath>
+#include <string>
+
+#include "render/error.h"
+#include "render/font.h"
+#include "render/gl.h"
+#include "render/gl_context.h"
+#include "render/gl_objects.h"
+#include "render/gpu_model.h"
+#include "render/model.h"
+#include "render/overlay.h"
+#include "render/overlay_painter.h"
+#include "render/render_target.h"
+#include "render/shader_program.h"
+#include "render/shaders.h"
+
+namespace vtol::render {
+namespace {
+
+// A clear, slightly hazy mid-morning: the sun high behind the chase and side cameras
+// (to starboard and aft of the aircraft), so the side the viewer sees is lit.
+struct Lighting {
+  Vec3f sun_dir = Vec3f(-0.35f, 0.75f, 0.55f).normalized();  // towards the sun
+  Vec3f sun_color = Vec3f(2.05f, 1.95f, 1.8f);
+  Vec3f sky_ambient = Vec3f(0.33f, 0.40f, 0.52f);
+  Vec3f ground_ambient = Vec3f(0.12f, 0.12f, 0.09f);
+  Vec3f zenith_color = Vec3f(0.10f, 0.22f, 0.58f);
+  Vec3f haze_color = Vec3f(0.52f, 0.60f, 0.72f);
+  float haze_density_per_m = 1.0e-4f;  // ~30 km visibility
+};
+
+constexpr float kShadowPlaneY_m = 0.08f;  // just above the runway paint
+const std::vector<std::string> kRotorNodes = {"rotor_fwd", "rotor_aft"};
+
+// Projects world points along the sun direction onto the plane y = plane_y.
+Mat4f ShadowMatrix(const Vec3f& sun_dir, float plane_y) {
+  Mat4f m = Mat4f::Identity();
+  const float kx = sun_dir.x() / sun_dir.y(), kz = sun_dir.z() / sun_dir.y();
+  m(0, 1) = -kx;
+  m(0, 3) = kx * plane_y;
+  m(1, 1) = 0.0f;
+  m(1, 3) = plane_y;
+  m(2, 1) = -kz;
+  m(2, 3) = kz * plane_y;
+  return m;
+}
+
+ModelData LoadAsset(const std::filesystem::path& dir, const char* name) {
+  return LoadModel(dir / name);
+}
+
+}  // namespace
+
+std::filesystem::path DefaultAssetDir() {
+  return VTOL_DEFAULT_ASSET_DIR;
+}
+std::filesystem::path DefaultFontFile() {
+  return VTOL_DEFAULT_FONT_FILE;
+}
+
+struct FrameRenderer::Impl {
+  explicit Impl(const RendererConfig& c)
+      : config(c),
+        helicopter_data(LoadAsset(c.asset_dir, "helicopter.glb")),
+        airfield_data(LoadAsset(c.asset_dir, "airfield.glb")),
+        font(c.font_file, OverlayTextPx(c.height_px)),
+        scene_program("scene", shaders::kSceneVertex, shaders::kSceneFragment),
+        sky_program("sky", shaders::kSkyVertex, shaders::kSkyFragment),
+        shadow_program("shadow", shaders::kShadowVertex, shaders::kShadowFragment),
+        helicopter(helicopter_data, kRotorNodes),
+        airfield(airfield_data, {}),
+        target(c.width_px, c.height_px, c.samples),
+        painter(font) {}
+
+  RendererConfig config;
+  // CPU-side loads come first: a missing asset fails before any GL work.
+  ModelData helicopter_data;
+  ModelData airfield_data;
+  Font font;
+  GlContext context;  // must outlive every GL object below (declared after it)
+  ShaderProgram scene_program;
+  ShaderProgram sky_program;
+  ShaderProgram shadow_program;
+  GpuModel helicopter;
+  GpuModel airfield;
+  RenderTarget target;
+  OverlayPainter painter;
+  GlVertexArray empty_vao;  // the sky triangle needs a bound VAO but no attributes
+  Lighting lighting;
+};
+
+FrameRenderer::FrameRenderer(const RendererConfig& config) {
+  if (config.width_px < 16 || config.height_px < 16 || config.width_px > 8192 ||
+      config.height_px > 8192) {
+    throw Error("frame size must be 16..8192 pixels each way, got " +
+                std::to_string(config.width_px) + "x" + std::to_string(config.height_px));
+  }
+  impl_ = std::make_unique<Impl>(config);
+}
+
+FrameRenderer::~FrameRenderer() = default;
+
+const RendererConfig& FrameRenderer::config() const {
+  return impl_->config;
+}
+
+std::string FrameRenderer::gl_description() const {
+  return "OpenGL " + std::to_string(impl_->context.major_version()) + "." +
+         std::to_string(impl_->context.minor_version()) + " core, " + impl_->context.renderer();
+}
+
+void FrameRenderer::Render(const FlightSample& sample, CameraKind camera_kind,
+                           const StripChart* chart, Image* out) {
+  Impl& r = *impl_;
+  const Lighting& light = r.lighting;
+  const int w = r.config.width_px, h = r.config.height_px;
+  const AircraftPose pose = PoseFromSample(sample);
+  const Camera camera =
+      MakeCamera(camera_kind, pose, static_cast<float>(w) / static_cast<float>(h));
+  const Mat4f view_projection = camera.ViewProjection();
+  const Mat4f aircraft_to_world = pose.ModelToWorld();
+  // Tandem rotors turn in opposite directions: forward counter-clockwise seen from above
+  // (positive about +Y), aft clockwise.
+  const auto rotor_rad = static_cast<float>(std::fmod(sample.t_s * r.config.rotor_rev_per_s, 1.0) *
+                                            2.0 * static_cast<double>(kPi));
+  const std::vector<Mat4f> rotors = {Rotation(Vec3f::UnitY(), rotor_rad),
+                                     Rotation(Vec3f::UnitY(), -rotor_rad)};
+
+  r.target.BindForDrawing();
+  glEnable(GL_FRAMEBUFFER_SRGB);  // shaders write linear light; the buffer stores sRGB
+  glClearDepth(0.0);              // reversed Z: 0 is infinitely far
+  glClear(GL_DEPTH_BUFFER_BIT);
+
+  // Sky: every pixel, so no colour clear is needed.
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  const auto set_sky = [&](const ShaderProgram& p) {
+    p.Set("u_sun_dir", light.sun_dir);
+    p.Set("u_sun_color", light.sun_color);
+    p.Set("u_zenith_color", light.zenith_color);
+    p.Set("u_haze_color", light.haze_color);
+  };
+  r.sky_program.Use();
+  set_sky(r.sky_program);
+  // Rows of the view matrix are the camera's right, up and backward axes.
+  const Vec3f right = camera.view.block<1, 3>(0, 0).transpose();
+  const Vec3f up = camera.view.block<1, 3>(1, 0).transpose();
+  const Vec3f forward = -camera.view.block<1, 3>(2, 0).transpose();
+  r.sky_program.Set("u_forward", forward);
+  r.sky_program.Set("u_right_scaled", Vec3f(right / camera.projection(0, 0)));
+  r.sky_program.Set("u_up_scaled", Vec3f(up / camera.projection(1, 1)));
+  glBindVertexArray(r.empty_vao.get());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+
+  // Opaque geometry: airfield, then the helicopter.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  r.scene_program.Use();
+  set_sky(r.scene_program);
+  r.scene_program.Set("u_view_projection", view_projection);
+  r.scene_program.Set("u_eye", camera.eye_m);
+  r.scene_program.Set("u_sky_ambient", light.sky_ambient);
+  r.scene_program.Set("u_ground_ambient", light.ground_ambient);
+  r.scene_program.Set("u_haze_density", light.haze_density_per_m);
+  r.airfield.Draw(r.scene_program, Mat4f::Identity(), {}, DrawPass::kOpaque);
+  if (camera_kind == CameraKind::kCockpit) {
+    // From the pilot's seat: the panel, window frames and rotors, not the hull around.
+    r.helicopter.Draw(r.scene_program, aircraft_to_world, rotors, DrawPass::kInterior);
+  } else {
+    r.helicopter.Draw(r.scene_program, aircraft_to_world, rotors, DrawPass::kOpaque);
+  }
+
+  // The helicopter's shadow, flattened onto the ground along the sun. Depth writes stay
+  // on and the test strict, so overlapping shadow triangles (all at one depth) darken a
+  // pixel once only.
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  r.shadow_program.Use();
+  r.shadow_program.Set("u_view_projection", view_projection);
+  r.shadow_program.Set("u_shadow", ShadowMatrix(light.sun_dir, kShadowPlaneY_m));
+  r.shadow_program.Set("u_eye", camera.eye_m);
+  r.shadow_program.Set("u_haze_density", light.haze_density_per_m);
+  r.shadow_program.Set("u_shadow_alpha", 0.55f);
+  r.helicopter.Draw(r.shadow_program, aircraft_to_world, rotors, DrawPass::kOpaque);
+
+  // Translucent rotor discs last, without depth writes.
+  glEnable(GL_CULL_FACE);
+  glDepthMask(GL_FALSE);
+  r.scene_program.Use();
+  r.helicopter.Draw(r.scene_program, aircraft_to_world, rotors, DrawPass::kTranslucent);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+
+  if (r.config.overlay) {
+    r.painter.Begin(w, h);
+    DrawOverlay(&r.painter, sample, chart, CameraName(camera_kind), w, h);
+    r.painter.Flush();
+  }
+  r.target.ResolveInto(out);
+}
+
+}  // namespace vtol::render

@@ -1,0 +1,137 @@
+#include "render/gpu_model.h"
+
+#include <map>
+#include <utility>
+
+#include "render/error.h"
+
+namespace vtol::render {
+namespace {
+
+// Interleaved vertex: position then normal.
+struct CpuBatch {
+  std::vector<float> vertices;
+  std::vector<unsigned> indices;
+};
+
+void Append(const MeshData& mesh, const Mat4f& transform, CpuBatch* batch) {
+  const Mat3f normal_matrix = transform.block<3, 3>(0, 0).inverse().transpose();
+  const auto base = static_cast<unsigned>(batch->vertices.size() / 6);
+  const size_t count = mesh.positions.size() / 3;
+  for (size_t i = 0; i < count; ++i) {
+    const Vec4f p = transform * Vec4f(mesh.positions[3 * i], mesh.positions[3 * i + 1],
+                                      mesh.positions[3 * i + 2], 1.0f);
+    const Vec3f n = (normal_matrix *
+                     Vec3f(mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]))
+                        .normalized();
+    batch->vertices.insert(batch->vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+  }
+  for (const unsigned index : mesh.indices) batch->indices.push_back(base + index);
+}
+
+int SurfaceKind(const std::string& material_name) {
+  // The shader adds procedural detail to these broad surfaces (fields, pavement texture),
+  // the motion and distance cues a flat colour would lack.
+  if (material_name == "grass") return 1;
+  if (material_name == "asphalt" || material_name == "shoulder" || material_name == "concrete" ||
+      material_name == "road") {
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace
+
+GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& animated_nodes)
+    : materials_(model.materials) {
+  // Which animated slot each node belongs to (-1: static), and its transform relative to
+  // that slot's frame (or to the model when static). Parents precede children.
+  const size_t n = model.nodes.size();
+  std::vector<int> slot(n, -1);
+  std::vector<Mat4f> relative(n, Mat4f::Identity());
+  std::vector<Mat4f> global(n, Mat4f::Identity());
+  animated_base_.assign(animated_nodes.size(), Mat4f::Identity());
+  for (size_t i = 0; i < n; ++i) {
+    const NodeData& node = model.nodes[i];
+    const int parent = node.parent;
+    global[i] = parent < 0 ? node.local : global[static_cast<size_t>(parent)] * node.local;
+    slot[i] = parent < 0 ? -1 : slot[static_cast<size_t>(parent)];
+    relative[i] = parent < 0 ? node.local : relative[static_cast<size_t>(parent)] * node.local;
+    for (size_t a = 0; a < animated_nodes.size(); ++a) {
+      if (node.name == animated_nodes[a]) {
+        slot[i] = static_cast<int>(a);
+        relative[i] = Mat4f::Identity();
+        animated_base_[a] = global[i];
+      }
+    }
+  }
+  for (const std::string& name : animated_nodes) {
+    if (model.FindNode(name) < 0) {
+      throw Error("asset '" + model.source + "' has no node named '" + name + "'");
+    }
+  }
+
+  std::map<std::pair<int, unsigned>, CpuBatch> cpu;  // (slot, material) -> geometry
+  for (size_t i = 0; i < n; ++i) {
+    for (const unsigned m : model.nodes[i].meshes) {
+      const MeshData& mesh = model.meshes[m];
+      Append(mesh, relative[i], &cpu[{slot[i], mesh.material}]);
+    }
+  }
+  for (const MaterialData& material : materials_)
+    surface_kind_.push_back(SurfaceKind(material.name));
+
+  for (const auto& [key, geometry] : cpu) {
+    if (geometry.indices.empty()) continue;
+    Batch batch;
+    batch.animated_slot = key.first;
+    batch.material = key.second;
+    batch.index_count = static_cast<GLsizei>(geometry.indices.size());
+    triangle_count_ += geometry.indices.size() / 3;
+    glBindVertexArray(batch.vao.get());
+    glBindBuffer(GL_ARRAY_BUFFER, batch.vertices.get());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(geometry.vertices.size() * sizeof(float)),
+                 geometry.vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, batch.indices.get());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(geometry.indices.size() * sizeof(unsigned)),
+                 geometry.indices.data(), GL_STATIC_DRAW);
+    constexpr GLsizei kStride = 6 * sizeof(float);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glBindVertexArray(0);
+    batches_.push_back(std::move(batch));
+  }
+}
+
+void GpuModel::Draw(const ShaderProgram& program, const Mat4f& model_to_world,
+                    const std::vector<Mat4f>& animated, DrawPass pass) const {
+  for (const Batch& batch : batches_) {
+    const MaterialData& material = materials_[batch.material];
+    const bool translucent = material.alpha < 0.999f;
+    if (translucent != (pass == DrawPass::kTranslucent)) continue;
+    if (pass == DrawPass::kInterior && batch.animated_slot < 0 &&
+        material.name.rfind("cockpit_", 0) != 0) {
+      continue;
+    }
+    Mat4f model = model_to_world;
+    if (batch.animated_slot >= 0) {
+      const auto s = static_cast<size_t>(batch.animated_slot);
+      model = model * animated_base_[s] * (s < animated.size() ? animated[s] : Mat4f::Identity());
+    }
+    program.Set("u_model", model);
+    program.Set("u_color", material.color_linear);
+    program.Set("u_alpha", material.alpha);
+    program.Set("u_emissive", material.emissive);
+    program.Set("u_roughness", material.roughness);
+    program.Set("u_surface", surface_kind_[batch.material]);
+    glBindVertexArray(batch.vao.get());
+    glDrawElements(GL_TRIANGLES, batch.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+}
+
+}  // namespace vtol::render

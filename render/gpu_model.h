@@ -1,0 +1,51 @@
+// GpuModel: a ModelData uploaded to GL for drawing. Static geometry is baked into model
+// space and merged into one batch per material (the airfield's ~2000 tree instances become
+// a handful of draw calls); each named animated node keeps its own batches, drawn with an
+// extra transform supplied per frame (the rotors' spin).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/gl_objects.h"
+#include "render/math.h"
+#include "render/model.h"
+#include "render/shader_program.h"
+
+namespace vtol::render {
+
+// kInterior: for a viewer inside the model, the opaque batches of materials named
+// "cockpit_*" and of animated nodes only (the cockpit camera sees the panel, the window
+// frames and the rotors, not the hull around it).
+enum class DrawPass { kOpaque, kTranslucent, kInterior };
+
+class GpuModel {
+ public:
+  // Throws Error if a name in animated_nodes is not a node of the model.
+  GpuModel(const ModelData& model, const std::vector<std::string>& animated_nodes);
+
+  // Draws the batches of `pass` with `program` in use. model_to_world places the model;
+  // animated[i] is applied in the frame of animated_nodes[i] (identity: at rest). Sets
+  // u_model and the material uniforms u_color, u_alpha, u_emissive, u_roughness, u_surface.
+  void Draw(const ShaderProgram& program, const Mat4f& model_to_world,
+            const std::vector<Mat4f>& animated, DrawPass pass) const;
+
+  size_t triangle_count() const { return triangle_count_; }
+
+ private:
+  struct Batch {
+    GlVertexArray vao;
+    GlBuffer vertices;
+    GlBuffer indices;
+    GLsizei index_count = 0;
+    unsigned material = 0;
+    int animated_slot = -1;  // -1: static
+  };
+  std::vector<Batch> batches_;
+  std::vector<MaterialData> materials_;
+  std::vector<int> surface_kind_;     // per material: 0 plain, 1 terrain, 2 pavement
+  std::vector<Mat4f> animated_base_;  // model-space frame of each animated node
+  size_t triangle_count_ = 0;
+};
+
+}  // namespace vtol::render

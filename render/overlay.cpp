@@ -1,0 +1,75 @@
+#include "render/overlay.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace vtol::render {
+namespace {
+
+const Rgba kPanel{0.02f, 0.03f, 0.05f, 0.62f};
+const Rgba kLabel{0.7f, 0.75f, 0.82f, 1.0f};
+const Rgba kValue{1.0f, 1.0f, 1.0f, 1.0f};
+const Rgba kPhase{1.0f, 0.78f, 0.2f, 1.0f};
+
+// A value with its unit, or "--" when the log does not carry it.
+std::string Format(double value, const char* format) {
+  return std::isfinite(value) ? fmt::format(fmt::runtime(format), value) : std::string("--");
+}
+
+std::string Upper(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return text;
+}
+
+}  // namespace
+
+float OverlayTextPx(int height_px) {
+  return std::max(10.0f, std::round(20.0f * static_cast<float>(height_px) / 720.0f));
+}
+
+void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const StripChart* chart,
+                 const std::string& camera_name, int width_px, int height_px) {
+  const Font& font = painter->font();
+  const float text_px = font.pixel_height();
+  const float margin = 0.8f * text_px, line = 1.3f * text_px;
+  const std::vector<std::pair<std::string, std::string>> rows = {
+      {"time", Format(sample.t_s, "{:.2f} s")},
+      {"range", Format(-sample.x_m, "{:.0f} m")},
+      {"altitude", Format(sample.h_m, "{:.1f} m")},
+      {"Vx", Format(sample.vx_mps, "{:.2f} m/s")},
+      {"Vz (descent +)", Format(sample.vz_mps, "{:+.2f} m/s")},
+      {"\u03B8", Format(sample.theta_deg, "{:+.2f}\u00B0")},
+      {"\u03B4c collective", Format(sample.dc_cm, "{:+.2f} cm")},
+      {"\u03B4e longitudinal", Format(sample.de_cm, "{:+.2f} cm")},
+  };
+  const float label_w = font.Width("\u03B4e longitudinal") + text_px;
+  const float value_w = font.Width("-0000.00 m/s");
+  const float x0 = margin, y0 = margin;
+  const float x1 = x0 + 2.0f * margin + label_w + value_w;
+  const float y1 = y0 + 2.0f * margin + line * static_cast<float>(rows.size() + 1);
+  painter->Rect(x0, y0, x1, y1, kPanel);
+  float y = y0 + margin + text_px;
+  painter->Text(x0 + margin, y, Upper(sample.phase), kPhase);
+  const std::string camera = "camera: " + camera_name;
+  painter->Text(x1 - margin - font.Width(camera), y, camera, kLabel);
+  for (const auto& [label, value] : rows) {
+    y += line;
+    painter->Text(x0 + margin, y, label, kLabel);
+    painter->Text(x1 - margin - font.Width(value), y, value, kValue);
+  }
+  if (chart != nullptr) {
+    const float w = std::round(0.36f * static_cast<float>(width_px));
+    const float h = std::round(0.30f * static_cast<float>(height_px));
+    const auto right = static_cast<float>(width_px) - margin;
+    const auto bottom = static_cast<float>(height_px) - margin;
+    chart->Draw(painter, PixelRect{right - w, bottom - h, right, bottom}, sample);
+  }
+}
+
+}  // namespace vtol::render

@@ -1,0 +1,20 @@
+// The frame's overlay: a panel of the flight state (time, range, altitude, velocities,
+// pitch, stick positions, phase) at the top left and the strip chart at the bottom right.
+#pragma once
+
+#include <string>
+
+#include "render/flight_log.h"
+#include "render/overlay_painter.h"
+#include "render/strip_chart.h"
+
+namespace vtol::render {
+
+// Batches the overlay into painter (the caller flushes). chart may be null.
+void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const StripChart* chart,
+                 const std::string& camera_name, int width_px, int height_px);
+
+// The overlay's text size for a frame height: 20 px at 720 p, scaled, at least 10 px.
+float OverlayTextPx(int height_px);
+
+}  // namespace vtol::render

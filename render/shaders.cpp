@@ -1,0 +1,200 @@
+#include "render/shaders.h"
+
+namespace vtol::render::shaders {
+
+// Shared by the scene and sky programs: the sky radiance in a world direction.
+#define VTOL_SKY_GLSL                                                        \
+  "uniform vec3 u_sun_dir;\n"                                                \
+  "uniform vec3 u_sun_color;\n"                                              \
+  "uniform vec3 u_zenith_color;\n"                                           \
+  "uniform vec3 u_haze_color;\n"                                             \
+  "vec3 Sky(vec3 dir) {\n"                                                   \
+  "  float up = max(dir.y, 0.0);\n"                                          \
+  "  vec3 sky = mix(u_haze_color, u_zenith_color, pow(up, 0.45));\n"         \
+  "  float sun = max(dot(dir, u_sun_dir), 0.0);\n"                           \
+  "  sky += u_sun_color * (0.25 * pow(sun, 8.0) + 2.0 * pow(sun, 900.0));\n" \
+  "  return sky;\n"                                                          \
+  "}\n"
+
+const char* const kSceneVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_model;
+uniform mat4 u_view_projection;
+out vec3 v_world;
+out vec3 v_normal;
+void main() {
+  vec4 world = u_model * vec4(a_position, 1.0);
+  v_world = world.xyz;
+  v_normal = mat3(u_model) * a_normal;  // rigid transforms only; scale is baked at load
+  gl_Position = u_view_projection * world;
+}
+)";
+
+const char* const kSceneFragment = "#version 330 core\n" VTOL_SKY_GLSL R"(
+in vec3 v_world;
+in vec3 v_normal;
+uniform vec3 u_color;
+uniform float u_alpha;
+uniform vec3 u_emissive;
+uniform float u_roughness;
+uniform int u_surface;  // 0 plain, 1 terrain, 2 pavement
+uniform vec3 u_eye;
+uniform vec3 u_sky_ambient;
+uniform vec3 u_ground_ambient;
+uniform float u_haze_density;
+out vec4 frag_color;
+
+float Hash(vec2 p) {
+  p = fract(p * vec2(123.34, 456.21));
+  p += dot(p, p + 45.32);
+  return fract(p.x * p.y);
+}
+float Noise(vec2 p) {
+  vec2 i = floor(p), f = fract(p);
+  vec2 u = f * f * (3.0 - 2.0 * f);
+  return mix(mix(Hash(i), Hash(i + vec2(1.0, 0.0)), u.x),
+             mix(Hash(i + vec2(0.0, 1.0)), Hash(i + vec2(1.0, 1.0)), u.x), u.y);
+}
+
+// Detail is faded out where a pixel covers more ground than the pattern's scale, so the
+// distance shows smooth averages rather than shimmering noise.
+float Detail(vec2 p, float scale_m, float footprint_m) {
+  float fade = clamp(1.0 - footprint_m / scale_m, 0.0, 1.0);
+  return mix(0.5, Noise(p / scale_m), fade);
+}
+
+vec3 Terrain(vec3 base, vec2 p, float footprint_m) {
+  vec3 color = base;
+  bool airfield = p.x > -1000.0 && p.x < 1800.0 && abs(p.y) < 260.0;
+  if (!airfield) {
+    // A patchwork of 250 m fields: pasture, hay, stubble, ploughed earth, crops.
+    float h = Hash(floor(p / 250.0) + vec2(17.0, 3.0));
+    if (h < 0.30) color = base;
+    else if (h < 0.50) color = base * vec3(1.35, 1.2, 0.75);
+    else if (h < 0.65) color = vec3(0.19, 0.15, 0.06);
+    else if (h < 0.78) color = vec3(0.08, 0.055, 0.03);
+    else color = base * vec3(0.75, 1.05, 0.7);
+    // Crop rows or furrows along one axis, per field.
+    float rows = Detail(vec2(Hash(floor(p / 250.0)) > 0.5 ? p.x : p.y, 0.0) * 2.0, 1.5,
+                        footprint_m);
+    color *= 0.9 + 0.2 * rows;
+  }
+  color *= 0.75 + 0.5 * Detail(p, 7.0, footprint_m);
+  color *= 0.8 + 0.4 * Detail(p + 500.0, 45.0, footprint_m);
+  return color;
+}
+
+void main() {
+  vec3 n = normalize(v_normal);
+  vec3 to_eye = u_eye - v_world;
+  float distance_m = length(to_eye);
+  vec3 v = to_eye / distance_m;
+  if (dot(n, v) < 0.0) n = -n;  // two-sided translucent discs
+
+  vec3 albedo = u_color;
+  if (u_surface != 0) {
+    float footprint_m = length(fwidth(v_world.xz));
+    if (u_surface == 1) {
+      albedo = Terrain(u_color, v_world.xz, footprint_m);
+    } else {
+      albedo *= 0.85 + 0.3 * Detail(v_world.xz, 2.0, footprint_m);
+    }
+  }
+  float n_dot_l = max(dot(n, u_sun_dir), 0.0);
+  vec3 ambient = mix(u_ground_ambient, u_sky_ambient, 0.5 + 0.5 * n.y);
+  vec3 color = albedo * (ambient + u_sun_color * n_dot_l);
+  // Glossy surfaces: a Blinn-Phong highlight and a Fresnel-weighted sky reflection.
+  float gloss = 1.0 - u_roughness;
+  vec3 h = normalize(u_sun_dir + v);
+  float shininess = mix(8.0, 400.0, gloss * gloss);
+  color += u_sun_color * gloss * 0.5 * pow(max(dot(n, h), 0.0), shininess) * step(0.0, n_dot_l);
+  float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(n, v), 0.0), 5.0);
+  color += gloss * gloss * fresnel * Sky(reflect(-v, n)) * 0.6;
+  color += u_emissive * 3.0;
+
+  float haze = 1.0 - exp(-distance_m * u_haze_density);
+  if (dot(u_emissive, u_emissive) > 0.0) haze *= 0.4;  // lamps shine through the haze
+  color = mix(color, u_haze_color, haze);
+  frag_color = vec4(color, u_alpha);
+}
+)";
+
+const char* const kSkyVertex = R"(#version 330 core
+out vec2 v_ndc;
+void main() {
+  // One triangle covering the screen, from the vertex index alone.
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
+  v_ndc = p;
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+const char* const kSkyFragment = "#version 330 core\n" VTOL_SKY_GLSL R"(
+in vec2 v_ndc;
+uniform vec3 u_forward;       // camera forward, world frame
+uniform vec3 u_right_scaled;  // camera right * tan(fov_x / 2)
+uniform vec3 u_up_scaled;     // camera up * tan(fov_y / 2)
+out vec4 frag_color;
+void main() {
+  vec3 dir = normalize(u_forward + v_ndc.x * u_right_scaled + v_ndc.y * u_up_scaled);
+  frag_color = vec4(Sky(dir), 1.0);
+}
+)";
+
+const char* const kShadowVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_model;
+uniform mat4 u_shadow;  // projects world points along the sun onto the ground plane
+uniform mat4 u_view_projection;
+out vec3 v_world;
+void main() {
+  vec4 world = u_shadow * u_model * vec4(a_position, 1.0);
+  v_world = world.xyz / world.w;
+  gl_Position = u_view_projection * world;
+}
+)";
+
+const char* const kShadowFragment = R"(#version 330 core
+in vec3 v_world;
+uniform vec3 u_eye;
+uniform float u_haze_density;
+uniform float u_shadow_alpha;
+out vec4 frag_color;
+void main() {
+  float haze = 1.0 - exp(-length(u_eye - v_world) * u_haze_density);
+  frag_color = vec4(0.0, 0.0, 0.0, u_shadow_alpha * (1.0 - haze));
+}
+)";
+
+const char* const kOverlayVertex = R"(#version 330 core
+layout(location = 0) in vec2 a_position_px;
+layout(location = 1) in vec2 a_uv;  // atlas coordinates; negative: solid fill
+layout(location = 2) in vec4 a_color_srgb;
+uniform vec2 u_viewport_px;
+out vec2 v_uv;
+out vec4 v_color;
+void main() {
+  v_uv = a_uv;
+  // sRGB to linear, so that the sRGB framebuffer gives back the colour asked for.
+  v_color = vec4(pow(a_color_srgb.rgb, vec3(2.2)), a_color_srgb.a);
+  vec2 ndc = vec2(a_position_px.x / u_viewport_px.x * 2.0 - 1.0,
+                  1.0 - a_position_px.y / u_viewport_px.y * 2.0);
+  gl_Position = vec4(ndc, 0.0, 1.0);
+}
+)";
+
+const char* const kOverlayFragment = R"(#version 330 core
+in vec2 v_uv;
+in vec4 v_color;
+uniform sampler2D u_font;
+out vec4 frag_color;
+void main() {
+  float coverage = v_uv.x < 0.0 ? 1.0 : texture(u_font, v_uv).r;
+  frag_color = vec4(v_color.rgb, v_color.a * coverage);
+}
+)";
+
+#undef VTOL_SKY_GLSL
+
+}  // namespace vtol::render::shaders

@@ -1,0 +1,119 @@
+#include "render/video.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "render/atomic_output.h"
+#include "render/frame_times.h"
+#include "render/frame_writer.h"
+#include "render/png_sequence.h"
+#include "render/progress.h"
+#include "render/strip_chart.h"
+#include "render/video_encoder.h"
+
+namespace vtol::render {
+namespace {
+
+void CheckOptions(const VideoOptions& o) {
+  if (o.video_path.empty() && o.frames_dir.empty()) {
+    throw Error("nothing to write: give a video file, a frames directory, or both");
+  }
+  if (!(o.fps > 0.0 && o.fps <= 240.0))
+    throw Error(fmt::format("fps must be in (0, 240], got {}", o.fps));
+  if (o.start_x_m && o.end_x_m && *o.end_x_m < *o.start_x_m) {
+    throw Error(fmt::format("end x ({} m) is before start x ({} m)", *o.end_x_m, *o.start_x_m));
+  }
+  if (!o.video_path.empty() && (o.width_px % 2 != 0 || o.height_px % 2 != 0)) {
+    throw Error(fmt::format("H.264 video needs an even width and height, got {}x{}", o.width_px,
+                            o.height_px));
+  }
+}
+
+}  // namespace
+
+RenderStats RenderVideo(const std::filesystem::path& log_csv_or_run_dir,
+                        const VideoOptions& options) {
+  CheckOptions(options);
+  return RenderVideo(ReadFlightLog(log_csv_or_run_dir), options);
+}
+
+RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
+  // Everything that can be checked is checked before the first frame.
+  CheckOptions(options);
+  ValidateFlightLog(log);
+  std::optional<std::filesystem::path> ffmpeg;
+  if (!options.video_path.empty()) {
+    ffmpeg = FindExecutable(options.ffmpeg);
+    if (!ffmpeg) {
+      throw Error("ffmpeg not found ('" + options.ffmpeg +
+                  "' is not an executable on PATH); install the ffmpeg package, or write "
+                  "frames only with --frames");
+    }
+  }
+  const FrameSchedule schedule =
+      ScheduleFrames(log, options.fps, options.start_x_m, options.end_x_m);
+  RendererConfig config;
+  config.width_px = options.width_px;
+  config.height_px = options.height_px;
+  config.samples = options.samples;
+  config.asset_dir = options.asset_dir;
+  config.font_file = options.font_file;
+  config.overlay = options.overlay;
+  config.rotor_rev_per_s = options.rotor_rev_per_s;
+  FrameRenderer renderer(config);
+  const StripChart chart(log);
+
+  std::unique_ptr<AtomicOutput> video_out, frames_out;
+  std::unique_ptr<VideoEncoder> encoder;
+  std::unique_ptr<PngSequence> pngs;
+  std::vector<FrameSink*> sinks;
+  if (!options.video_path.empty()) {
+    video_out = std::make_unique<AtomicOutput>(options.video_path, false);
+    EncoderOptions encoder_options;
+    encoder_options.ffmpeg = *ffmpeg;
+    encoder_options.width_px = options.width_px;
+    encoder_options.height_px = options.height_px;
+    encoder_options.fps = options.fps;
+    encoder_options.crf = options.crf;
+    encoder_options.preset = options.preset;
+    encoder = std::make_unique<VideoEncoder>(encoder_options, video_out->temp_path());
+    sinks.push_back(encoder.get());
+  }
+  if (!options.frames_dir.empty()) {
+    frames_out = std::make_unique<AtomicOutput>(options.frames_dir, true);
+    pngs = std::make_unique<PngSequence>(frames_out->temp_path());
+    sinks.push_back(pngs.get());
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  Progress progress(&std::cerr, schedule.frame_count, ::isatty(STDERR_FILENO) == 1, "render: ");
+  {
+    FrameWriter writer(sinks);
+    Image frame;
+    for (int64_t i = 0; i < schedule.frame_count; ++i) {
+      renderer.Render(SampleAt(log, schedule.TimeOf(i)), options.camera, &chart, &frame);
+      writer.Submit(&frame);
+      if (options.progress) progress.Update(i + 1);
+    }
+    writer.Drain();
+  }
+  if (encoder) encoder->Finish();
+  if (video_out) video_out->Commit();
+  if (frames_out) frames_out->Commit();
+
+  RenderStats stats;
+  stats.frames = schedule.frame_count;
+  stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stats.fps = static_cast<double>(stats.frames) / std::max(stats.wall_s, 1e-9);
+  stats.gl = renderer.gl_description();
+  if (options.progress) progress.Finish(stats.frames);
+  return stats;
+}
+
+}  // namespace vtol::render

@@ -1,0 +1,65 @@
+// The renderer's entry point: a flight log in, an H.264 MP4 and/or a PNG sequence out.
+//
+//   #include "render/video.h"
+//   vtol::render::VideoOptions options;           // 1280x720, 30 fps, chase camera
+//   options.video_path = run_dir / "approach.mp4";
+//   try {
+//     const vtol::render::RenderStats stats = vtol::render::RenderVideo(run_dir, options);
+//   } catch (const vtol::render::Error& e) {       // bad log, missing asset, no ffmpeg...
+//     std::cerr << "vtolsim: " << e.what() << "\n";  // exit code 2
+//   }
+//
+// The log is a run directory holding log.csv, a log.csv itself, or an in-memory FlightLog
+// (for `vtolsim run SCENE --video`, without writing the CSV first). Frame i shows the
+// flight at t = t(start_x) + i / fps, interpolated between log rows. Outputs are written
+// under temporary names and renamed when complete: on any error nothing is left behind.
+// Rendering runs on the calling thread (it creates and owns an OSMesa context); encoding
+// runs on a writer thread and in ffmpeg, overlapping the rendering of the next frame.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "render/camera.h"
+#include "render/error.h"
+#include "render/flight_log.h"
+#include "render/frame_renderer.h"
+
+namespace vtol::render {
+
+struct VideoOptions {
+  std::filesystem::path video_path;  // MP4 to write; empty: no video
+  std::filesystem::path frames_dir;  // directory for frame_NNNNNN.png; empty: no frames
+  CameraKind camera = CameraKind::kChase;
+  int width_px = 1280;  // even, for H.264's 4:2:0 chroma
+  int height_px = 720;
+  double fps = 30.0;
+  std::optional<double> start_x_m;  // first frame where the flight reaches this x
+  std::optional<double> end_x_m;    // last frame where it reaches this x
+  std::filesystem::path asset_dir = DefaultAssetDir();
+  std::filesystem::path font_file = DefaultFontFile();
+  std::string ffmpeg = "ffmpeg";  // searched on $PATH, or a path
+  int samples = 4;                // MSAA samples per pixel
+  int crf = 20;                   // x264 constant-rate factor
+  std::string preset = "veryfast";
+  bool overlay = true;
+  double rotor_rev_per_s = 1.5;  // shown rotor speed; see RendererConfig
+  bool progress = true;          // progress on stderr
+};
+
+struct RenderStats {
+  int64_t frames = 0;
+  double wall_s = 0.0;  // rendering and encoding, from the first frame to the closed file
+  double fps = 0.0;     // frames / wall_s
+  std::string gl;       // the GL implementation used
+};
+
+// Throws Error (with a message for the user) on bad options, an unreadable or corrupt
+// log, a missing asset or font, no ffmpeg, or an encoder failure.
+RenderStats RenderVideo(const std::filesystem::path& log_csv_or_run_dir,
+                        const VideoOptions& options);
+RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options);
+
+}  // namespace vtol::render

@@ -1,0 +1,170 @@
+#include "render/video_encoder.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "render/error.h"
+
+extern char** environ;  // POSIX: the process environment, passed on to ffmpeg
+
+namespace vtol::render {
+namespace {
+
+bool IsExecutableFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec) && ::access(path.c_str(), X_OK) == 0;
+}
+
+}  // namespace
+
+std::optional<std::filesystem::path> FindExecutable(const std::string& name_or_path) {
+  if (name_or_path.empty()) return std::nullopt;
+  if (name_or_path.find('/') != std::string::npos) {
+    if (IsExecutableFile(name_or_path)) return std::filesystem::path(name_or_path);
+    return std::nullopt;
+  }
+  const char* path_env = std::getenv("PATH");
+  std::stringstream dirs(path_env != nullptr ? path_env : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (dir.empty()) continue;
+    const std::filesystem::path candidate = std::filesystem::path(dir) / name_or_path;
+    if (IsExecutableFile(candidate)) return candidate;
+  }
+  return std::nullopt;
+}
+
+VideoEncoder::VideoEncoder(const EncoderOptions& options, const std::filesystem::path& output)
+    : options_(options) {
+  if (options.width_px % 2 != 0 || options.height_px % 2 != 0) {
+    throw Error(fmt::format("H.264 video needs an even width and height, got {}x{}",
+                            options.width_px, options.height_px));
+  }
+  // ffmpeg's stderr goes to a temporary file: read only on failure, and never able to
+  // block ffmpeg the way an unread pipe could.
+  std::string log_template =
+      (std::filesystem::temp_directory_path() / "vtolsim-ffmpeg-XXXXXX.log").string();
+  const int log_fd = ::mkostemps(log_template.data(), 4, O_CLOEXEC);
+  if (log_fd < 0) throw Error("cannot create a temporary file for ffmpeg's messages");
+  log_path_ = log_template;
+
+  int sockets[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
+    ::close(log_fd);
+    throw Error(std::string("cannot create the pipe to ffmpeg: ") + std::strerror(errno));
+  }
+  const std::vector<std::string> args = {options.ffmpeg.string(),
+                                         "-hide_banner",
+                                         "-loglevel",
+                                         "error",
+                                         "-f",
+                                         "rawvideo",
+                                         "-pix_fmt",
+                                         "rgba",
+                                         "-video_size",
+                                         fmt::format("{}x{}", options.width_px, options.height_px),
+                                         "-framerate",
+                                         fmt::format("{}", options.fps),
+                                         "-i",
+                                         "pipe:0",
+                                         "-an",
+                                         "-c:v",
+                                         "libx264",
+                                         "-preset",
+                                         options.preset,
+                                         "-crf",
+                                         std::to_string(options.crf),
+                                         "-pix_fmt",
+                                         "yuv420p",
+                                         "-movflags",
+                                         "+faststart",
+                                         "-f",
+                                         "mp4",
+                                         "-y",
+                                         output.string()};
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, sockets[1], STDIN_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
+  const int spawn_error =
+      ::posix_spawn(&pid_, options.ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(sockets[1]);
+  ::close(log_fd);
+  if (spawn_error != 0) {
+    ::close(sockets[0]);
+    pid_ = -1;
+    throw Error("cannot start ffmpeg ('" + options.ffmpeg.string() +
+                "'): " + std::strerror(spawn_error));
+  }
+  socket_fd_ = sockets[0];
+}
+
+VideoEncoder::~VideoEncoder() {
+  if (socket_fd_ >= 0) ::close(socket_fd_);
+  if (pid_ > 0) {
+    ::kill(pid_, SIGTERM);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+  }
+  std::error_code ec;
+  std::filesystem::remove(log_path_, ec);
+}
+
+std::string VideoEncoder::FfmpegMessage() const {
+  std::ifstream in(log_path_);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  if (text.size() > 2000) text = "..." + text.substr(text.size() - 2000);
+  return text.empty() ? std::string("(no message)") : text;
+}
+
+void VideoEncoder::Write(const Image& frame, int64_t index) {
+  if (frame.width_px != options_.width_px || frame.height_px != options_.height_px) {
+    throw Error(fmt::format("frame {} is {}x{}, the video {}x{}", index, frame.width_px,
+                            frame.height_px, options_.width_px, options_.height_px));
+  }
+  const uint8_t* data = frame.rgba.data();
+  size_t left = frame.rgba.size();
+  while (left > 0) {
+    const ssize_t sent = ::send(socket_fd_, data, left, MSG_NOSIGNAL);
+    if (sent < 0) {
+      if (errno == EINTR) continue;
+      throw Error(fmt::format("ffmpeg stopped reading at frame {}: {}", index, FfmpegMessage()));
+    }
+    data += sent;
+    left -= static_cast<size_t>(sent);
+  }
+}
+
+void VideoEncoder::Finish() {
+  if (pid_ <= 0) return;
+  ::close(socket_fd_);  // end of stream: ffmpeg flushes and writes the MP4 index
+  socket_fd_ = -1;
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw Error("ffmpeg failed: " + FfmpegMessage());
+  }
+}
+
+}  // namespace vtol::render

@@ -1,0 +1,51 @@
+// VideoEncoder: an ffmpeg child process encoding raw RGBA frames from a pipe to H.264 MP4.
+// Frames go over a socket pair rather than a pipe so that a dead ffmpeg gives an error
+// (send with MSG_NOSIGNAL) instead of a process-wide SIGPIPE.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "render/frame_writer.h"
+
+namespace vtol::render {
+
+struct EncoderOptions {
+  std::filesystem::path ffmpeg;  // resolved executable (see FindExecutable)
+  int width_px = 1280;
+  int height_px = 720;
+  double fps = 30.0;
+  int crf = 20;                     // x264 quality: lower is better and bigger
+  std::string preset = "veryfast";  // x264 speed/size trade-off
+};
+
+// The executable `name_or_path` names: a path containing '/' as is, otherwise the first
+// match on $PATH. Nothing when there is no such executable file.
+std::optional<std::filesystem::path> FindExecutable(const std::string& name_or_path);
+
+class VideoEncoder : public FrameSink {
+ public:
+  // Starts ffmpeg writing `output` (an MP4, whatever its extension). Throws Error.
+  VideoEncoder(const EncoderOptions& options, const std::filesystem::path& output);
+  ~VideoEncoder() override;  // an unfinished encoder kills ffmpeg
+  VideoEncoder(const VideoEncoder&) = delete;
+  VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+  void Write(const Image& frame, int64_t index) override;
+  // Ends the stream and waits for ffmpeg; throws Error with ffmpeg's own message if it failed.
+  void Finish();
+
+ private:
+  std::string FfmpegMessage() const;  // the tail of ffmpeg's stderr log
+
+  EncoderOptions options_;
+  int socket_fd_ = -1;
+  pid_t pid_ = -1;
+  std::filesystem::path log_path_;
+};
+
+}  // namespace vtol::render
