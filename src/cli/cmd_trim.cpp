@@ -262,7 +262,8 @@ void AddTrimCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--table-a1", opts->table_a1,
                 "Every row of TR-64 Table A-I: Vertol's column (1), the report's (2), ours, "
                 "the tables', and the differences");
-  cmd->add_option("--json", opts->json_path, "Also write the result as JSON to FILE");
+  cmd->add_option("--json", opts->json_path, "Also write the result as JSON to FILE")
+      ->type_name("FILE");
   cmd->add_option("--inflow", opts->inflow,
                   "Inflow: 'exact' (eq. A-10 solved, default) or 'approx' (eqs. A-11/A-12)")
       ->check(CLI::IsMember({"exact", "approx"}));
