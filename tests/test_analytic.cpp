@@ -168,7 +168,7 @@ TEST(AnalyticTrim, FailsCleanlyWhereNoTrimExists) {
   const aero::AnalyticTrim vertical = aero::SolveAnalyticTrim(k, v, 0, 1500);
   EXPECT_EQ(vertical.status, AnalyticTrimStatus::kNoTrim);
   EXPECT_FALSE(vertical.reason.empty());
-  // Beyond the model's top speed (about 137 kts level) the drag outgrows the rotor.
+  // Beyond the model's top speed (about 145 kts level) the drag outgrows the rotor.
   const aero::AnalyticTrim fast = aero::SolveAnalyticTrim(k, v, 160, 0);
   EXPECT_EQ(fast.status, AnalyticTrimStatus::kNoTrim);
   // The equations balance at 60 kts, 3000 ft/min down, but only with the stick below 0.
