@@ -39,55 +39,72 @@ std::vector<sim::SceneDef> LoadTable4Scenes(const std::filesystem::path& dir) {
   return scenes;
 }
 
-void PrintTable(const std::vector<sim::SceneDef>& scenes,
-                const std::vector<sim::RunResult>& results) {
-  fmt::print("TR-64 Table 4: terminal errors at start-flare (x = {} m), trim velocity '{}'\n\n",
+std::string ErrorsText(const sim::RunResult& r) {
+  if (r.status != sim::RunStatus::kReachedStop)
+    return "(" + std::string(sim::ToString(r.status)) + ")";
+  const auto& e = r.terminal.errors;
+  return fmt::format("{:+8.2f} {:+7.2f} {:+7.2f}", e.dh_m, e.dvx_mps, e.dvz_mps);
+}
+
+std::string DifferenceText(const sim::RunResult& r, const sim::TerminalErrors& ref) {
+  if (r.status != sim::RunStatus::kReachedStop) return "";
+  const auto& e = r.terminal.errors;
+  return fmt::format("{:+8.2f} {:+7.2f} {:+7.2f}", e.dh_m - ref.dh_m, e.dvx_mps - ref.dvx_mps,
+                     e.dvz_mps - ref.dvz_mps);
+}
+
+std::string LimitsText(const sim::LimitTimes& t) {
+  std::string text;
+  auto note = [&](const char* what, double s) {
+    if (s > 0) text += fmt::format("{}{} {:.1f}", text.empty() ? "" : ", ", what, s);
+  };
+  note("dc=min", t.collective_min_s);
+  note("dc=max", t.collective_max_s);
+  note("de=min", t.longitudinal_min_s);
+  note("de=max", t.longitudinal_max_s);
+  return text.empty() ? "-" : text;
+}
+
+// The report beside the rigid body; with a second model, that model beside the rigid body.
+void PrintTable(const std::vector<sim::SceneDef>& scenes, const std::vector<sim::RunResult>& rigid,
+                const std::vector<sim::RunResult>* other, const std::string& other_name) {
+  fmt::print("TR-64 Table 4: terminal errors at start-flare (x = {} m), trim velocity '{}'\n",
              scenes.front().sim.stop_x_m, io::ToString(scenes.front().aero.trim_velocity));
-  fmt::print("{:>3}  {:<28} | {:>25} | {:>25} | {:>25} | {}\n", "run", "scene",
-             "report  dh  dVx  dVz", "ours  dh  dVx  dVz", "ours - report", "limits held [s]");
+  fmt::print("dh [m], dVx [m/s], dVz [m/s]; limits: seconds each control held a stop\n\n");
+  const std::string second = other ? other_name : "ours - report";
+  fmt::print("{:>3}  {:<20} | {:>25} | {:>25} | {:>25} | {}\n", "run", "scene", "report",
+             "ours (rigid)", second, "limits held [s]");
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const sim::SceneDef& s = scenes[i];
-    const sim::RunResult& r = results[i];
     const sim::TerminalErrors& rep = *s.expect;
-    std::string ours = "(" + std::string(sim::ToString(r.status)) + ")", diff;
-    if (r.status == sim::RunStatus::kReachedStop) {
-      const auto& e = r.terminal.errors;
-      ours = fmt::format("{:+8.2f} {:+7.2f} {:+7.2f}", e.dh_m, e.dvx_mps, e.dvz_mps);
-      diff = fmt::format("{:+8.2f} {:+7.2f} {:+7.2f}", e.dh_m - rep.dh_m, e.dvx_mps - rep.dvx_mps,
-                         e.dvz_mps - rep.dvz_mps);
-    }
-    std::string limits;
-    auto note = [&](const char* what, double t) {
-      if (t > 0) limits += fmt::format("{}{} {:.1f}", limits.empty() ? "" : ", ", what, t);
-    };
-    note("dc=min", r.limits.collective_min_s);
-    note("dc=max", r.limits.collective_max_s);
-    note("de=min", r.limits.longitudinal_min_s);
-    note("de=max", r.limits.longitudinal_max_s);
-    fmt::print("{:>3}  {:<28} | {:+8.2f} {:+7.2f} {:+7.2f} | {:>25} | {:>25} | {}\n", s.report_run,
-               s.name.substr(0, 28), rep.dh_m, rep.dvx_mps, rep.dvz_mps, ours, diff,
-               limits.empty() ? "-" : limits);
+    fmt::print("{:>3}  {:<20} | {:+8.2f} {:+7.2f} {:+7.2f} | {:>25} | {:>25} | {}\n", s.report_run,
+               s.name.substr(0, 20), rep.dh_m, rep.dvx_mps, rep.dvz_mps, ErrorsText(rigid[i]),
+               other ? ErrorsText((*other)[i]) : DifferenceText(rigid[i], rep),
+               LimitsText(rigid[i].limits));
   }
 }
 
+nlohmann::json OursJson(const sim::RunResult& r) {
+  if (r.status != sim::RunStatus::kReachedStop) return nullptr;
+  const auto& e = r.terminal.errors;
+  return {{"dh_m", e.dh_m}, {"dvx_mps", e.dvx_mps}, {"dvz_mps", e.dvz_mps}};
+}
+
 nlohmann::json MakeJson(const std::vector<sim::SceneDef>& scenes,
-                        const std::vector<sim::RunResult>& results) {
+                        const std::vector<sim::RunResult>& results,
+                        const std::vector<sim::RunResult>* other, const std::string& other_name) {
   nlohmann::json runs = nlohmann::json::array();
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const nlohmann::json summary = io::MakeSummary(scenes[i], results[i]);
-    nlohmann::json ours = nullptr;
-    if (results[i].status == sim::RunStatus::kReachedStop) {
-      ours = {{"dh_m", summary["terminal"]["dh_m"]},
-              {"dvx_mps", summary["terminal"]["dvx_mps"]},
-              {"dvz_mps", summary["terminal"]["dvz_mps"]}};
-    }
-    runs.push_back({{"run", scenes[i].report_run},
-                    {"scene", scenes[i].name},
-                    {"status", summary["status"]},
-                    {"report", summary["report"]},
-                    {"ours", ours},
-                    {"limits", summary["limits"]},
-                    {"outside_table_s", summary["outside_table_s"]}});
+    nlohmann::json run = {{"run", scenes[i].report_run},
+                          {"scene", scenes[i].name},
+                          {"status", summary["status"]},
+                          {"report", summary["report"]},
+                          {"ours", OursJson(results[i])},
+                          {"limits", summary["limits"]},
+                          {"outside_table_s", summary["outside_table_s"]}};
+    if (other) run["models"] = {{other_name, OursJson((*other)[i])}};
+    runs.push_back(run);
   }
   return {{"trim_velocity", io::ToString(scenes.front().aero.trim_velocity)}, {"runs", runs}};
 }
@@ -98,10 +115,22 @@ int Table4(const Table4Options& o) {
       o.scenes_dir.empty() ? data / "scenes" : std::filesystem::path(o.scenes_dir));
   for (auto& s : scenes) o.overrides.ApplyTo(s);
   const sim::SimModel model = sim::LoadModel(data);
+  // The rigid body always flies; --model adds the chosen point-mass model beside it.
+  const plant::PlantModel other_model = scenes.front().sim.model;
+  for (auto& s : scenes) s.sim.model = plant::PlantModel::kRigid;
   const std::vector<sim::RunResult> results = sim::RunScenes(model, scenes, o.jobs);
-  PrintTable(scenes, results);
+  std::vector<sim::RunResult> other;
+  const std::string other_name = io::ToString(other_model);
+  if (other_model != plant::PlantModel::kRigid) {
+    std::vector<sim::SceneDef> other_scenes = scenes;
+    for (auto& s : other_scenes) s.sim.model = other_model;
+    other = sim::RunScenes(model, other_scenes, o.jobs);
+  }
+  const auto* other_ptr = other.empty() ? nullptr : &other;
+  PrintTable(scenes, results, other_ptr, other_name);
   if (!o.json_path.empty()) {
-    io::WriteFileAtomically(o.json_path, MakeJson(scenes, results).dump(2) + "\n");
+    io::WriteFileAtomically(o.json_path,
+                            MakeJson(scenes, results, other_ptr, other_name).dump(2) + "\n");
     fmt::print("\nwrote {}\n", o.json_path);
   }
   const bool all_ok = std::all_of(results.begin(), results.end(), [](const auto& r) {

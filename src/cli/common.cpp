@@ -8,7 +8,15 @@
 
 namespace vtol::cli {
 
-void SceneOverrides::AddTo(CLI::App* cmd) {
+void SceneOverrides::AddTo(CLI::App* cmd, bool with_model) {
+  if (with_model) {
+    cmd->add_option("--model", model,
+                    "Plant: 'rigid' (ODE body, FCS, near-trim aero; default), 'point-mass' "
+                    "(eqs. 1-3, velocity = command) or 'point-mass-lag'")
+        ->check(CLI::IsMember({"rigid", "point-mass", "point-mass-lag"}));
+  }
+  cmd->add_option("--lag", lag_s, "Time constant of the point-mass-lag model [s] (default 1)")
+      ->check(CLI::Range(1e-3, 10.0));
   cmd->add_option("--trim-velocity", trim_velocity,
                   "Velocity resolved into U_o, W_o (eqs. 24-25): 'inertial' (the report's "
                   "literal reading, default) or 'air' (wind counted once)")
@@ -19,6 +27,8 @@ void SceneOverrides::AddTo(CLI::App* cmd) {
 
 void SceneOverrides::ApplyTo(sim::SceneDef& scene) const {
   if (!trim_velocity.empty()) scene.aero.trim_velocity = io::ParseTrimVelocity(trim_velocity);
+  if (!model.empty()) scene.sim.model = io::ParsePlantModel(model);
+  if (lag_s) scene.sim.lag_time_constant_s = *lag_s;
   if (dt_s) scene.sim.dt_s = *dt_s;
 }
 

@@ -14,8 +14,11 @@ namespace vtol::cli {
 // Overrides of a scene's settings from the command line.
 struct SceneOverrides {
   std::string trim_velocity;  // "", "inertial" or "air"
+  std::string model;          // "", "rigid", "point-mass" or "point-mass-lag"
+  std::optional<double> lag_s;
   std::optional<double> dt_s;
-  void AddTo(CLI::App* cmd);
+  // with_model: also offer --model (commands that fly every model leave it out).
+  void AddTo(CLI::App* cmd, bool with_model = true);
   void ApplyTo(sim::SceneDef& scene) const;  // throws InputError on a bad value
 };
 

@@ -157,6 +157,9 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
   aero.RejectUnknownKeys();
 
   TableReader simt(top.Table("sim"), file, "sim.");
+  d.sim.model =
+      ParsePlantModel(simt.Choice("model", "rigid", {"rigid", "point-mass", "point-mass-lag"}));
+  d.sim.lag_time_constant_s = simt.Number("lag_time_constant_s", 1.0, OpenClosed(0, 10));
   d.sim.dt_s = simt.Number("dt_s", 0.01, OpenClosed(0, 0.1));
   d.sim.stop_x_m = simt.Number("stop_x_m", -600, Closed(-3400, -600));
   d.sim.max_time_s = simt.Number("max_time_s", 600, OpenClosed(0, 3600));
@@ -188,6 +191,26 @@ aero::TrimVelocity ParseTrimVelocity(std::string_view text) {
 
 const char* ToString(aero::TrimVelocity v) {
   return v == aero::TrimVelocity::kAir ? "air" : "inertial";
+}
+
+plant::PlantModel ParsePlantModel(std::string_view text) {
+  if (text == "rigid") return plant::PlantModel::kRigid;
+  if (text == "point-mass") return plant::PlantModel::kPointMass;
+  if (text == "point-mass-lag") return plant::PlantModel::kPointMassLag;
+  throw InputError("model must be \"rigid\", \"point-mass\" or \"point-mass-lag\", not \"" +
+                   std::string(text) + "\"");
+}
+
+const char* ToString(plant::PlantModel m) {
+  switch (m) {
+    case plant::PlantModel::kRigid:
+      return "rigid";
+    case plant::PlantModel::kPointMass:
+      return "point-mass";
+    case plant::PlantModel::kPointMassLag:
+      return "point-mass-lag";
+  }
+  return "?";
 }
 
 sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin) {

@@ -4,7 +4,8 @@
 //   [initial] altitude_offset_m, vx_offset_mps, vz_offset_mps, mass_factor
 //   [wind]    wx_mps, wz_mps, wx_shear_per_s
 //   [aero]    trim_velocity = "inertial" | "air"
-//   [sim]     dt_s, stop_x_m, max_time_s
+//   [sim]     model = "rigid" | "point-mass" | "point-mass-lag", lag_time_constant_s,
+//             dt_s, stop_x_m, max_time_s
 //   [expect]  dh_m, dvx_mps, dvz_mps   (all three or none)
 // An unknown key or table, a non-numeric or non-finite number, or a value out of range
 // throws InputError naming the file, the line and the key.
@@ -25,5 +26,9 @@ sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path
 // "inertial" | "air"; throws InputError otherwise.
 aero::TrimVelocity ParseTrimVelocity(std::string_view text);
 const char* ToString(aero::TrimVelocity v);
+
+// "rigid" | "point-mass" | "point-mass-lag"; throws InputError otherwise.
+plant::PlantModel ParsePlantModel(std::string_view text);
+const char* ToString(plant::PlantModel m);
 
 }  // namespace vtol::io

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "aero/near_trim.h"
+#include "plant/plant.h"
 #include "sim/wind.h"
 
 namespace vtol::sim {
@@ -37,6 +38,8 @@ struct SceneDef {
   } aero;
 
   struct Sim {
+    plant::PlantModel model = plant::PlantModel::kRigid;
+    double lag_time_constant_s = 1.0;  // tau of the point-mass-lag model
     double dt_s = 0.01;
     double stop_x_m = -600;   // start-flare range
     double max_time_s = 600;  // a run that has not reached stop_x_m by then fails

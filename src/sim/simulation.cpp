@@ -3,12 +3,29 @@
 #include <cmath>
 #include <sstream>
 
+#include "plant/point_mass.h"
+#include "plant/rigid_body.h"
+
 namespace vtol::sim {
 namespace {
 
 bool IsFinite(const plant::Kinematics& k) {
   return std::isfinite(k.x_m) && std::isfinite(k.z_m) && std::isfinite(k.vx_mps) &&
          std::isfinite(k.vz_mps) && std::isfinite(k.theta_rad) && std::isfinite(k.q_radps);
+}
+
+std::unique_ptr<plant::Plant> MakePlant(const SimModel& model, const SceneDef& scene,
+                                        const InitialCondition& ic) {
+  switch (scene.sim.model) {
+    case plant::PlantModel::kPointMass:
+      return std::make_unique<plant::PointMassPlant>(ic.kin, 0.0);
+    case plant::PlantModel::kPointMassLag:
+      return std::make_unique<plant::PointMassPlant>(ic.kin, scene.sim.lag_time_constant_s);
+    case plant::PlantModel::kRigid:
+      break;
+  }
+  return std::make_unique<plant::RigidBodyPlant>(ic.state.mass_kg, model.vehicle.iyy_kgm2,
+                                                 model.aero_constants.gravity_mps2, ic.kin);
 }
 
 }  // namespace
@@ -40,6 +57,12 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
   // Guidance, eqs. (16)-(17), from the schedule at the current range.
   s.nominal = model.schedule.At(kin.x_m);
   s.command = guidance::ComputeVelocityCommand(s.nominal, kin.z_m);
+  if (scene.sim.model != plant::PlantModel::kRigid) {
+    s.loads.lookup = model.trim.Lookup(s.v_air_mps.x, s.v_air_mps.z);
+    s.controls.de_cm = s.controls.de_unsaturated_cm = s.loads.lookup.trim.de_o_cm;
+    s.controls.dc_cm = s.controls.dc_unsaturated_cm = s.loads.lookup.trim.dc_o_cm;
+    return s;
+  }
   // FCS, eqs. (30)-(32), saturated at the travel limits of Table B-I.
   s.controls = fcs::EvaluateFcs(model.gains, model.limits, state.fcs,
                                 {s.command.vxc_mps, s.command.vzc_mps, kin.vx_mps, kin.vz_mps,
@@ -58,17 +81,17 @@ Simulation::Simulation(const SimModel& model, const SceneDef& scene)
     : Simulation(model, scene, MakeInitialCondition(model, scene)) {}
 
 Simulation::Simulation(const SimModel& model, const SceneDef& scene, const InitialCondition& ic)
-    : model_(model),
-      scene_(scene),
-      state_(ic.state),
-      plant_(ic.state.mass_kg, model.vehicle.iyy_kgm2, model.aero_constants.gravity_mps2, ic.kin) {
-  signals_ = EvaluateSignals(model_, scene_, plant_.State(), state_);
+    : model_(model), scene_(scene), state_(ic.state), plant_(MakePlant(model, scene, ic)) {
+  signals_ = EvaluateSignals(model_, scene_, plant_->State(), state_);
 }
 
 bool Simulation::Step() {
   const double dt = scene_.sim.dt_s;
-  // Plant: the loads of this state's signals, integrated by ODE over one step.
-  plant_.Step(signals_.loads.force_N, signals_.loads.moment_Nm, dt);
+  // Plant: the loads (rigid body) or the commands (point masses) of this state's signals,
+  // integrated over one step.
+  plant_->Step({signals_.loads.force_N, signals_.loads.moment_Nm, signals_.command.vxc_mps,
+                signals_.command.vzc_mps, signals_.loads.lookup.trim.theta_o_rad},
+               dt);
   // FCS integrators, eqs. (27)-(29), and fuel burn, eq. (26): explicit Euler over the same
   // step, from the rates at its start.
   const fcs::FcsState& rate = signals_.controls.rate;
@@ -78,11 +101,11 @@ bool Simulation::Step() {
   const double burned_kg = signals_.loads.lookup.trim.fuel_flow_kgps * dt;
   state_.mass_kg -= burned_kg;
   state_.fuel_burned_kg += burned_kg;
-  plant_.SetMass(state_.mass_kg);
+  plant_->SetMass(state_.mass_kg);
   ++state_.steps;
   state_.t_s = static_cast<double>(state_.steps) * dt;
   // Health: stop on a non-finite state rather than log garbage.
-  const plant::Kinematics kin = plant_.State();
+  const plant::Kinematics kin = plant_->State();
   if (!IsFinite(kin)) {
     std::ostringstream why;
     why << "state became non-finite at t = " << state_.t_s << " s";

@@ -2,22 +2,23 @@
 // Step() reads top to bottom: sense, guidance, FCS, aero, plant, integrators, health.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "aero/near_trim.h"
 #include "fcs/control_law.h"
 #include "guidance/schedule.h"
 #include "plant/kinematics.h"
-#include "plant/rigid_body.h"
+#include "plant/plant.h"
 #include "sim/model.h"
 #include "sim/scene.h"
 #include "sim/wind.h"
 
 namespace vtol::sim {
 
-// What changes during a run besides the rigid body (which ODE holds, inside the plant).
+// What changes during a run besides the plant's own state (ODE holds the rigid body's).
 struct SimState {
-  long steps = 0;             // steps taken; t_s = steps * dt, free of summation drift
+  long steps = 0;  // steps taken; t_s = steps * dt, free of summation drift
   double t_s = 0;
   fcs::FcsState fcs;          // integrators of eqs. (27)-(29)
   double mass_kg = 0;         // eq. (26)
@@ -44,6 +45,9 @@ struct InitialCondition {
 InitialCondition MakeInitialCondition(const SimModel& model, const SceneDef& scene);
 
 // The stages of a step before the plant, as one pure function of model, scene and state.
+// For the point-mass models the FCS and the aero forces do not exist: the controls are
+// reported at their trim values for the current velocity, and the look-up still gives the
+// fuel flow and the attitude the point is shown at.
 StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
                             const plant::Kinematics& kin, const SimState& state);
 
@@ -57,7 +61,7 @@ class Simulation {
 
   const SimState& state() const { return state_; }
   const StepSignals& signals() const { return signals_; }  // at the current state
-  const plant::RigidBodyPlant& plant() const { return plant_; }
+  const plant::Plant& plant() const { return *plant_; }
   const std::string& failure() const { return failure_; }
 
  private:
@@ -66,7 +70,7 @@ class Simulation {
   const SimModel& model_;
   SceneDef scene_;
   SimState state_;
-  plant::RigidBodyPlant plant_;
+  std::unique_ptr<plant::Plant> plant_;
   StepSignals signals_;
   std::string failure_;
 };

@@ -1,0 +1,35 @@
+// The interface every plant model implements, so that the same guidance flies the ODE
+// rigid body and the point-mass models of eqs. (1)-(3).
+#pragma once
+
+#include "aero/body_axes.h"
+#include "plant/kinematics.h"
+
+namespace vtol::plant {
+
+enum class PlantModel {
+  kRigid,         // the ODE rigid body with the near-trim aero and the FCS
+  kPointMass,     // eqs. (1)-(3): the velocity is the command (a perfect autopilot)
+  kPointMassLag,  // the command reached through a first-order lag
+};
+
+// What a step hands the plant; each model reads the part it needs.
+struct PlantInput {
+  aero::BodyVector force_body_N;  // rigid body: aerodynamic force on body axes
+  double moment_Nm = 0;           // rigid body: pitching moment, nose-up positive
+  double vxc_mps = 0;             // point masses: commanded velocity (V_z descending)
+  double vzc_mps = 0;
+  double theta_rad = 0;  // point masses: the attitude they are shown at (trim theta_o)
+};
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  virtual Kinematics State() const = 0;
+  virtual void SetMass(double mass_kg) = 0;
+  virtual void Step(const PlantInput& in, double dt_s) = 0;
+  // Out-of-plane drift; a point mass has none.
+  virtual PlaneResidual Residual() const { return {}; }
+};
+
+}  // namespace vtol::plant
