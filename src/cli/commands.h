@@ -14,6 +14,7 @@ inline constexpr int kExitBadInput = 2;  // bad scene, table or log file; bad op
 // Each Add*Command registers a subcommand; its callback stores its exit code in *exit_code.
 void AddRunCommand(CLI::App& app, int* exit_code);
 void AddTable4Command(CLI::App& app, int* exit_code);
+void AddCompareCommand(CLI::App& app, int* exit_code);
 void AddTrimCommand(CLI::App& app, int* exit_code);
 #ifdef VTOL_HAVE_RENDER
 void AddRenderCommand(CLI::App& app, int* exit_code);

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   int exit_code = vtol::cli::kExitOk;
   vtol::cli::AddRunCommand(app, &exit_code);
   vtol::cli::AddTable4Command(app, &exit_code);
+  vtol::cli::AddCompareCommand(app, &exit_code);
   vtol::cli::AddTrimCommand(app, &exit_code);
 #ifdef VTOL_HAVE_RENDER
   vtol::cli::AddRenderCommand(app, &exit_code);
