@@ -93,8 +93,8 @@ Camera MakeCamera(CameraKind kind, const AircraftPose& pose, float aspect) {
       break;
     }
     case CameraKind::kCockpit: {
-      // The pilot looks along the body axis, 12 deg down: on a 6 deg glide slope that puts
-      // the touchdown point in the lower-middle of the view.
+      // The pilot looks 12 deg below the body axis: on the 6 deg glide slope the touchdown
+      // point sits near the middle of the view, the ground below it down to the panel.
       const Mat4f body = pose.ModelToWorld();
       const Vec4f eye =
           body * Vec4f(kPilotEye_body_m.x(), kPilotEye_body_m.y(), kPilotEye_body_m.z(), 1.0f);
@@ -102,10 +102,20 @@ Camera MakeCamera(CameraKind kind, const AircraftPose& pose, float aspect) {
       const float look_rad = pose.theta_rad - DegToRad(12.0f);
       const Vec3f forward(std::cos(look_rad), std::sin(look_rad), 0.0f);
       camera.view = LookAt(camera.eye_m, camera.eye_m + forward, up);
+      camera.inside_aircraft = true;
       fov_y_rad = DegToRad(55.0f);
       break;
     }
   }
+  camera.projection = PerspectiveReversedZ(fov_y_rad, aspect, kNear_m);
+  return camera;
+}
+
+Camera MakeLookAtCamera(const Vec3f& eye_m, const Vec3f& target_m, float fov_y_rad, float aspect,
+                        const Vec3f& up) {
+  Camera camera;
+  camera.eye_m = eye_m;
+  camera.view = LookAt(eye_m, target_m, up);
   camera.projection = PerspectiveReversedZ(fov_y_rad, aspect, kNear_m);
   return camera;
 }

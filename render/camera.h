@@ -36,8 +36,9 @@ AircraftPose PoseFromSample(const FlightSample& sample);
 
 struct Camera {
   Vec3f eye_m = Vec3f::Zero();
-  Mat4f view = Mat4f::Identity();
-  Mat4f projection = Mat4f::Identity();
+  Mat4f view = Mat4f::Identity();        // world to eye (GL convention, looking down -Z)
+  Mat4f projection = Mat4f::Identity();  // reversed-Z perspective (see math.h)
+  bool inside_aircraft = false;          // the cockpit: draw the cockpit, not the hull
 
   Mat4f ViewProjection() const { return projection * view; }
   // The pixel (x right, y down from the top-left, pixel centres at +0.5) where a world
@@ -46,5 +47,9 @@ struct Camera {
 };
 
 Camera MakeCamera(CameraKind kind, const AircraftPose& pose, float aspect);
+
+// A camera at eye looking at target (up: +Y unless given), vertical field of view fov_y_rad.
+Camera MakeLookAtCamera(const Vec3f& eye_m, const Vec3f& target_m, float fov_y_rad, float aspect,
+                        const Vec3f& up = Vec3f::UnitY());
 
 }  // namespace vtol::render

@@ -122,12 +122,12 @@ FlightLog ReadFlightLog(const std::filesystem::path& path) {
     }
     if (phase_column >= 0) log.phase.emplace_back(fields[static_cast<size_t>(phase_column)]);
   }
+  for (Channel& channel : channels) {
+    if (channel.column < 0 && !channel.required) channel.values->assign(log.t_s.size(), kNaN);
+  }
   if (!has_h) {
     log.h_m.resize(z_m.size());
     std::transform(z_m.begin(), z_m.end(), log.h_m.begin(), [](double z) { return -z; });
-  }
-  for (Channel& channel : channels) {
-    if (channel.column < 0 && !channel.required) channel.values->assign(log.t_s.size(), kNaN);
   }
   ValidateFlightLog(log);
   return log;

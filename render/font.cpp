@@ -99,9 +99,11 @@ float Font::Layout(std::string_view text, float x, float y, std::vector<GlyphQua
   const float scale = 1.0f / static_cast<float>(atlas_size_px_);
   size_t i = 0;
   while (i < text.size()) {
-    const Glyph* g = Find(NextCodepoint(text, &i));
+    const uint32_t codepoint = NextCodepoint(text, &i);
+    const Glyph* g = Find(codepoint);
     if (g == nullptr) continue;
-    if (out != nullptr && g->x1 > g->x0) {
+    const bool blank = codepoint == ' ' || codepoint == 0xA0;  // advance only
+    if (out != nullptr && !blank && g->x1 > g->x0) {
       out->push_back({x + g->xoff, y + g->yoff, x + g->xoff2, y + g->yoff2, g->x0 * scale,
                       g->y0 * scale, g->x1 * scale, g->y1 * scale});
     }

@@ -113,12 +113,18 @@ std::string FrameRenderer::gl_description() const {
 
 void FrameRenderer::Render(const FlightSample& sample, CameraKind camera_kind,
                            const StripChart* chart, Image* out) {
+  const float aspect =
+      static_cast<float>(impl_->config.width_px) / static_cast<float>(impl_->config.height_px);
+  Render(sample, MakeCamera(camera_kind, PoseFromSample(sample), aspect), CameraName(camera_kind),
+         chart, out);
+}
+
+void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
+                           const std::string& camera_name, const StripChart* chart, Image* out) {
   Impl& r = *impl_;
   const Lighting& light = r.lighting;
   const int w = r.config.width_px, h = r.config.height_px;
   const AircraftPose pose = PoseFromSample(sample);
-  const Camera camera =
-      MakeCamera(camera_kind, pose, static_cast<float>(w) / static_cast<float>(h));
   const Mat4f view_projection = camera.ViewProjection();
   const Mat4f aircraft_to_world = pose.ModelToWorld();
   // Tandem rotors turn in opposite directions: forward counter-clockwise seen from above
@@ -171,7 +177,7 @@ void FrameRenderer::Render(const FlightSample& sample, CameraKind camera_kind,
   r.scene_program.Set("u_ground_ambient", light.ground_ambient);
   r.scene_program.Set("u_haze_density", light.haze_density_per_m);
   r.airfield.Draw(r.scene_program, Mat4f::Identity(), {}, DrawPass::kOpaque);
-  if (camera_kind == CameraKind::kCockpit) {
+  if (camera.inside_aircraft) {
     // From the pilot's seat: the panel, window frames and rotors, not the hull around.
     r.helicopter.Draw(r.scene_program, aircraft_to_world, rotors, DrawPass::kInterior);
   } else {
@@ -202,7 +208,7 @@ void FrameRenderer::Render(const FlightSample& sample, CameraKind camera_kind,
 
   if (r.config.overlay) {
     r.painter.Begin(w, h);
-    DrawOverlay(&r.painter, sample, chart, CameraName(camera_kind), w, h);
+    DrawOverlay(&r.painter, sample, chart, camera_name, w, h);
     r.painter.Flush();
   }
   r.target.ResolveInto(out);

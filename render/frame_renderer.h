@@ -42,6 +42,9 @@ class FrameRenderer {
 
   // Draws the state `sample` seen from `camera` into *out. chart may be null (no chart).
   void Render(const FlightSample& sample, CameraKind camera, const StripChart* chart, Image* out);
+  // The same from any camera (tests, stills); camera_name labels the overlay.
+  void Render(const FlightSample& sample, const Camera& camera, const std::string& camera_name,
+              const StripChart* chart, Image* out);
 
   const RendererConfig& config() const;
   std::string gl_description() const;  // e.g. "OpenGL 4.5 core, llvmpipe (LLVM 15.0.6, 256 bits)"

@@ -30,8 +30,11 @@ std::string Progress::Format(int64_t done, int64_t total, double elapsed_s, bool
   if (bar) {
     constexpr int kWidth = 30;
     const int filled = total > 0 ? static_cast<int>(kWidth * done / total) : kWidth;
-    text = "[" + std::string(static_cast<size_t>(filled), '#') +
-           std::string(static_cast<size_t>(kWidth - filled), '.') + "] ";
+    // Appended piecewise: GCC 12 misreports "literal" + std::string under -Wrestrict.
+    text.push_back('[');
+    text.append(static_cast<size_t>(filled), '#');
+    text.append(static_cast<size_t>(kWidth - filled), '.');
+    text.append("] ");
   }
   return text +
          fmt::format("{}/{} frames  {:.1f} fps  ETA {}", done, total, fps, MinutesSeconds(eta_s));

@@ -1,1 +1,70 @@
-int main() { return 0; }
+// Renderer benchmarks (Google Benchmark), never run as tests:
+//   build-render/render/bench/bench_render [--benchmark_filter=...]
+// BM_RenderFrame: one 1280x720 frame per iteration (render + read back), by camera and
+// MSAA samples. BM_RenderAndEncode: the end-to-end rate of RenderVideo (render, writer
+// thread, ffmpeg H.264) over 4 s of the synthetic approach.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "render/frame_renderer.h"
+#include "render/synthetic_log.h"
+#include "render/video.h"
+
+namespace {
+
+using vtol::render::CameraKind;
+
+void BM_RenderFrame(benchmark::State& state) {
+  const auto camera = static_cast<CameraKind>(state.range(0));
+  vtol::render::RendererConfig config;
+  config.samples = static_cast<int>(state.range(1));
+  vtol::render::FrameRenderer renderer(config);
+  const vtol::render::FlightLog log = vtol::render::MakeSyntheticApproach(-600.0, 0.05);
+  const vtol::render::StripChart chart(log);
+  vtol::render::Image image;
+  double t_s = 40.0;
+  for (auto _ : state) {
+    renderer.Render(vtol::render::SampleAt(log, t_s), camera, &chart, &image);
+    benchmark::DoNotOptimize(image.rgba.data());
+    t_s += 1.0 / 30.0;
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderFrame)
+    ->ArgNames({"camera", "samples"})
+    ->Args({0, 4})
+    ->Args({0, 1})
+    ->Args({1, 4})
+    ->Args({2, 4})
+    ->Args({3, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_RenderAndEncode(benchmark::State& state) {
+  const vtol::render::FlightLog log = vtol::render::MakeSyntheticApproach(-600.0, 0.05);
+  vtol::render::VideoOptions options;
+  options.video_path = std::filesystem::temp_directory_path() /
+                       ("bench_render_" + std::to_string(::getpid()) + ".mp4");
+  options.samples = static_cast<int>(state.range(0));
+  options.start_x_m = -2000.0;
+  options.end_x_m = -1900.0;  // 4 s, 120 frames
+  options.progress = false;
+  int64_t frames = 0;
+  for (auto _ : state) frames += vtol::render::RenderVideo(log, options).frames;
+  std::filesystem::remove(options.video_path);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderAndEncode)
+    ->ArgName("samples")
+    ->Arg(4)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

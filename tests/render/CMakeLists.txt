@@ -1,0 +1,19 @@
+# Renderer tests: log reading, frame timing, cameras, frames rendered headless with OSMesa
+# (pixels checked where the camera projection puts them), video and error handling.
+add_executable(render_tests
+  test_assets.cpp
+  test_camera.cpp
+  test_flight_log.cpp
+  test_frame.cpp
+  test_frame_times.cpp
+  test_overlay_parts.cpp
+  test_video.cpp
+)
+target_link_libraries(render_tests PRIVATE vtol_render GTest::gtest_main fmt::fmt)
+target_compile_options(render_tests PRIVATE ${VTOL_WARNINGS})
+target_compile_definitions(render_tests PRIVATE
+  VTOLSIM_EXE="$<TARGET_FILE:vtolsim>"
+  MAKE_ASSETS_EXE="$<TARGET_FILE:make_assets>"
+  VTOL_ASSET_DIR_FOR_TESTS="${VTOL_ASSET_DIR}")
+add_dependencies(render_tests vtolsim make_assets)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+
+#include "render/model.h"
+#include "test_util.h"
+
+namespace vtol::render {
+namespace {
+
+const std::filesystem::path kAssets = VTOL_ASSET_DIR_FOR_TESTS;
+
+std::string Bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(Assets, CommittedFilesAreWhatTheGeneratorWrites) {
+  testing::ScratchDir dir;
+  const std::string command = std::string(MAKE_ASSETS_EXE) + " " + dir.path().string();
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  for (const char* name : {"helicopter.glb", "airfield.glb"}) {
+    EXPECT_TRUE(Bytes(dir / name) == Bytes(kAssets / name))
+        << name << " is stale: rerun make_assets assets/ and commit";
+  }
+}
+
+int CountMaterialTriangles(const ModelData& model, int node, const std::string& material) {
+  int n = 0;
+  for (const unsigned m : model.nodes[static_cast<size_t>(node)].meshes) {
+    if (model.materials[model.meshes[m].material].name == material) {
+      n += static_cast<int>(model.meshes[m].indices.size() / 3);
+    }
+  }
+  return n;
+}
+
+TEST(Assets, HelicopterHasTwoThreeBladedRotorsOnPylons) {
+  const ModelData heli = LoadModel(kAssets / "helicopter.glb");
+  const int fwd = heli.FindNode("rotor_fwd"), aft = heli.FindNode("rotor_aft");
+  ASSERT_GE(fwd, 0);
+  ASSERT_GE(aft, 0);
+  // Each blade tip is a box of 12 triangles.
+  EXPECT_EQ(CountMaterialTriangles(heli, fwd, "blade_tip"), 3 * 12);
+  EXPECT_EQ(CountMaterialTriangles(heli, aft, "blade_tip"), 3 * 12);
+  const Vec3f hub_fwd = heli.nodes[static_cast<size_t>(fwd)].local.block<3, 1>(0, 3);
+  const Vec3f hub_aft = heli.nodes[static_cast<size_t>(aft)].local.block<3, 1>(0, 3);
+  EXPECT_NEAR(hub_fwd.x() - hub_aft.x(), 9.8f, 0.5f);  // tandem, overlapping 15.2 m discs
+  EXPECT_GT(hub_aft.y(), hub_fwd.y());                 // the aft rotor above the forward one
+}
+
+TEST(Assets, AirfieldHasRunwayMarkingsLightsAndTerrain) {
+  const ModelData field = LoadModel(kAssets / "airfield.glb");
+  for (const char* name :
+       {"grass", "asphalt", "paint_white", "light_approach", "light_green", "conifer", "hangar"}) {
+    bool found = false;
+    for (const MaterialData& m : field.materials) found = found || m.name == name;
+    EXPECT_TRUE(found) << name;
+  }
+  EXPECT_GT(field.nodes.size(), 500u);  // tree instances
+}
+
+}  // namespace
+}  // namespace vtol::render

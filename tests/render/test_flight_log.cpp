@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/error.h"
+#include "render/flight_log.h"
+#include "test_util.h"
+
+namespace vtol::render {
+namespace {
+
+using testing::ScratchDir;
+using testing::WriteText;
+
+// The thrown message, or "" when nothing is thrown.
+std::string ErrorOf(const std::filesystem::path& path) {
+  try {
+    ReadFlightLog(path);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FlightLog, ReadsColumnsByNameIgnoringUnknownOnes) {
+  ScratchDir dir;
+  // Columns out of the contract's order, plus ones the renderer does not know.
+  WriteText(dir / "log.csv",
+            "mass_kg,x_m,t_s,extra_text,theta_deg,h_m,vz_mps,hn_m,vx_mps,de_cm,dc_cm\n"
+            "8600,-3500,0,abc,1.5,250,0,250,25,0.1,-0.2\n"
+            "8600,-3499,0.04,def,1.6,249.5,2.5e0,249.9,25,0.2,-0.3\n");
+  const FlightLog log = ReadFlightLog(dir.path());  // a run directory
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_DOUBLE_EQ(log.x_m[1], -3499.0);
+  EXPECT_DOUBLE_EQ(log.t_s[1], 0.04);
+  EXPECT_DOUBLE_EQ(log.h_m[1], 249.5);
+  EXPECT_DOUBLE_EQ(log.vz_mps[1], 2.5);
+  EXPECT_DOUBLE_EQ(log.hn_m[0], 250.0);
+  EXPECT_TRUE(log.phase.empty());
+}
+
+TEST(FlightLog, AltitudeFromZWhenHIsAbsentAndMissingOptionalsAreNaN) {
+  ScratchDir dir;
+  WriteText(dir / "a.csv", "t_s,x_m,z_m,theta_deg\n0,-100,-30,2\n1,-75,-28,2\n");
+  const FlightLog log = ReadFlightLog(dir / "a.csv");
+  EXPECT_DOUBLE_EQ(log.h_m[0], 30.0);
+  EXPECT_TRUE(std::isnan(log.vx_mps[0]));
+  EXPECT_TRUE(std::isnan(log.hn_m[1]));
+}
+
+TEST(FlightLog, RejectsCorruptFilesNamingLineAndColumn) {
+  ScratchDir dir;
+  EXPECT_NE(ErrorOf(dir / "missing.csv").find("no such file"), std::string::npos);
+
+  WriteText(dir / "no_x.csv", "t_s,h_m,theta_deg\n0,1,2\n1,1,2\n");
+  EXPECT_NE(ErrorOf(dir / "no_x.csv").find("missing required column 'x_m'"), std::string::npos);
+
+  WriteText(dir / "bad_number.csv", "t_s,x_m,h_m,theta_deg\n0,-10,5,1\n0.1,-9,abc,1\n");
+  const std::string bad = ErrorOf(dir / "bad_number.csv");
+  EXPECT_NE(bad.find("bad_number.csv:3"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("'h_m'"), std::string::npos) << bad;
+
+  WriteText(dir / "short_row.csv", "t_s,x_m,h_m,theta_deg\n0,-10,5,1\n0.1,-9\n");
+  EXPECT_NE(ErrorOf(dir / "short_row.csv").find(":3: expected 4 fields, found 2"),
+            std::string::npos);
+
+  WriteText(dir / "nan.csv", "t_s,x_m,h_m,theta_deg\n0,-10,5,1\n0.1,nan,5,1\n");
+  EXPECT_NE(ErrorOf(dir / "nan.csv").find("not a finite number"), std::string::npos);
+
+  WriteText(dir / "time.csv", "t_s,x_m,h_m,theta_deg\n0,-10,5,1\n0,-9,5,1\n");
+  EXPECT_NE(ErrorOf(dir / "time.csv").find("not increasing"), std::string::npos);
+
+  WriteText(dir / "one_row.csv", "t_s,x_m,h_m,theta_deg\n0,-10,5,1\n");
+  EXPECT_NE(ErrorOf(dir / "one_row.csv").find("at least two data rows"), std::string::npos);
+
+  WriteText(dir / "binary.csv", std::string("\x7f\x45\x4c\x46\x00\x01", 6));
+  EXPECT_NE(ErrorOf(dir / "binary.csv").find("missing required column"), std::string::npos);
+}
+
+TEST(FlightLog, SamplesInterpolateBetweenRowsAndClampAtTheEnds) {
+  FlightLog log;
+  log.t_s = {0.0, 1.0, 2.0};
+  log.x_m = {-100.0, -75.0, -50.0};
+  log.h_m = {30.0, 28.0, 24.0};
+  log.theta_deg = {0.0, 2.0, 4.0};
+  log.vx_mps = log.vz_mps = log.de_cm = log.dc_cm = log.hn_m = {1.0, 2.0, 3.0};
+  const FlightSample mid = SampleAt(log, 1.25);
+  EXPECT_DOUBLE_EQ(mid.x_m, -68.75);
+  EXPECT_DOUBLE_EQ(mid.h_m, 27.0);
+  EXPECT_DOUBLE_EQ(mid.theta_deg, 2.5);
+  EXPECT_DOUBLE_EQ(SampleAt(log, -5.0).x_m, -100.0);
+  EXPECT_DOUBLE_EQ(SampleAt(log, 9.0).h_m, 24.0);
+  EXPECT_EQ(mid.phase, "flare");  // derived from x when the log has no phase
+  log.phase = {"a", "b", "c"};
+  EXPECT_EQ(SampleAt(log, 1.25).phase, "b");
+}
+
+TEST(FlightLog, DerivedPhaseFollowsTheNominalSegments) {
+  EXPECT_EQ(DerivePhase(-3400.0, 250.0), "level");
+  EXPECT_EQ(DerivePhase(-2800.0, 245.0), "transition");
+  EXPECT_EQ(DerivePhase(-1500.0, 120.0), "glide slope");
+  EXPECT_EQ(DerivePhase(-300.0, 10.0), "flare");
+  EXPECT_EQ(DerivePhase(-2.0, 0.1), "touchdown");
+}
+
+}  // namespace
+}  // namespace vtol::render

@@ -1,0 +1,172 @@
+// Frames rendered headless (OSMesa, llvmpipe) and checked pixel by pixel where the camera
+// projection puts the helicopter and the runway markings.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "render/camera.h"
+#include "render/error.h"
+#include "render/frame_renderer.h"
+#include "test_util.h"
+
+namespace vtol::render {
+namespace {
+
+using testing::Describe;
+using testing::PixelAt;
+using testing::Rgb;
+
+constexpr int kW = 320, kH = 180;
+
+FlightSample StateAt(double x_m, double h_m, double t_s = 10.0) {
+  FlightSample s;
+  s.t_s = t_s;
+  s.x_m = x_m;
+  s.h_m = h_m;
+  s.phase = "test";
+  return s;
+}
+
+class FrameTest : public ::testing::Test {
+ protected:
+  // One renderer (GL context, assets) for the whole suite: creating it costs ~1 s.
+  static void SetUpTestSuite() {
+    RendererConfig config;
+    config.width_px = kW;
+    config.height_px = kH;
+    config.overlay = false;  // keep the pixels under test free of text
+    renderer_ = std::make_unique<FrameRenderer>(config);
+  }
+  static void TearDownTestSuite() { renderer_.reset(); }
+
+  static Image Render(const FlightSample& s, const Camera& camera) {
+    Image image;
+    renderer_->Render(s, camera, "test", nullptr, &image);
+    return image;
+  }
+  static Image Render(const FlightSample& s, CameraKind kind) {
+    Image image;
+    renderer_->Render(s, kind, nullptr, &image);
+    return image;
+  }
+  // A camera looking straight down from height_m over (x_m, 0), +x up the picture and
+  // +z (starboard) to the right.
+  static Camera TopDown(float x_m, float height_m) {
+    return MakeLookAtCamera(Vec3f(x_m, height_m, 0.0f), Vec3f(x_m, 0.0f, 0.0f), DegToRad(45.0f),
+                            float(kW) / float(kH), Vec3f::UnitX());
+  }
+  static Rgb PixelOf(const Image& image, const Camera& camera, const Vec3f& world) {
+    const std::optional<Vec2f> p = camera.ProjectToPixel(world, kW, kH);
+    EXPECT_TRUE(p);
+    const int x = static_cast<int>(p->x()), y = static_cast<int>(p->y());
+    EXPECT_TRUE(x >= 0 && x < kW && y >= 0 && y < kH) << "(" << x << ", " << y << ")";
+    return PixelAt(image, std::clamp(x, 0, kW - 1), std::clamp(y, 0, kH - 1));
+  }
+
+  static std::unique_ptr<FrameRenderer> renderer_;
+};
+
+std::unique_ptr<FrameRenderer> FrameTest::renderer_;
+
+TEST_F(FrameTest, RunwayMarkingsAreWhereTheLayoutPutsThem) {
+  const FlightSample far_away = StateAt(-3000.0, 250.0);  // the helicopter out of the picture
+  const Camera over_touchdown = TopDown(0.0f, 150.0f);
+  const Image td = Render(far_away, over_touchdown);
+  const auto at = [&](float x, float z) { return PixelOf(td, over_touchdown, Vec3f(x, 0.03f, z)); };
+  // The aiming-point blocks span x = -22.5..22.5 m: centred on the touchdown point x = 0.
+  for (const float x : {-20.0f, 0.0f, 20.0f}) {
+    EXPECT_TRUE(testing::IsWhitePaint(at(x, -7.5f))) << x << ": " << Describe(at(x, -7.5f));
+    EXPECT_TRUE(testing::IsWhitePaint(at(x, 7.5f))) << x << ": " << Describe(at(x, 7.5f));
+  }
+  for (const float x : {-26.0f, 26.0f}) {
+    EXPECT_TRUE(testing::IsAsphalt(at(x, -7.5f))) << x << ": " << Describe(at(x, -7.5f));
+  }
+  EXPECT_TRUE(testing::IsAsphalt(at(0.0f, -15.0f))) << Describe(at(0.0f, -15.0f));
+  EXPECT_TRUE(testing::IsWhitePaint(at(0.0f, -21.0f))) << Describe(at(0.0f, -21.0f));  // edge
+  EXPECT_TRUE(testing::IsGrass(at(0.0f, 60.0f))) << Describe(at(0.0f, 60.0f));
+
+  const Camera over_threshold = TopDown(-65.0f, 120.0f);
+  const Image th = Render(far_away, over_threshold);
+  const auto at_th = [&](float x, float z) {
+    return PixelOf(th, over_threshold, Vec3f(x, 0.03f, z));
+  };
+  EXPECT_TRUE(testing::IsWhitePaint(at_th(-69.0f, 2.7f))) << Describe(at_th(-69.0f, 2.7f));
+  EXPECT_TRUE(testing::IsAsphalt(at_th(-69.0f, 4.5f))) << Describe(at_th(-69.0f, 4.5f));
+  EXPECT_TRUE(testing::IsWhitePaint(at_th(-69.0f, -20.7f))) << Describe(at_th(-69.0f, -20.7f));
+  EXPECT_TRUE(testing::IsWhitePaint(at_th(-89.1f, 10.0f))) << Describe(at_th(-89.1f, 10.0f));
+  EXPECT_TRUE(testing::IsGrass(at_th(-100.0f, 0.0f + 40.0f))) << Describe(at_th(-100.0f, 40.0f));
+}
+
+TEST_F(FrameTest, HelicopterIsWhereItsPositionProjects) {
+  const FlightSample s = StateAt(-500.0, 30.0);
+  const Camera above = TopDown(-500.0f, 150.0f);
+  const Image image = Render(s, above);
+  const AircraftPose pose = PoseFromSample(s);
+  // Seen from above, the roof at the c.g. (between the rotor hubs) is the grey hull.
+  const Rgb roof = PixelOf(image, above, pose.cg_m);
+  EXPECT_FALSE(testing::IsGrass(roof)) << Describe(roof);
+  EXPECT_TRUE(testing::IsNeutral(roof, 30)) << Describe(roof);
+  // Forty metres to either side is the ground around it.
+  for (const float z : {-40.0f, 40.0f}) {
+    const Rgb ground = PixelOf(image, above, Vec3f(-500.0f, 0.0f, z));
+    EXPECT_TRUE(testing::IsGrass(ground)) << z << ": " << Describe(ground);
+  }
+}
+
+TEST_F(FrameTest, StandardCamerasFrameTheHelicopter) {
+  const FlightSample s = StateAt(-1000.0, 100.0);
+  const AircraftPose pose = PoseFromSample(s);
+  const float aspect = float(kW) / float(kH);
+  for (const CameraKind kind : {CameraKind::kSide, CameraKind::kChase, CameraKind::kTower}) {
+    const Image image = Render(s, kind);
+    const Camera camera = MakeCamera(kind, pose, aspect);
+    const Rgb hull = PixelOf(image, camera, pose.cg_m);
+    EXPECT_FALSE(testing::IsSky(hull)) << CameraName(kind) << ": " << Describe(hull);
+    EXPECT_FALSE(testing::IsGrass(hull)) << CameraName(kind) << ": " << Describe(hull);
+    const Rgb above = PixelOf(image, camera, pose.cg_m + Vec3f(0.0f, 12.0f, 0.0f));
+    EXPECT_TRUE(testing::IsSky(above)) << CameraName(kind) << ": " << Describe(above);
+  }
+}
+
+TEST_F(FrameTest, CockpitSeesTheRunwayAhead) {
+  const FlightSample s = StateAt(-400.0, 40.0);
+  const Image image = Render(s, CameraKind::kCockpit);
+  const Camera camera = MakeCamera(CameraKind::kCockpit, PoseFromSample(s), float(kW) / float(kH));
+  const Rgb runway = PixelOf(image, camera, Vec3f(150.0f, 0.03f, -12.0f));
+  EXPECT_TRUE(testing::IsAsphalt(runway)) << Describe(runway);
+}
+
+TEST_F(FrameTest, SameStateRendersToIdenticalPixels) {
+  const FlightSample a = StateAt(-250.0, 25.0, 42.0), b = StateAt(-200.0, 20.0, 44.0);
+  const Image first = Render(a, CameraKind::kChase);
+  const Image other = Render(b, CameraKind::kChase);
+  const Image again = Render(a, CameraKind::kChase);
+  EXPECT_TRUE(first.rgba == again.rgba);
+  EXPECT_FALSE(first.rgba == other.rgba);
+}
+
+TEST_F(FrameTest, RotorsTurnWithTime) {
+  const Camera above = TopDown(-500.0f, 60.0f);
+  const Image t0 = Render(StateAt(-500.0, 30.0, 10.0), above);
+  const Image t1 = Render(StateAt(-500.0, 30.0, 10.1), above);  // position unchanged, time on
+  size_t changed = 0;
+  for (size_t i = 0; i < t0.rgba.size(); ++i) changed += t0.rgba[i] != t1.rgba[i];
+  EXPECT_GT(changed, 100u);
+}
+
+TEST(FrameRendererErrors, MissingAssetIsAClearError) {
+  testing::ScratchDir empty;
+  RendererConfig config;
+  config.width_px = 64;
+  config.height_px = 64;
+  config.asset_dir = empty.path();
+  try {
+    FrameRenderer renderer(config);
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("helicopter.glb"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace vtol::render

@@ -1,0 +1,35 @@
+#include <gtest/gtest.h>
+
+#include "render/error.h"
+#include "render/font.h"
+#include "render/frame_renderer.h"
+#include "render/progress.h"
+#include "render/strip_chart.h"
+
+namespace vtol::render {
+namespace {
+
+TEST(StripChart, NiceStepsAreOneTwoFiveTimesAPowerOfTen) {
+  EXPECT_FLOAT_EQ(NiceStep(2900.0f, 5), 1000.0f);
+  EXPECT_FLOAT_EQ(NiceStep(250.0f, 4), 100.0f);
+  EXPECT_FLOAT_EQ(NiceStep(30.0f, 4), 10.0f);
+  EXPECT_FLOAT_EQ(NiceStep(7.0f, 4), 2.0f);
+}
+
+TEST(Progress, ReportsFramesRateAndTimeLeft) {
+  EXPECT_EQ(Progress::Format(100, 400, 10.0, false), "100/400 frames  10.0 fps  ETA 0:30");
+  const std::string bar = Progress::Format(200, 400, 10.0, true);
+  EXPECT_EQ(bar.substr(0, 32), "[###############...............]");
+}
+
+TEST(Font, LaysOutGreekAndDegreeSigns) {
+  const Font font(DefaultFontFile(), 20.0f);
+  std::vector<GlyphQuad> quads;
+  const float end = font.Layout("\u03B8 = 3.0\u00B0", 0.0f, 20.0f, &quads);
+  EXPECT_EQ(quads.size(), 6u);  // spaces have no quad
+  EXPECT_GT(end, 40.0f);
+  EXPECT_THROW(Font("/no/such/font.ttf", 20.0f), Error);
+}
+
+}  // namespace
+}  // namespace vtol::render
