@@ -16,6 +16,7 @@ void AddRunCommand(CLI::App& app, int* exit_code);
 void AddTable4Command(CLI::App& app, int* exit_code);
 void AddCompareCommand(CLI::App& app, int* exit_code);
 void AddTrimCommand(CLI::App& app, int* exit_code);
+void AddPlotCommand(CLI::App& app, int* exit_code);
 #ifdef VTOL_HAVE_RENDER
 void AddRenderCommand(CLI::App& app, int* exit_code);
 #endif

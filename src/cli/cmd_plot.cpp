@@ -1,0 +1,118 @@
+// vtolsim plot: the report's figures from our runs and from its tables, drawn by gnuplot.
+#include <fmt/core.h>
+
+#include <map>
+
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "io/input_error.h"
+#include "plot/nominal_plots.h"
+#include "plot/run_plots.h"
+#include "plot/table4_plots.h"
+#include "plot/trim_plots.h"
+#include "sim/model.h"
+
+namespace vtol::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PlotCommandOptions {
+  std::vector<std::string> run_dirs;
+  bool tables = false;
+  bool nominal = false;
+  std::string table4_json;
+  std::string runs_dir;
+  std::string out_dir = "plots";
+  std::string gnuplot = "gnuplot";
+  DataOption data;
+};
+
+void Report(const std::vector<fs::path>& files, const fs::path& where) {
+  fmt::print("wrote {} files into {}:", files.size(), where.string());
+  for (const fs::path& f : files) {
+    if (f.extension() == ".png") fmt::print(" {}", f.stem().string());
+  }
+  fmt::print(" (.png, .svg)\n");
+}
+
+// The logs of the runs in `runs_dir` (one directory per scene, as `vtolsim run --out
+// DIR/<scene>` writes them), for the Table 4 contact sheet.
+std::map<std::string, plot::RunLog> LogsUnder(const fs::path& runs_dir,
+                                              const std::vector<plot::Table4Run>& runs) {
+  if (!fs::is_directory(runs_dir)) throw InputError(runs_dir, 0, "not a directory of runs");
+  std::map<std::string, plot::RunLog> logs;
+  for (const plot::Table4Run& r : runs) {
+    const fs::path log = runs_dir / r.scene / "log.csv";
+    if (fs::exists(log)) logs.emplace(r.scene, plot::RunLog::Read(log));
+  }
+  if (logs.empty()) throw InputError(runs_dir, 0, "holds no <scene>/log.csv of the Table 4 runs");
+  return logs;
+}
+
+int Plot(const PlotCommandOptions& o) {
+  if (o.run_dirs.empty() && !o.tables && !o.nominal && o.table4_json.empty()) {
+    throw InputError("nothing to plot: give RUN_DIR, --tables, --nominal or --table4 FILE");
+  }
+  if (!o.runs_dir.empty() && o.table4_json.empty()) {
+    throw InputError("--runs only goes with --table4 FILE");
+  }
+  const plot::PlotOptions options{o.gnuplot};
+  const sim::SimModel model = sim::LoadModel(o.data.Resolve());
+  for (const std::string& dir : o.run_dirs) {
+    Report(plot::WriteRunPlots(dir, model.schedule, options), dir);
+  }
+  const fs::path out = o.out_dir;
+  if (o.tables) Report(plot::WriteTrimPlots(out, model.trim, options), out);
+  if (o.nominal) Report(plot::WriteNominalPlots(out, model.schedule, {}, {}, options), out);
+  if (!o.table4_json.empty()) {
+    const std::map<std::string, plot::RunLog> logs =
+        o.runs_dir.empty() ? std::map<std::string, plot::RunLog>{}
+                           : LogsUnder(o.runs_dir, plot::ReadTable4Json(o.table4_json));
+    Report(plot::WriteTable4Plots(out, o.table4_json, logs, model.schedule, options), out);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddPlotCommand(CLI::App& app, int* exit_code) {
+  auto opts = std::make_shared<PlotCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plot",
+      "Draw the report's figures as PNG and SVG (with gnuplot): a run's, the tables', "
+      "the nominal's, Table 4's");
+  cmd->add_option("run_dir", opts->run_dirs,
+                  "Run directories (from `vtolsim run --out DIR`): redraws DIR/altitude, vx, vz "
+                  "and approach from DIR/log.csv, as TR-64 Figures 9-23")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_flag("--tables", opts->tables,
+                "Figures B-1..B-4: trim values and derivatives of Tables B-II..B-IV vs forward "
+                "speed, in the report's units");
+  cmd->add_flag("--nominal", opts->nominal,
+                "Figures 5-8 of the stored nominal (Table 3): altitude vs range, speed vs "
+                "altitude, gains C_Vx and C_Vz vs range");
+  cmd->add_option("--table4", opts->table4_json,
+                  "A `vtolsim table4 --json` file: bar chart of our terminal errors beside the "
+                  "report's (table4_errors)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--runs", opts->runs_dir,
+                  "With --table4: a directory of run directories named by scene "
+                  "(DIR/run11-high50/log.csv ...) for the altitude contact sheet "
+                  "(table4_altitude)");
+  cmd->add_option("--out", opts->out_dir,
+                  "Where --tables, --nominal and --table4 write (default: plots/)");
+  cmd->add_option("--gnuplot", opts->gnuplot,
+                  "The gnuplot program, with the pngcairo and svg terminals (default: gnuplot "
+                  "on PATH; Debian package gnuplot-nox)");
+  opts->data.AddTo(cmd);
+  cmd->footer(
+      "Examples:\n"
+      "  vtolsim run scenes/run11-high50.toml --out runs/run11 && vtolsim plot runs/run11\n"
+      "  vtolsim plot --tables --nominal --out plots\n"
+      "  vtolsim table4 --json t4.json && vtolsim plot --table4 t4.json --out plots\n"
+      "Files appear whole or not at all; a missing gnuplot is exit code 2.");
+  cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Plot(*opts); }); });
+}
+
+}  // namespace vtol::cli

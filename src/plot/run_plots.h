@@ -1,0 +1,49 @@
+// The plots of one run, as TR-64 Figures 9-23: altitude, downrange velocity and vertical
+// velocity versus range, ours solid against the stored nominal dashed.
+//
+// Files written into the run directory (each as .png and .svg):
+//   altitude  h [m] vs x [m]            (Figure Na)
+//   vx        V_x [m/s] vs x [m]        (Figure Nb)
+//   vz        V_z [m/s] vs x [m]        (Figure Nc; positive descending)
+//   approach  the three stacked, one page per run
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "guidance/schedule.h"
+#include "plot/figure.h"
+#include "plot/gnuplot_process.h"
+#include "plot/run_log.h"
+#include "sim/scene.h"
+
+namespace vtol::plot {
+
+// What the titles and notes say about a run, from its summary.json.
+struct RunInfo {
+  std::string scene;
+  std::string description;  // gnuplot enhanced text: "dh_i" shows i as a subscript
+  int report_run = 0;       // 0: not a run of Table 4
+  std::string status;
+  std::optional<double> terminal_x_m;
+  std::optional<sim::TerminalErrors> ours, report;
+};
+
+// Reads summary.json; throws InputError on a missing or malformed file.
+RunInfo ReadRunInfo(const std::filesystem::path& summary_json);
+
+// The four figures of a run. The nominal is `schedule` (z_n, V_xcn, V_zcn linear in x, as
+// the guidance used it) over the range the run flew.
+std::vector<Figure> RunFigures(const RunLog& log, const RunInfo& info,
+                               const guidance::GuidanceSchedule& schedule);
+
+// Reads run_dir/log.csv and run_dir/summary.json and writes the figures into run_dir;
+// returns the files written. Throws InputError on a bad log or a missing gnuplot, and
+// writes nothing then.
+std::vector<std::filesystem::path> WriteRunPlots(const std::filesystem::path& run_dir,
+                                                 const guidance::GuidanceSchedule& schedule,
+                                                 const PlotOptions& options = {});
+
+}  // namespace vtol::plot
