@@ -1,0 +1,341 @@
+// Plots: every kind of figure drawn headless by gnuplot, then checked as files: a PNG of
+// the requested size whose decoded pixels show our curve and the nominal (not a blank
+// canvas), and an SVG of the requested size with drawn paths. And the pieces without
+// gnuplot: the script, the log reader, the all-or-nothing writer.
+#include <gtest/gtest.h>
+
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+#include "helpers.h"
+#include "io/input_error.h"
+#include "io/run_outputs.h"
+#include "plot/gnuplot_script.h"
+#include "plot/nominal_plots.h"
+#include "plot/run_plots.h"
+#include "plot/table4_plots.h"
+#include "plot/trim_plots.h"
+#include "plot/write_figures.h"
+#include "sim/run.h"
+
+namespace vtol::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Rgb {
+  int r, g, b;
+};
+constexpr Rgb kOursBlue{0x1f, 0x5f, 0xa8};  // plot::OursStyle()
+constexpr Rgb kBlack{0, 0, 0};              // plot::NominalStyle()
+
+std::uint32_t BigEndian32(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+  return v;
+}
+
+struct Decoded {
+  int width = 0, height = 0;
+  std::vector<Rgb> pixels;
+};
+
+// Checks the PNG signature and IHDR, then decodes it.
+Decoded CheckPng(const fs::path& path, int width, int height) {
+  const std::string bytes = ReadFile(path);
+  EXPECT_GT(bytes.size(), 33u) << path;
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << path;
+  EXPECT_EQ(bytes.substr(12, 4), "IHDR") << path;
+  EXPECT_EQ(BigEndian32(bytes, 16), static_cast<std::uint32_t>(width)) << path;
+  EXPECT_EQ(BigEndian32(bytes, 20), static_cast<std::uint32_t>(height)) << path;
+  Decoded d;
+  int channels = 0;
+  unsigned char* data =
+      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                            static_cast<int>(bytes.size()), &d.width, &d.height, &channels, 3);
+  EXPECT_NE(data, nullptr) << path << ": " << stbi_failure_reason();
+  if (!data) return d;
+  for (int i = 0; i < d.width * d.height; ++i) {
+    d.pixels.push_back({data[3 * i], data[3 * i + 1], data[3 * i + 2]});
+  }
+  stbi_image_free(data);
+  return d;
+}
+
+int CountNear(const Decoded& d, Rgb c, int tolerance = 24) {
+  int n = 0;
+  for (const Rgb& p : d.pixels) {
+    if (std::abs(p.r - c.r) <= tolerance && std::abs(p.g - c.g) <= tolerance &&
+        std::abs(p.b - c.b) <= tolerance) {
+      ++n;
+    }
+  }
+  return n;
+}
+
+// Not a blank canvas: many colours (antialiased text and lines), and a fair share of
+// pixels that are not the white background.
+void ExpectDrawn(const Decoded& d, const fs::path& path) {
+  std::set<int> colours;
+  int ink = 0;
+  for (const Rgb& p : d.pixels) {
+    colours.insert((p.r << 16) | (p.g << 8) | p.b);
+    if (p.r < 200 || p.g < 200 || p.b < 200) ++ink;
+  }
+  EXPECT_GT(colours.size(), 30u) << path;
+  EXPECT_GT(ink, static_cast<int>(d.pixels.size()) / 300) << path;
+}
+
+// An SVG of the requested size with drawn paths and the text we put in it.
+void CheckSvg(const fs::path& path, int width, int height, const std::string& must_contain) {
+  const std::string svg = ReadFile(path);
+  ASSERT_FALSE(svg.empty()) << path;
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << path;
+  const std::size_t open = svg.find("<svg");
+  ASSERT_NE(open, std::string::npos) << path;
+  const std::string tag = svg.substr(open, svg.find('>', open) - open);
+  EXPECT_NE(tag.find("width=\"" + std::to_string(width) + "\""), std::string::npos) << tag;
+  EXPECT_NE(tag.find("height=\"" + std::to_string(height) + "\""), std::string::npos) << tag;
+  EXPECT_NE(svg.find("</svg>", svg.size() - 16), std::string::npos) << path << ": not closed";
+  std::size_t paths = 0;
+  for (std::size_t at = svg.find("<path"); at != std::string::npos;
+       at = svg.find("<path", at + 1)) {
+    ++paths;
+  }
+  EXPECT_GT(paths, 20u) << path;
+  EXPECT_NE(svg.find(must_contain), std::string::npos) << path << " lacks '" << must_contain << "'";
+}
+
+// Every file a figure list promises, checked at its size.
+void CheckFigures(const std::vector<plot::Figure>& figures, const fs::path& dir,
+                  const std::string& svg_text) {
+  for (const plot::Figure& f : figures) {
+    const Decoded d = CheckPng(dir / (f.stem + ".png"), f.width_px, f.height_px);
+    ExpectDrawn(d, dir / (f.stem + ".png"));
+    CheckSvg(dir / (f.stem + ".svg"), f.width_px, f.height_px, svg_text);
+  }
+}
+
+void ExpectNoHiddenFiles(const fs::path& dir) {
+  if (!fs::exists(dir)) return;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_NE(e.path().filename().string().front(), '.') << "left behind: " << e.path();
+  }
+}
+
+fs::path WriteRun(const fs::path& dir, const std::string& scene_file) {
+  const sim::SceneDef scene = LoadSceneNamed(scene_file);
+  const sim::RunResult result = sim::RunScene(Model(), scene);
+  io::WriteRunDirectory(dir, scene, result, 1);
+  return dir;
+}
+
+TEST(Plot, RunFiguresShowOursAndTheNominal) {
+  TempDir tmp;
+  const fs::path run = WriteRun(tmp.path() / "run11", "run11-high50.toml");
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<fs::path> files = plot::WriteRunPlots(run, Model().schedule);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RecordProperty("run_plots_ms", static_cast<int>(seconds * 1000));
+  EXPECT_LT(seconds, 5.0);  // ~0.5 s on two cores; the bound only catches a pathology
+  EXPECT_EQ(files.size(), 8u);
+  const auto figures = plot::RunFigures(plot::RunLog::Read(run / "log.csv"),
+                                        plot::ReadRunInfo(run / "summary.json"), Model().schedule);
+  CheckFigures(figures, run, "nominal (Table 3)");
+  for (const char* stem : {"altitude", "vx", "vz", "approach"}) {
+    const Decoded d = CheckPng(run / (std::string(stem) + ".png"), 960,
+                               std::string(stem) == "approach" ? 1280 : 640);
+    EXPECT_GT(CountNear(d, kOursBlue), 300) << stem << ": our curve is missing";
+    EXPECT_GT(CountNear(d, kBlack, 40), 300) << stem << ": the nominal is missing";
+  }
+  EXPECT_NE(ReadFile(run / "altitude.svg").find("run 11 (vtolsim)"), std::string::npos);
+  ExpectNoHiddenFiles(run);
+}
+
+TEST(Plot, Table4BarChartAndContactSheet) {
+  TempDir tmp;
+  const fs::path run = WriteRun(tmp.path() / "runs/run11-high50", "run11-high50.toml");
+  // Three runs: one beside the report, one far off scale (as run 24), one that failed.
+  WriteFile(tmp.path() / "t4.json", R"({"trim_velocity": "inertial", "runs": [
+    {"run": 11, "scene": "run11-high50", "status": "reached-stop",
+     "report": {"dh_m": 0.40, "dvx_mps": -0.05, "dvz_mps": 0.26},
+     "ours": {"dh_m": 0.404, "dvx_mps": -0.047, "dvz_mps": 0.266}},
+    {"run": 24, "scene": "run24-updraft5", "status": "reached-stop",
+     "report": {"dh_m": 187.93, "dvx_mps": -7.72, "dvz_mps": -2.58},
+     "ours": {"dh_m": 188.02, "dvx_mps": -7.72, "dvz_mps": -2.59}},
+    {"run": 25, "scene": "run25-heavy10", "status": "non-finite",
+     "report": {"dh_m": 0.0, "dvx_mps": 0.0, "dvz_mps": 0.0}, "ours": null}]})");
+  std::map<std::string, plot::RunLog> logs;
+  logs.emplace("run11-high50", plot::RunLog::Read(run / "log.csv"));
+  const fs::path out = tmp.path() / "plots";
+  const auto files = plot::WriteTable4Plots(out, tmp.path() / "t4.json", logs, Model().schedule);
+  EXPECT_EQ(files.size(), 4u);
+  auto runs = plot::ReadTable4Json(tmp.path() / "t4.json");
+  runs[0].log = logs.at("run11-high50");
+  const auto figures = plot::Table4Figures(runs, Model().schedule);
+  ASSERT_EQ(figures.size(), 2u);
+  CheckFigures(figures, out, "TR-64");
+  const Decoded bars = CheckPng(out / "table4_errors.png", 1200, 1100);
+  const Rgb bar_fill{65, 119, 181};  // our blue at the bars' fill density of 0.85
+  EXPECT_GT(CountNear(bars, bar_fill, 12), 2000);
+  // The off-scale run's values are written on its bars.
+  const std::string svg = ReadFile(out / "table4_errors.svg");
+  EXPECT_NE(svg.find("+188.02"), std::string::npos);
+  EXPECT_NE(svg.find("off scale"), std::string::npos);
+  ExpectNoHiddenFiles(out);
+}
+
+TEST(Plot, Table4WithoutLogsDrawsOnlyTheBars) {
+  TempDir tmp;
+  WriteFile(tmp.path() / "t4.json",
+            R"({"runs": [{"run": 10, "scene": "run10-nominal", "status": "reached-stop",
+                "report": {"dh_m": 0, "dvx_mps": 0, "dvz_mps": 0},
+                "ours": {"dh_m": 0.001, "dvx_mps": 0, "dvz_mps": -0.001}}]})");
+  const auto files =
+      plot::WriteTable4Plots(tmp.path(), tmp.path() / "t4.json", {}, Model().schedule);
+  EXPECT_EQ(files.size(), 2u);
+  EXPECT_TRUE(fs::exists(tmp.path() / "table4_errors.png"));
+}
+
+TEST(Plot, NominalFiguresWithASecondCurve) {
+  TempDir tmp;
+  // A denser schedule standing in for the synthesized one (eq. 14), to check it is drawn.
+  std::vector<guidance::GuidancePoint> dense;
+  for (double x = -3500; x <= -600; x += 50) dense.push_back(Model().schedule.At(x));
+  for (std::size_t i = 0; i < dense.size(); ++i)
+    dense[i].x_m = -3500 + 50.0 * static_cast<double>(i);
+  const auto synthesized = guidance::GuidanceSchedule::FromPoints(dense, "test");
+  const plot::ScheduleCurve curve{&synthesized, "synthesized (eq. 14)"};
+  const plot::NominalPath path{
+      "whole nominal", {-3500, -600, 0, 0}, {250, 30, 10, 0}, {25, 25, 0, 0}};
+  const auto files = plot::WriteNominalPlots(tmp.path(), Model().schedule, curve, path);
+  EXPECT_EQ(files.size(), 8u);
+  const auto figures = plot::NominalFigures(Model().schedule, curve, path);
+  CheckFigures(figures, tmp.path(), "stored (Table 3)");
+  for (const char* stem : {"fig5_nominal_trajectory", "fig7_gain_cvx", "fig8_gain_cvz"}) {
+    const Decoded d = CheckPng(tmp.path() / (std::string(stem) + ".png"), 960, 640);
+    EXPECT_GT(CountNear(d, kOursBlue), 200) << stem << ": the second curve is missing";
+    EXPECT_NE(ReadFile(tmp.path() / (std::string(stem) + ".svg")).find("synthesized"),
+              std::string::npos);
+  }
+}
+
+TEST(Plot, TrimFiguresInTheReportsUnits) {
+  TempDir tmp;
+  const auto figures = plot::TrimFigures(Model().trim);
+  ASSERT_EQ(figures.size(), 4u);
+  // Values converted back from SI equal Table B-II as printed: theta_o(0 kts) = 9.30627 deg,
+  // f(140 kts) = 1230.747 lb/hr, and B-IV's Mq/Iyy(80 kts) = -1.4243.
+  const plot::Panel& theta = figures[0].panels[0];
+  bool found_theta = false, found_fuel = false, found_mq = false;
+  for (const plot::Series& s : theta.series) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (s.x[i] < 1e-9 && std::abs(s.y[i] - 9.30627) < 1e-9) found_theta = true;
+    }
+  }
+  for (const plot::Series& s : figures[0].panels[3].series) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (std::abs(s.x[i] - 140) < 1e-6 && std::abs(s.y[i] - 1230.747) < 1e-6) found_fuel = true;
+    }
+  }
+  for (const plot::Series& s : figures[3].panels[2].series) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (std::abs(s.x[i] - 80) < 1e-6 && std::abs(s.y[i] + 1.4243) < 1e-9) found_mq = true;
+    }
+  }
+  EXPECT_TRUE(found_theta);
+  EXPECT_TRUE(found_fuel);
+  EXPECT_TRUE(found_mq);
+  plot::WriteTrimPlots(tmp.path(), Model().trim);
+  CheckFigures(figures, tmp.path(), "extrapolated");
+}
+
+TEST(Plot, MissingGnuplotIsAnInputErrorAndWritesNothing) {
+  TempDir tmp;
+  const plot::PlotOptions missing{"/nonexistent/gnuplot"};
+  try {
+    plot::WriteTrimPlots(tmp.path() / "out", Model().trim, missing);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gnuplot-nox"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(plot::CheckGnuplot(missing), InputError);
+  EXPECT_TRUE(fs::is_empty(tmp.path() / "out"));
+  EXPECT_NO_THROW(plot::CheckGnuplot({}));
+}
+
+TEST(Plot, FailingGnuplotLeavesNoFiles) {
+  TempDir tmp;
+  // `false` runs and fails, as gnuplot would on a broken script.
+  EXPECT_THROW(plot::WriteTrimPlots(tmp.path(), Model().trim, {"false"}), std::runtime_error);
+  EXPECT_TRUE(fs::is_empty(tmp.path()));
+}
+
+TEST(PlotScript, DataInlineOnceAndBothTerminals) {
+  plot::Figure f = plot::Page("f", "", 300, 200);
+  plot::Panel p;
+  p.series.push_back({"a_b", {0, 1, 2}, {1, std::nan(""), 3}, plot::OursStyle()});
+  p.series.push_back({"dashed: extrapolated", {}, {}, plot::NominalStyle(), true});
+  f.panels.push_back(p);
+  const std::string s = plot::GnuplotScript({{&f, "out.png", "out.svg"}});
+  EXPECT_NE(s.find("$f0p0s0 << EOD\n0 1\n1 NaN\n2 3\nEOD"), std::string::npos) << s;
+  EXPECT_EQ(s.find("$f0p0s1"), std::string::npos) << "a key-only entry has no data";
+  EXPECT_NE(s.find("keyentry"), std::string::npos);
+  EXPECT_NE(s.find("set terminal pngcairo size 300,200"), std::string::npos);
+  EXPECT_NE(s.find("set terminal svg size 300,200"), std::string::npos);
+  EXPECT_NE(s.find("set output \"out.png\""), std::string::npos);
+  EXPECT_EQ(plot::EscapeEnhanced("run_1^{x}"), "run\\_1\\^\\{x\\}");
+}
+
+TEST(PlotScript, TooManyPanelsForTheLayoutIsABug) {
+  plot::Figure f = plot::Page("f", "", 300, 200, 1, 1);
+  f.panels.resize(2);
+  EXPECT_THROW(plot::GnuplotScript({{&f, "a.png", "a.svg"}}), std::logic_error);
+}
+
+TEST(PlotLog, ReadsColumnsByNameAndRejectsBadRows) {
+  TempDir tmp;
+  WriteFile(tmp.path() / "ok.csv", "t_s,x_m,new_col\n0,-3500,1\n0.5,-3490,nan\n");
+  const plot::RunLog log = plot::RunLog::Read(tmp.path() / "ok.csv");
+  EXPECT_EQ(log.rows(), 2u);
+  EXPECT_EQ(log.Column("x_m")[1], -3490);
+  EXPECT_TRUE(std::isnan(log.Column("new_col")[1]));  // a non-finite run is still plotted
+  EXPECT_THROW(log.Column("h_m"), InputError);
+  WriteFile(tmp.path() / "ragged.csv", "t_s,x_m\n0,1\n2\n");
+  try {
+    plot::RunLog::Read(tmp.path() / "ragged.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ragged.csv:3"), std::string::npos) << e.what();
+  }
+  WriteFile(tmp.path() / "text.csv", "t_s,x_m\n0,abc\n");
+  EXPECT_THROW(plot::RunLog::Read(tmp.path() / "text.csv"), InputError);
+  EXPECT_THROW(plot::RunLog::Read(tmp.path() / "missing.csv"), InputError);
+}
+
+TEST(PlotLog, ThinningKeepsBothEnds) {
+  const auto rows = plot::ThinnedRows(11614, 1500);
+  EXPECT_LE(rows.size(), 1501u);
+  EXPECT_EQ(rows.front(), 0u);
+  EXPECT_EQ(rows.back(), 11613u);
+  EXPECT_EQ(plot::ThinnedRows(3, 1500).size(), 3u);
+  EXPECT_TRUE(plot::ThinnedRows(0, 10).empty());
+}
+
+TEST(PlotLog, InMemoryLogHasThePlottedColumns) {
+  const sim::RunResult r = sim::RunScene(Model(), LoadSceneNamed("run10-nominal.toml"));
+  const plot::RunLog log = plot::RunLog::FromRows(r.log);
+  EXPECT_EQ(log.rows(), r.log.size());
+  for (const char* c : {"x_m", "h_m", "hn_m", "vx_mps", "vz_mps"}) EXPECT_NO_THROW(log.Column(c));
+}
+
+}  // namespace
+}  // namespace vtol::test
