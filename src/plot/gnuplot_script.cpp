@@ -81,8 +81,7 @@ void AppendPanelReset(std::string& out, bool page_layout) {
   out +=
       "unset label; unset x2tics; unset y2tics; unset x2label; unset y2label\n"
       "unset link x2; unset link y2; unset xzeroaxis\n"
-      "set xtics autofreq nomirror out; set ytics autofreq nomirror out; set mxtics; set mytics\n"
-      "set border 3 lw 1\n";
+      "set xtics autofreq nomirror out; set ytics autofreq nomirror out; set mxtics; set mytics\n";
   if (!page_layout) out += "set lmargin; set rmargin; set tmargin; set bmargin\n";
   out += fmt::format("set grid xtics ytics lt 1 lc rgb {} lw 1 dt 1\n", Quote(kGridColor));
 }
@@ -106,11 +105,10 @@ void AppendAxis(std::string& out, const char* name, const Axis& axis, double fon
             : std::string();
     out += fmt::format("set {}2tics{} nomirror out; set {}2label {} font {}\n", name, step, name,
                        Quote(axis.secondary->label), FontSpec(font_scale));
-    out += std::string(name) == "x" ? "set border 7 lw 1\n" : "set border 11 lw 1\n";
   }
 }
 
-std::string SeriesSpec(const std::string& block, const Series& s) {
+std::string SeriesSpec(const std::string& block, const Series& s, bool titled = true) {
   const Style& st = s.style;
   std::string spec = block;
   const char* columns = block == "keyentry" ? "" : (st.bars ? " using 1:2:3" : " using 1:2");
@@ -123,7 +121,7 @@ std::string SeriesSpec(const std::string& block, const Series& s) {
                         Number(st.width), st.dash);
     if (st.point_type) spec += fmt::format(" pt {} ps {}", st.point_type, Number(st.point_size));
   }
-  spec += s.title.empty() ? " notitle" : " title " + Quote(s.title);
+  spec += s.title.empty() || !titled ? " notitle" : " title " + Quote(s.title);
   return spec;
 }
 
@@ -148,16 +146,17 @@ struct PanelContext {
 };
 
 void AppendPanel(std::string& out, const Panel& panel, const PanelContext& c) {
-  const std::size_t figure = c.figure, index = c.index;
   const double font_scale = c.font_scale;
-  const bool fixed_margins = c.fixed_margins;
   AppendPanelReset(out, c.page_layout);
   out += fmt::format("set title {} font {}\n", Quote(panel.title), FontSpec(font_scale * 1.1));
   AppendAxis(out, "x", panel.x, font_scale);
   AppendAxis(out, "y", panel.y, font_scale);
+  // Bottom and left always; top and right where a secondary scale is drawn.
+  out += fmt::format("set border {} lw 1\n",
+                     3 + (panel.x.secondary ? 4 : 0) + (panel.y.secondary ? 8 : 0));
   if (panel.zero_line)
     out += fmt::format("set xzeroaxis lt 1 lc rgb {} lw 1.5 dt 1\n", Quote("#707070"));
-  if (fixed_margins && !c.page_layout) out += "set lmargin 12; set rmargin 4\n";
+  if (c.fixed_margins && !c.page_layout) out += "set lmargin 12; set rmargin 4\n";
   if (c.page_layout || panel.key == "off") {
     out += "unset key\n";
   } else {
@@ -171,12 +170,12 @@ void AppendPanel(std::string& out, const Panel& panel, const PanelContext& c) {
   std::vector<std::string> specs;
   bool has_data = false;
   for (std::size_t s = 0; s < panel.series.size(); ++s) {
-    Series series = panel.series[s];
-    if (c.page_layout) series.title.clear();  // the page's legend says it once
+    const Series& series = panel.series[s];
     if (series.key_only) {
       if (!c.page_layout) specs.push_back(SeriesSpec("keyentry", series));
     } else if (!series.x.empty()) {
-      specs.push_back(SeriesSpec(BlockName(figure, index, s), series));
+      // With a page legend, that legend names each series once.
+      specs.push_back(SeriesSpec(BlockName(c.figure, c.index, s), series, !c.page_layout));
       has_data = true;
     }
   }
