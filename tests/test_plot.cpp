@@ -17,6 +17,7 @@
 #include "helpers.h"
 #include "io/input_error.h"
 #include "io/run_outputs.h"
+#include "plot/compare_plots.h"
 #include "plot/gnuplot_script.h"
 #include "plot/nominal_plots.h"
 #include "plot/run_plots.h"
@@ -256,6 +257,30 @@ TEST(Plot, TrimFiguresInTheReportsUnits) {
   EXPECT_TRUE(found_mq);
   plot::WriteTrimPlots(tmp.path(), Model().trim);
   CheckFigures(figures, tmp.path(), "extrapolated");
+}
+
+TEST(Plot, CompareFiguresEveryModelAndTheDifferences) {
+  TempDir tmp;
+  // compare.csv as `vtolsim compare` writes it: two models here, the second 1 m higher.
+  std::string csv =
+      "x_m,h_rigid_m,vx_rigid_mps,vz_rigid_mps,h_point_mass_m,vx_point_mass_mps,"
+      "vz_point_mass_mps,dh_point_mass_m,dvx_point_mass_mps,dvz_point_mass_mps\n";
+  for (int i = 0; i <= 290; ++i) {
+    const double x = -3500 + 10.0 * i, h = 250 - 0.07 * (x + 3500);
+    csv += std::to_string(x) + "," + std::to_string(h) + ",25,2.5," + std::to_string(h + 1) +
+           ",25.1,2.4,1,0.1,-0.1\n";
+  }
+  WriteFile(tmp.path() / "compare.csv", csv);
+  WriteFile(tmp.path() / "compare.json", R"({"scene": "run11-high50", "models": []})");
+  EXPECT_EQ(plot::WriteComparePlots(tmp.path(), Model().schedule).size(), 2u);
+  const auto figures = plot::CompareFigures(plot::RunLog::Read(tmp.path() / "compare.csv"),
+                                            "run11-high50", Model().schedule);
+  CheckFigures(figures, tmp.path(), "point-mass");
+  EXPECT_GT(CountNear(CheckPng(tmp.path() / "compare.png", 1400, 1200), kOursBlue), 300);
+  WriteFile(tmp.path() / "other.csv", "x_m,other\n1,2\n");
+  EXPECT_THROW(
+      plot::CompareFigures(plot::RunLog::Read(tmp.path() / "other.csv"), "x", Model().schedule),
+      InputError);  // no model columns
 }
 
 TEST(Plot, MissingGnuplotIsAnInputErrorAndWritesNothing) {

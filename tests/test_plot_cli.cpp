@@ -31,6 +31,18 @@ TEST(PlotCli, RedrawsARunsPlotsFromItsLog) {
   EXPECT_NE(r.output.find("altitude"), std::string::npos) << r.output;
 }
 
+TEST(PlotCli, ACompareDirectoryGetsTheComparison) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "cmp";
+  const auto c = RunVtolsim("compare " + (DataDir() / "scenes/run10-nominal.toml").string() +
+                            " --out " + dir.string());
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const auto r = RunVtolsim("plot " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(IsPng(dir / "compare.png"));
+  EXPECT_TRUE(fs::exists(dir / "compare.svg"));
+}
+
 TEST(PlotCli, TablesAndNominalIntoOut) {
   TempDir tmp;
   const auto r = RunVtolsim("plot --tables --nominal --out " + (tmp.path() / "p").string());

@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "io/input_error.h"
+#include "plot/compare_plots.h"
 #include "plot/nominal_plots.h"
 #include "plot/run_plots.h"
 #include "plot/table4_plots.h"
@@ -60,7 +61,11 @@ int Plot(const PlotCommandOptions& o) {
   const plot::PlotOptions options{o.gnuplot};
   const sim::SimModel model = sim::LoadModel(o.data.Resolve());
   for (const std::string& dir : o.run_dirs) {
-    Report(plot::WriteRunPlots(dir, model.schedule, options), dir);
+    // A `vtolsim compare` directory holds compare.csv; a run directory, log.csv.
+    Report(fs::exists(fs::path(dir) / "compare.csv")
+               ? plot::WriteComparePlots(dir, model.schedule, options)
+               : plot::WriteRunPlots(dir, model.schedule, options),
+           dir);
   }
   const fs::path out = o.out_dir;
   if (o.tables) Report(plot::WriteTrimPlots(out, model.trim, options), out);
@@ -84,7 +89,8 @@ void AddPlotCommand(CLI::App& app, int* exit_code) {
       "the nominal's, Table 4's");
   cmd->add_option("run_dir", opts->run_dirs,
                   "Run directories (from `vtolsim run --out DIR`): redraws DIR/altitude, vx, vz "
-                  "and approach from DIR/log.csv, as TR-64 Figures 9-23")
+                  "and approach from DIR/log.csv, as TR-64 Figures 9-23. A `vtolsim compare` "
+                  "directory gets DIR/compare from DIR/compare.csv")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--tables", opts->tables,
                 "Figures B-1..B-4: trim values and derivatives of Tables B-II..B-IV vs forward "

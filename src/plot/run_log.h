@@ -1,5 +1,5 @@
 // A run's time series as the plots read it: columns by name (log.csv's header names, with
-// units), so columns added to the log later change nothing here.
+// units), so columns added to the log later change nothing here. Reads compare.csv too.
 #pragma once
 
 #include <filesystem>
@@ -23,6 +23,7 @@ class RunLog {
   // Throws InputError naming the source and the column when there is no such column.
   const std::vector<double>& Column(const std::string& name) const;
   std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().size(); }
+  const std::vector<std::string>& names() const { return names_; }
 
  private:
   std::string source_;  // file name, for error messages

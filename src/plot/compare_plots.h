@@ -1,0 +1,31 @@
+// The plots of `vtolsim compare`: the same scene flown by each plant model (rigid body,
+// point mass, ...). Left column: altitude, V_x and V_z against range for every model with
+// the stored nominal; right column: each model minus the first (the rigid body).
+//
+// File (as .png and .svg) in the compare directory: compare.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "guidance/schedule.h"
+#include "plot/figure.h"
+#include "plot/gnuplot_process.h"
+#include "plot/run_log.h"
+
+namespace vtol::plot {
+
+// The models are found from compare.csv's columns h_<model>_m, vx_<model>_mps,
+// vz_<model>_mps, and dh_/dvx_/dvz_<model> for the differences; x_m is the range grid.
+// Throws InputError when there is no model column.
+std::vector<Figure> CompareFigures(const RunLog& compare_csv, const std::string& scene,
+                                   const guidance::GuidanceSchedule& schedule);
+
+// Reads dir/compare.csv (and the scene's name from dir/compare.json, when there) and
+// writes dir/compare.png and .svg; returns the files written.
+std::vector<std::filesystem::path> WriteComparePlots(const std::filesystem::path& dir,
+                                                     const guidance::GuidanceSchedule& schedule,
+                                                     const PlotOptions& options = {});
+
+}  // namespace vtol::plot
