@@ -18,6 +18,7 @@ add_library(vtol_render STATIC
   frame_writer.cpp
   gl_context.cpp
   gpu_model.cpp
+  ground_textures.cpp
   image.cpp
   math.cpp
   model.cpp

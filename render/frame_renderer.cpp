@@ -9,6 +9,7 @@
 #include "render/gl_context.h"
 #include "render/gl_objects.h"
 #include "render/gpu_model.h"
+#include "render/ground_textures.h"
 #include "render/model.h"
 #include "render/overlay.h"
 #include "render/overlay_painter.h"
@@ -87,6 +88,7 @@ struct FrameRenderer::Impl {
   GpuModel airfield;
   RenderTarget target;
   OverlayPainter painter;
+  GroundTextures ground_textures;
   GlVertexArray empty_vao;  // the sky triangle needs a bound VAO but no attributes
   Lighting lighting;
 };
@@ -135,35 +137,17 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
                                      Rotation(Vec3f::UnitY(), -rotor_rad)};
 
   r.target.BindForDrawing();
-  glEnable(GL_FRAMEBUFFER_SRGB);  // shaders write linear light; the buffer stores sRGB
-  glClearDepth(0.0);              // reversed Z: 0 is infinitely far
-  glClear(GL_DEPTH_BUFFER_BIT);
-
-  // Sky: every pixel, so no colour clear is needed.
-  glDisable(GL_DEPTH_TEST);
-  glDepthMask(GL_FALSE);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
+  glClearDepth(0.0);             // reversed Z: 0 is infinitely far
+  glClear(GL_DEPTH_BUFFER_BIT);  // no colour clear: the sky covers what geometry leaves
   const auto set_sky = [&](const ShaderProgram& p) {
     p.Set("u_sun_dir", light.sun_dir);
     p.Set("u_sun_color", light.sun_color);
     p.Set("u_zenith_color", light.zenith_color);
     p.Set("u_haze_color", light.haze_color);
   };
-  r.sky_program.Use();
-  set_sky(r.sky_program);
-  // Rows of the view matrix are the camera's right, up and backward axes.
-  const Vec3f right = camera.view.block<1, 3>(0, 0).transpose();
-  const Vec3f up = camera.view.block<1, 3>(1, 0).transpose();
-  const Vec3f forward = -camera.view.block<1, 3>(2, 0).transpose();
-  r.sky_program.Set("u_forward", forward);
-  r.sky_program.Set("u_right_scaled", Vec3f(right / camera.projection(0, 0)));
-  r.sky_program.Set("u_up_scaled", Vec3f(up / camera.projection(1, 1)));
-  glBindVertexArray(r.empty_vao.get());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
 
   // Opaque geometry: airfield, then the helicopter.
+  glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);
   glDepthMask(GL_TRUE);
@@ -176,6 +160,9 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   r.scene_program.Set("u_sky_ambient", light.sky_ambient);
   r.scene_program.Set("u_ground_ambient", light.ground_ambient);
   r.scene_program.Set("u_haze_density", light.haze_density_per_m);
+  r.scene_program.Set("u_noise", 1);
+  r.scene_program.Set("u_fields", 2);
+  r.ground_textures.Bind(1, 2);
   r.airfield.Draw(r.scene_program, Mat4f::Identity(), {}, DrawPass::kOpaque);
   if (camera.inside_aircraft) {
     // From the pilot's seat: the panel, window frames and rotors, not the hull around.
@@ -183,6 +170,25 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   } else {
     r.helicopter.Draw(r.scene_program, aircraft_to_world, rotors, DrawPass::kOpaque);
   }
+
+  // Sky where nothing opaque was drawn: its depth, 0, equals only the cleared value.
+  glDepthFunc(GL_EQUAL);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  r.sky_program.Use();
+  set_sky(r.sky_program);
+  // Rows of the view matrix are the camera's right, up and backward axes.
+  const Vec3f right = camera.view.block<1, 3>(0, 0).transpose();
+  const Vec3f up = camera.view.block<1, 3>(1, 0).transpose();
+  const Vec3f forward = -camera.view.block<1, 3>(2, 0).transpose();
+  r.sky_program.Set("u_forward", forward);
+  r.sky_program.Set("u_right_scaled", Vec3f(right / camera.projection(0, 0)));
+  r.sky_program.Set("u_up_scaled", Vec3f(up / camera.projection(1, 1)));
+  glBindVertexArray(r.empty_vao.get());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glDepthFunc(GL_GREATER);
+  glDepthMask(GL_TRUE);
 
   // The helicopter's shadow, flattened onto the ground along the sun. Depth writes stay
   // on and the test strict, so overlapping shadow triangles (all at one depth) darken a

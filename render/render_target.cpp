@@ -28,7 +28,7 @@ RenderTarget::RenderTarget(int width_px, int height_px, int samples)
   }
   // Float depth with reversed Z (see math.h) for uniform precision out to the horizon.
   glBindRenderbuffer(GL_RENDERBUFFER, draw_color_.get());
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_SRGB8_ALPHA8, width_px, height_px);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width_px, height_px);
   glBindRenderbuffer(GL_RENDERBUFFER, draw_depth_.get());
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT32F, width_px,
                                    height_px);
@@ -40,7 +40,7 @@ RenderTarget::RenderTarget(int width_px, int height_px, int samples)
   CheckComplete("drawing");
 
   glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, width_px, height_px);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_px, height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.get());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                             resolve_color_.get());

@@ -1,6 +1,6 @@
 // RenderTarget: the offscreen framebuffers one frame is drawn into. A multisampled colour
-// (sRGB) + float depth pair takes the drawing; a single-sample sRGB buffer takes the
-// resolve, and is read back into an Image.
+// (8-bit, holding sRGB-encoded values) + float depth pair takes the drawing; a
+// single-sample buffer takes the resolve, and is read back into an Image.
 #pragma once
 
 #include "render/gl_objects.h"

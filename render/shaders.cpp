@@ -2,18 +2,27 @@
 
 namespace vtol::render::shaders {
 
-// Shared by the scene and sky programs: the sky radiance in a world direction.
-#define VTOL_SKY_GLSL                                                        \
-  "uniform vec3 u_sun_dir;\n"                                                \
-  "uniform vec3 u_sun_color;\n"                                              \
-  "uniform vec3 u_zenith_color;\n"                                           \
-  "uniform vec3 u_haze_color;\n"                                             \
-  "vec3 Sky(vec3 dir) {\n"                                                   \
-  "  float up = max(dir.y, 0.0);\n"                                          \
-  "  vec3 sky = mix(u_haze_color, u_zenith_color, pow(up, 0.45));\n"         \
-  "  float sun = max(dot(dir, u_sun_dir), 0.0);\n"                           \
-  "  sky += u_sun_color * (0.25 * pow(sun, 8.0) + 2.0 * pow(sun, 900.0));\n" \
-  "  return sky;\n"                                                          \
+// Shared by the scene and sky programs: the sky radiance in a world direction, and the
+// sRGB encoding of a linear colour (done here rather than by an sRGB framebuffer, which
+// triples llvmpipe's cost per pixel written; see docs/RENDER.md).
+#define VTOL_SKY_GLSL                                                   \
+  "uniform vec3 u_sun_dir;\n"                                           \
+  "uniform vec3 u_sun_color;\n"                                         \
+  "uniform vec3 u_zenith_color;\n"                                      \
+  "uniform vec3 u_haze_color;\n"                                        \
+  "vec3 Sky(vec3 dir) {\n"                                              \
+  "  float up = max(dir.y, 0.0);\n"                                     \
+  "  vec3 sky = mix(u_haze_color, u_zenith_color, sqrt(up));\n"         \
+  "  float sun = max(dot(dir, u_sun_dir), 0.0);\n"                      \
+  "  float s2 = sun * sun, s4 = s2 * s2, s8 = s4 * s4;\n"               \
+  "  float s64 = s8 * s8 * s8 * s8 * s8 * s8 * s8 * s8;\n"              \
+  "  sky += u_sun_color * (0.25 * s8 + 2.0 * s64 * s64 * s64 * s64);\n" \
+  "  return sky;\n"                                                     \
+  "}\n"                                                                 \
+  "vec3 EncodeSrgb(vec3 linear) {\n"                                    \
+  "  vec3 c = clamp(linear, 0.0, 1.0);\n"                               \
+  "  vec3 s1 = sqrt(c), s2 = sqrt(s1), s3 = sqrt(s2);\n"                \
+  "  return 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3;\n"  \
   "}\n"
 
 const char* const kSceneVertex = R"(#version 330 core
@@ -45,43 +54,25 @@ uniform vec3 u_ground_ambient;
 uniform float u_haze_density;
 out vec4 frag_color;
 
-float Hash(vec2 p) {
-  p = fract(p * vec2(123.34, 456.21));
-  p += dot(p, p + 45.32);
-  return fract(p.x * p.y);
-}
-float Noise(vec2 p) {
-  vec2 i = floor(p), f = fract(p);
-  vec2 u = f * f * (3.0 - 2.0 * f);
-  return mix(mix(Hash(i), Hash(i + vec2(1.0, 0.0)), u.x),
-             mix(Hash(i + vec2(0.0, 1.0)), Hash(i + vec2(1.0, 1.0)), u.x), u.y);
-}
+uniform sampler2D u_noise;   // fine value noise, tiling, mipmapped
+uniform sampler2D u_fields;  // one texel per 250 m field: crop (R) and shade (G)
 
-// Detail is faded out where a pixel covers more ground than the pattern's scale, so the
-// distance shows smooth averages rather than shimmering noise.
-float Detail(vec2 p, float scale_m, float footprint_m) {
-  float fade = clamp(1.0 - footprint_m / scale_m, 0.0, 1.0);
-  return mix(0.5, Noise(p / scale_m), fade);
-}
-
-vec3 Terrain(vec3 base, vec2 p, float footprint_m) {
+vec3 Terrain(vec3 base, vec2 p) {
   vec3 color = base;
   bool airfield = p.x > -1000.0 && p.x < 1800.0 && abs(p.y) < 260.0;
   if (!airfield) {
     // A patchwork of 250 m fields: pasture, hay, stubble, ploughed earth, crops.
-    float h = Hash(floor(p / 250.0) + vec2(17.0, 3.0));
+    vec2 field = texture(u_fields, p / (250.0 * 128.0)).rg;
+    float h = field.r;
     if (h < 0.30) color = base;
     else if (h < 0.50) color = base * vec3(1.35, 1.2, 0.75);
     else if (h < 0.65) color = vec3(0.19, 0.15, 0.06);
     else if (h < 0.78) color = vec3(0.08, 0.055, 0.03);
     else color = base * vec3(0.75, 1.05, 0.7);
-    // Crop rows or furrows along one axis, per field.
-    float rows = Detail(vec2(Hash(floor(p / 250.0)) > 0.5 ? p.x : p.y, 0.0) * 2.0, 1.5,
-                        footprint_m);
-    color *= 0.9 + 0.2 * rows;
+    color *= 0.8 + 0.4 * field.g;
   }
-  color *= 0.75 + 0.5 * Detail(p, 7.0, footprint_m);
-  color *= 0.8 + 0.4 * Detail(p + 500.0, 45.0, footprint_m);
+  // One lookup only: each texture fetch costs llvmpipe as much as the rest of the shading.
+  color *= 0.7 + 0.6 * texture(u_noise, p / 48.0).r;  // tufts and patches, ~1 m
   return color;
 }
 
@@ -93,30 +84,30 @@ void main() {
   if (dot(n, v) < 0.0) n = -n;  // two-sided translucent discs
 
   vec3 albedo = u_color;
-  if (u_surface != 0) {
-    float footprint_m = length(fwidth(v_world.xz));
-    if (u_surface == 1) {
-      albedo = Terrain(u_color, v_world.xz, footprint_m);
-    } else {
-      albedo *= 0.85 + 0.3 * Detail(v_world.xz, 2.0, footprint_m);
-    }
+  if (u_surface == 1) {
+    albedo = Terrain(u_color, v_world.xz);
+  } else if (u_surface == 2) {
+    albedo *= 0.85 + 0.3 * texture(u_noise, v_world.xz / 20.0).r;
   }
   float n_dot_l = max(dot(n, u_sun_dir), 0.0);
   vec3 ambient = mix(u_ground_ambient, u_sky_ambient, 0.5 + 0.5 * n.y);
   vec3 color = albedo * (ambient + u_sun_color * n_dot_l);
   // Glossy surfaces: a Blinn-Phong highlight and a Fresnel-weighted sky reflection.
+  // (Branches on uniforms cost nothing where they are not taken: rough surfaces skip it.)
   float gloss = 1.0 - u_roughness;
-  vec3 h = normalize(u_sun_dir + v);
-  float shininess = mix(8.0, 400.0, gloss * gloss);
-  color += u_sun_color * gloss * 0.5 * pow(max(dot(n, h), 0.0), shininess) * step(0.0, n_dot_l);
-  float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(n, v), 0.0), 5.0);
-  color += gloss * gloss * fresnel * Sky(reflect(-v, n)) * 0.6;
+  if (gloss > 0.25) {
+    vec3 h = normalize(u_sun_dir + v);
+    float shininess = mix(8.0, 400.0, gloss * gloss);
+    color += u_sun_color * gloss * 0.5 * pow(max(dot(n, h), 0.0), shininess) * step(0.0, n_dot_l);
+    float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(n, v), 0.0), 5.0);
+    color += gloss * gloss * fresnel * Sky(reflect(-v, n)) * 0.6;
+  }
   color += u_emissive * 3.0;
 
   float haze = 1.0 - exp(-distance_m * u_haze_density);
   if (dot(u_emissive, u_emissive) > 0.0) haze *= 0.4;  // lamps shine through the haze
   color = mix(color, u_haze_color, haze);
-  frag_color = vec4(color, u_alpha);
+  frag_color = vec4(EncodeSrgb(color), u_alpha);
 }
 )";
 
@@ -126,7 +117,7 @@ void main() {
   // One triangle covering the screen, from the vertex index alone.
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
   v_ndc = p;
-  gl_Position = vec4(p, 0.0, 1.0);
+  gl_Position = vec4(p, 0.0, 1.0);  // depth 0: infinitely far (reversed Z)
 }
 )";
 
@@ -138,7 +129,7 @@ uniform vec3 u_up_scaled;     // camera up * tan(fov_y / 2)
 out vec4 frag_color;
 void main() {
   vec3 dir = normalize(u_forward + v_ndc.x * u_right_scaled + v_ndc.y * u_up_scaled);
-  frag_color = vec4(Sky(dir), 1.0);
+  frag_color = vec4(EncodeSrgb(Sky(dir)), 1.0);
 }
 )";
 
@@ -176,8 +167,7 @@ out vec2 v_uv;
 out vec4 v_color;
 void main() {
   v_uv = a_uv;
-  // sRGB to linear, so that the sRGB framebuffer gives back the colour asked for.
-  v_color = vec4(pow(a_color_srgb.rgb, vec3(2.2)), a_color_srgb.a);
+  v_color = a_color_srgb;  // the framebuffer holds sRGB-encoded values
   vec2 ndc = vec2(a_position_px.x / u_viewport_px.x * 2.0 - 1.0,
                   1.0 - a_position_px.y / u_viewport_px.y * 2.0);
   gl_Position = vec4(ndc, 0.0, 1.0);

@@ -1,5 +1,5 @@
 // GLSL sources of the renderer's programs (GLSL 3.30 core, which every context we accept
-// compiles). All shading is in linear light; the sRGB framebuffer encodes on write.
+// compiles). All shading is in linear light, encoded to sRGB as each fragment is written.
 #pragma once
 
 namespace vtol::render::shaders {
@@ -9,8 +9,9 @@ namespace vtol::render::shaders {
 extern const char* const kSceneVertex;
 extern const char* const kSceneFragment;
 
-// Full-screen sky: horizon-to-zenith gradient with a sun glow, matching the haze colour
-// at the horizon so distant terrain fades into it.
+// Full-screen sky at infinite depth, drawn after the opaque geometry so that only the
+// pixels left uncovered are shaded: a horizon-to-zenith gradient with a sun glow,
+// matching the haze colour at the horizon so distant terrain fades into it.
 extern const char* const kSkyVertex;
 extern const char* const kSkyFragment;
 

@@ -265,13 +265,13 @@ void AddTrees(Node* root, std::mt19937* rng, int conifer_mesh, int broadleaf_mes
   };
   // Treelines along z = const field edges, broken into stretches.
   for (const float z : {-1500.0f, -750.0f, -500.0f, 250.0f, 500.0f, 1000.0f}) {
-    for (float x = -6000.0f; x < 3500.0f; x += Uniform(rng, 12.0f, 24.0f)) {
+    for (float x = -6000.0f; x < 3500.0f; x += Uniform(rng, 16.0f, 34.0f)) {
       if (std::fmod(x + 6000.0f, 1000.0f) < 300.0f) continue;  // gaps between stretches
       plant(x, z + Uniform(rng, -3.0f, 3.0f));
     }
   }
   // Clumps scattered about.
-  for (int clump = 0; clump < 60; ++clump) {
+  for (int clump = 0; clump < 45; ++clump) {
     const float cx = Uniform(rng, -6500.0f, 4000.0f), cz = Uniform(rng, -3000.0f, 3000.0f);
     const int count = 5 + static_cast<int>(Uniform(rng, 0.0f, 12.0f));
     for (int i = 0; i < count; ++i)

@@ -95,9 +95,9 @@ std::string FuselageMaterial(float x, float y, float z) {
 
 void AddFuselage(MeshBuilder* b) {
   std::vector<Ring> rings;
-  for (const float x : Stations(6.8f, -7.1f, 0.1f)) {
+  for (const float x : Stations(6.8f, -7.1f, 0.12f)) {
     rings.push_back(
-        SuperellipseRing(x, kFuselageBottom(x), kFuselageTop(x), kFuselageHalfWidth(x), 3.2f, 48));
+        SuperellipseRing(x, kFuselageBottom(x), kFuselageTop(x), kFuselageHalfWidth(x), 3.2f, 40));
   }
   b->Loft(
       rings, [](int, int, const Vec3& c) { return FuselageMaterial(c.x(), c.y(), c.z()); }, true,
@@ -109,9 +109,9 @@ void AddFairing(MeshBuilder* b, float x_start, float x_end, const Profile& botto
                 const Profile& top, const Profile& half_width, const Profile& z_center,
                 float exponent, const std::function<std::string(const Vec3&)>& material) {
   std::vector<Ring> rings;
-  for (const float x : Stations(x_start, x_end, 0.1f)) {
+  for (const float x : Stations(x_start, x_end, 0.2f)) {
     rings.push_back(
-        SuperellipseRing(x, bottom(x), top(x), half_width(x), exponent, 32, z_center(x)));
+        SuperellipseRing(x, bottom(x), top(x), half_width(x), exponent, 24, z_center(x)));
   }
   b->Loft(
       rings, [&](int, int, const Vec3& c) { return material(c); }, true, true);
