@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "helpers.h"
+#include "sim/guidance_setup.h"
 #include "sim/run.h"
 #include "sim/simulation.h"
 
@@ -16,12 +17,13 @@ namespace {
 // x, z, V_x, V_z, theta, q, the three FCS integrators, mass.
 using Y = std::array<double, 10>;
 
-Y Derivative(const sim::SimModel& model, const sim::SceneDef& scene, const Y& y) {
+Y Derivative(const sim::SimModel& model, const sim::SceneDef& scene,
+             const guidance::GuidanceModel& guidance, const Y& y) {
   const plant::Kinematics k{y[0], y[1], y[2], y[3], y[4], y[5]};
   sim::SimState st;
   st.fcs = {y[6], y[7], y[8]};
   st.mass_kg = y[9];
-  const sim::StepSignals s = sim::EvaluateSignals(model, scene, k, st);
+  const sim::StepSignals s = sim::EvaluateSignals(model, scene, guidance, k, st);
   const double m = y[9], th = y[4];
   const double fx = s.loads.force_N.x, fz = s.loads.force_N.z;  // body x fwd, z down
   const double g = model.aero_constants.gravity_mps2;
@@ -51,7 +53,8 @@ Worst CompareWithRk4(const sim::SceneDef& scene) {
   const sim::SimModel& model = Model();
   const sim::RunResult ode = sim::RunScene(model, scene);
   EXPECT_EQ(ode.status, sim::RunStatus::kReachedStop);
-  const sim::InitialCondition ic = sim::MakeInitialCondition(model, scene);
+  const guidance::GuidanceModel guidance = sim::BuildGuidance(model, scene);
+  const sim::InitialCondition ic = sim::MakeInitialCondition(model, scene, guidance);
   Y y{ic.kin.x_m,
       ic.kin.z_m,
       ic.kin.vx_mps,
@@ -68,10 +71,10 @@ Worst CompareWithRk4(const sim::SceneDef& scene) {
     worst.altitude_m = std::max(worst.altitude_m, std::abs(-y[1] - row.h_m));
     worst.velocity_mps =
         std::max({worst.velocity_mps, std::abs(y[2] - row.vx_mps), std::abs(y[3] - row.vz_mps)});
-    const Y k1 = Derivative(model, scene, y);
-    const Y k2 = Derivative(model, scene, Add(y, k1, h / 2));
-    const Y k3 = Derivative(model, scene, Add(y, k2, h / 2));
-    const Y k4 = Derivative(model, scene, Add(y, k3, h));
+    const Y k1 = Derivative(model, scene, guidance, y);
+    const Y k2 = Derivative(model, scene, guidance, Add(y, k1, h / 2));
+    const Y k3 = Derivative(model, scene, guidance, Add(y, k2, h / 2));
+    const Y k4 = Derivative(model, scene, guidance, Add(y, k3, h));
     for (std::size_t i = 0; i < y.size(); ++i)
       y[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
   }

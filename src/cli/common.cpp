@@ -21,6 +21,14 @@ void SceneOverrides::AddTo(CLI::App* cmd, bool with_model) {
                   "Velocity resolved into U_o, W_o (eqs. 24-25): 'inertial' (the report's "
                   "literal reading, default) or 'air' (wind counted once)")
       ->check(CLI::IsMember({"inertial", "air"}));
+  cmd->add_option("--schedule", schedule,
+                  "Approach guidance: 'table3' (the stored quantities) or 'synthesized' "
+                  "(Riccati gains on the nominal of Figure 5)")
+      ->check(CLI::IsMember({"table3", "synthesized"}));
+  cmd->add_option("--stop", stop,
+                  "Where the run ends: 'start-flare' (x = stop_x_m) or 'touchdown' (landed, at "
+                  "rest)")
+      ->check(CLI::IsMember({"start-flare", "touchdown"}));
   cmd->add_option("--dt", dt_s, "Override the scene's fixed step [s], 0 < dt <= 0.1")
       ->check(CLI::Range(1e-6, 0.1));
 }
@@ -30,6 +38,15 @@ void SceneOverrides::ApplyTo(sim::SceneDef& scene) const {
   if (!model.empty()) scene.sim.model = io::ParsePlantModel(model);
   if (lag_s) scene.sim.lag_time_constant_s = *lag_s;
   if (dt_s) scene.sim.dt_s = *dt_s;
+  using Guidance = sim::SceneDef::Guidance;
+  if (!schedule.empty()) {
+    scene.guidance.schedule =
+        schedule == "table3" ? Guidance::Schedule::kTable3 : Guidance::Schedule::kSynthesized;
+  }
+  if (!stop.empty()) {
+    scene.sim.stop = stop == "touchdown" ? sim::SceneDef::Sim::Stop::kTouchdown
+                                         : sim::SceneDef::Sim::Stop::kStartFlare;
+  }
 }
 
 void DataOption::AddTo(CLI::App* cmd) {

@@ -17,6 +17,8 @@ struct SceneOverrides {
   std::string model;          // "", "rigid", "point-mass" or "point-mass-lag"
   std::optional<double> lag_s;
   std::optional<double> dt_s;
+  std::string schedule;  // "", "table3" or "synthesized"
+  std::string stop;      // "", "start-flare" or "touchdown"
   // with_model: also offer --model (commands that fly every model leave it out).
   void AddTo(CLI::App* cmd, bool with_model = true);
   void ApplyTo(sim::SceneDef& scene) const;  // throws InputError on a bad value

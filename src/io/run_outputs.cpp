@@ -26,9 +26,9 @@ nlohmann::json ErrorsJson(const sim::TerminalErrors& e) {
 
 const std::vector<std::string>& LogColumns() {
   static const std::vector<std::string> columns = {
-      "t_s",       "x_m",   "z_m",   "h_m",        "vx_mps",    "vz_mps",
-      "theta_deg", "q_dps", "de_cm", "dc_cm",      "mass_kg",   "vxc_mps",
-      "vzc_mps",   "zn_m",  "hn_m",  "vx_air_mps", "vz_air_mps"};
+      "t_s",   "x_m",        "z_m",        "h_m",     "vx_mps",     "vz_mps",  "theta_deg",
+      "q_dps", "de_cm",      "dc_cm",      "mass_kg", "vxc_mps",    "vzc_mps", "zn_m",
+      "hn_m",  "vx_air_mps", "vz_air_mps", "xn_m",    "gear_load_N"};
   return columns;
 }
 
@@ -40,9 +40,10 @@ void WriteLogCsv(std::ostream& out, const std::vector<sim::LogRow>& log, int eve
   for (std::size_t i = 0; i < log.size(); ++i) {
     if (i % static_cast<std::size_t>(every) != 0 && i + 1 != log.size()) continue;
     const sim::LogRow& r = log[i];
-    line = fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.t_s, r.x_m, r.z_m,
-                       r.h_m, r.vx_mps, r.vz_mps, r.theta_deg, r.q_dps, r.de_cm, r.dc_cm, r.mass_kg,
-                       r.vxc_mps, r.vzc_mps, r.zn_m, r.hn_m, r.vx_air_mps, r.vz_air_mps);
+    line = fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.t_s, r.x_m,
+                       r.z_m, r.h_m, r.vx_mps, r.vz_mps, r.theta_deg, r.q_dps, r.de_cm, r.dc_cm,
+                       r.mass_kg, r.vxc_mps, r.vzc_mps, r.zn_m, r.hn_m, r.vx_air_mps, r.vz_air_mps,
+                       r.xn_m, r.gear_load_N);
     out << line;
   }
 }
@@ -54,9 +55,16 @@ nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& r) 
   if (scene.report_run) j["report_run"] = scene.report_run;
   j["status"] = sim::ToString(r.status);
   if (!r.reason.empty()) j["reason"] = r.reason;
-  j["settings"] = {{"dt_s", scene.sim.dt_s},
-                   {"stop_x_m", scene.sim.stop_x_m},
-                   {"trim_velocity", ToString(scene.aero.trim_velocity)}};
+  j["settings"] = {
+      {"dt_s", scene.sim.dt_s},
+      {"model", ToString(scene.sim.model)},
+      {"schedule", scene.guidance.schedule == sim::SceneDef::Guidance::Schedule::kTable3
+                       ? "table3"
+                       : "synthesized"},
+      {"stop",
+       scene.sim.stop == sim::SceneDef::Sim::Stop::kTouchdown ? "touchdown" : "start-flare"},
+      {"stop_x_m", scene.sim.stop_x_m},
+      {"trim_velocity", ToString(scene.aero.trim_velocity)}};
   if (r.status == sim::RunStatus::kReachedStop) {
     nlohmann::json t = ErrorsJson(r.terminal.errors);
     t["x_m"] = r.terminal.x_m;
@@ -67,6 +75,20 @@ nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& r) 
     j["terminal"] = t;
   } else {
     j["terminal"] = nullptr;
+  }
+  if (r.touchdown) {
+    const sim::TouchdownReport& td = *r.touchdown;
+    j["touchdown"] = {{"t_s", td.t_s},
+                      {"x_m", td.x_m},
+                      {"vz_mps", td.vz_mps},
+                      {"vx_mps", td.vx_mps},
+                      {"theta_deg", td.theta_deg},
+                      {"peak_gear_load_N", td.peak_gear_load_N},
+                      {"max_penetration_m", td.max_penetration_m},
+                      {"max_bounce_m", td.max_bounce_m},
+                      {"rest_t_s", td.rest_t_s}};
+  } else if (scene.sim.stop == sim::SceneDef::Sim::Stop::kTouchdown) {
+    j["touchdown"] = nullptr;
   }
   j["report"] = scene.expect ? ErrorsJson(*scene.expect) : nlohmann::json(nullptr);
   j["limits"] = {{"collective_min_s", r.limits.collective_min_s},

@@ -60,9 +60,13 @@ class TableReader {
     return v;
   }
 
-  std::optional<double> OptionalNumber(const std::string& key) {
-    if (!table_.contains(key)) return std::nullopt;
-    return Number(key, 0, Closed(-1e9, 1e9));
+  std::optional<double> OptionalNumber(const std::string& key,
+                                       const Range& range = Closed(-1e9, 1e9)) {
+    if (!table_.contains(key)) {
+      used_.insert(key);
+      return std::nullopt;
+    }
+    return Number(key, 0, range);
   }
 
   int Integer(const std::string& key, int fallback, int lo, int hi) {
@@ -156,7 +160,36 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
       ParseTrimVelocity(aero.Choice("trim_velocity", "inertial", {"inertial", "air"}));
   aero.RejectUnknownKeys();
 
+  TableReader guid(top.Table("guidance"), file, "guidance.");
+  d.guidance.schedule = guid.Choice("schedule", "table3", {"table3", "synthesized"}) == "table3"
+                            ? sim::SceneDef::Guidance::Schedule::kTable3
+                            : sim::SceneDef::Guidance::Schedule::kSynthesized;
+  d.guidance.dz_f_m = guid.OptionalNumber("dz_f_m", OpenClosed(0, 1e3));
+  d.guidance.dz_0_m = guid.OptionalNumber("dz_0_m", OpenClosed(0, 1e12));
+  d.guidance.dvxc_0_mps = guid.OptionalNumber("dvxc_0_mps", OpenClosed(0, 100));
+  d.guidance.dvzc_0_mps = guid.OptionalNumber("dvzc_0_mps", OpenClosed(0, 100));
+  auto& tx = d.guidance.terminal_x;
+  auto& tz = d.guidance.terminal_z;
+  tx.dp_0_m = guid.Number("terminal_dx_0_m", tx.dp_0_m, OpenClosed(0, 1e4));
+  tx.du_0_mps = guid.Number("terminal_dvx_0_mps", tx.du_0_mps, OpenClosed(0, 100));
+  tx.dp_f_m = guid.Number("terminal_dx_f_m", tx.dp_f_m, Closed(0, 1e4));
+  tz.dp_0_m = guid.Number("terminal_dz_0_m", tz.dp_0_m, OpenClosed(0, 1e4));
+  tz.du_0_mps = guid.Number("terminal_dvz_0_mps", tz.du_0_mps, OpenClosed(0, 100));
+  tz.dp_f_m = guid.Number("terminal_dz_f_m", tz.dp_f_m, Closed(0, 1e4));
+  guid.RejectUnknownKeys();
+
+  TableReader nom(top.Table("nominal"), file, "nominal.");
+  auto& n = d.nominal;
+  n.hold_s = nom.Number("hold_s", n.hold_s, Closed(0, 600));
+  n.hover_s = nom.Number("hover_s", n.hover_s, Closed(0, 600));
+  n.descent_vz_mps = nom.Number("descent_vz_mps", n.descent_vz_mps, OpenClosed(0, 3));
+  n.flare_end_h_m = nom.Number("flare_end_h_m", n.flare_end_h_m, OpenClosed(1, 29));
+  nom.RejectUnknownKeys();
+
   TableReader simt(top.Table("sim"), file, "sim.");
+  d.sim.stop = simt.Choice("stop", "start-flare", {"start-flare", "touchdown"}) == "touchdown"
+                   ? sim::SceneDef::Sim::Stop::kTouchdown
+                   : sim::SceneDef::Sim::Stop::kStartFlare;
   d.sim.model =
       ParsePlantModel(simt.Choice("model", "rigid", {"rigid", "point-mass", "point-mass-lag"}));
   d.sim.lag_time_constant_s = simt.Number("lag_time_constant_s", 1.0, OpenClosed(0, 10));

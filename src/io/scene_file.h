@@ -4,7 +4,11 @@
 //   [initial] altitude_offset_m, vx_offset_mps, vz_offset_mps, mass_factor
 //   [wind]    wx_mps, wz_mps, wx_shear_per_s
 //   [aero]    trim_velocity = "inertial" | "air"
-//   [sim]     model = "rigid" | "point-mass" | "point-mass-lag", lag_time_constant_s,
+//   [guidance] schedule = "table3" | "synthesized", dz_f_m, dz_0_m, dvxc_0_mps, dvzc_0_mps,
+//             terminal_dx_0_m, terminal_dvx_0_mps, terminal_dx_f_m, (and dz/dvz likewise)
+//   [nominal] hold_s, hover_s, descent_vz_mps, flare_end_h_m
+//   [sim]     stop = "start-flare" | "touchdown", model = "rigid" | "point-mass" |
+//   "point-mass-lag", lag_time_constant_s,
 //             dt_s, stop_x_m, max_time_s
 //   [expect]  dh_m, dvx_mps, dvz_mps   (all three or none)
 // An unknown key or table, a non-numeric or non-finite number, or a value out of range

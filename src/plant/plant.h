@@ -22,6 +22,14 @@ struct PlantInput {
   double theta_rad = 0;  // point masses: the attitude they are shown at (trim theta_o)
 };
 
+// The runway under the plant: whether it bears on it, and how hard.
+struct GroundContact {
+  bool touching = false;
+  double load_N = 0;         // total normal force of the runway on the gear
+  double penetration_m = 0;  // deepest tyre bottom below the runway (0 if none)
+  double clearance_m = 0;    // lowest tyre bottom above the runway (0 when touching)
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -30,6 +38,8 @@ class Plant {
   virtual void Step(const PlantInput& in, double dt_s) = 0;
   // Out-of-plane drift; a point mass has none.
   virtual PlaneResidual Residual() const { return {}; }
+  // The runway contact of the last step: a point mass touches when its height reaches 0.
+  virtual GroundContact Ground() const = 0;
 };
 
 }  // namespace vtol::plant

@@ -1,5 +1,6 @@
 #include "plant/point_mass.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vtol::plant {
@@ -28,6 +29,11 @@ void PointMassPlant::Step(const PlantInput& in, double dt_s) {
   const double dt_theta = in.theta_rad - state_.theta_rad;
   state_.q_radps = dt_s > 0 ? dt_theta / dt_s : 0;
   state_.theta_rad = in.theta_rad;
+}
+
+GroundContact PointMassPlant::Ground() const {
+  const double h_m = -state_.z_m;
+  return {h_m <= 0, 0.0, std::max(0.0, -h_m), std::max(0.0, h_m)};
 }
 
 }  // namespace vtol::plant

@@ -15,6 +15,7 @@ class PointMassPlant final : public Plant {
   Kinematics State() const override { return state_; }
   void SetMass(double) override {}  // mass does not enter eqs. (1)-(3)
   void Step(const PlantInput& in, double dt_s) override;
+  GroundContact Ground() const override;
 
  private:
   Kinematics state_;

@@ -2,6 +2,7 @@
 
 #include <ode/ode.h>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 
@@ -18,12 +19,28 @@ void EnsureOdeReadyForThisThread() {
 
 }  // namespace
 
+// At most this many runway contacts at once (one per tyre, with room to spare).
+constexpr int kMaxContacts = 8;
+
 struct RigidBodyPlant::OdeObjects {
   dThreadingImplementationID threading = nullptr;
   dWorldID world = nullptr;
   dBodyID body = nullptr;
   dJointID plane = nullptr;
+  // Ground contact (only with gear).
+  dSpaceID space = nullptr;
+  dGeomID runway = nullptr;
+  dGeomID tyres[2] = {nullptr, nullptr};
+  dJointGroupID contacts = nullptr;
+  dJointFeedback feedback[kMaxContacts] = {};
+  int contact_count = 0;
   ~OdeObjects() {
+    if (contacts) dJointGroupDestroy(contacts);
+    for (dGeomID t : tyres) {
+      if (t) dGeomDestroy(t);
+    }
+    if (runway) dGeomDestroy(runway);
+    if (space) dSpaceDestroy(space);
     if (plane) dJointDestroy(plane);
     if (body) dBodyDestroy(body);
     if (world) dWorldDestroy(world);
@@ -32,8 +49,8 @@ struct RigidBodyPlant::OdeObjects {
 };
 
 RigidBodyPlant::RigidBodyPlant(double mass_kg, double iyy_kgm2, double gravity_mps2,
-                               const Kinematics& start)
-    : ode_(std::make_unique<OdeObjects>()), iyy_kgm2_(iyy_kgm2) {
+                               const Kinematics& start, const std::optional<tables::GearData>& gear)
+    : ode_(std::make_unique<OdeObjects>()), iyy_kgm2_(iyy_kgm2), gear_(gear) {
   EnsureOdeReadyForThisThread();
   ode_->world = dWorldCreate();
   // Each world steps on its own (single-threaded) job scheduler: ODE's shared default one
@@ -57,6 +74,60 @@ RigidBodyPlant::RigidBodyPlant(double mass_kg, double iyy_kgm2, double gravity_m
   dBodySetAngularVel(ode_->body, 0, 0, start.q_radps);
   ode_->plane = dJointCreatePlane2D(ode_->world, nullptr);
   dJointAttach(ode_->plane, ode_->body, nullptr);
+  if (gear_) {
+    ode_->space = dSimpleSpaceCreate(nullptr);
+    ode_->runway = dCreatePlane(ode_->space, 0, 1, 0, 0);  // Y = 0, normal up
+    const double xs[2] = {gear_->fore_x_m, gear_->aft_x_m};
+    for (int i = 0; i < 2; ++i) {
+      ode_->tyres[i] = dCreateSphere(ode_->space, gear_->wheel_radius_m);
+      dGeomSetBody(ode_->tyres[i], ode_->body);
+      // Body axes: x forward, Y up = -(report body z); the sphere's bottom is the tyre's.
+      dGeomSetOffsetPosition(ode_->tyres[i], xs[i], -(gear_->z_m - gear_->wheel_radius_m), 0);
+    }
+    ode_->contacts = dJointGroupCreate(0);
+  }
+  ground_ = MeasureGround();
+}
+
+void RigidBodyPlant::CollideWithRunway(double dt_s) {
+  ode_->contact_count = 0;
+  // Spring-damper normal force through ODE's soft-contact parameters (ODE manual,
+  // "Soft constraint and constraint force mixing"): ERP = h k / (h k + c), CFM = 1 / (h k + c).
+  const double hk = dt_s * gear_->stiffness_N_per_m;
+  const double erp = hk / (hk + gear_->damping_Ns_per_m);
+  const double cfm = 1.0 / (hk + gear_->damping_Ns_per_m);
+  for (dGeomID tyre : ode_->tyres) {
+    dContactGeom geom[2];
+    const int n = dCollide(tyre, ode_->runway, 2, geom, sizeof(dContactGeom));
+    for (int i = 0; i < n && ode_->contact_count < kMaxContacts; ++i) {
+      dContact c{};
+      c.geom = geom[i];
+      c.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+      c.surface.mu = gear_->friction;
+      c.surface.soft_erp = erp;
+      c.surface.soft_cfm = cfm;
+      dJointID j = dJointCreateContact(ode_->world, ode_->contacts, &c);
+      dJointAttach(j, ode_->body, nullptr);
+      dJointSetFeedback(j, &ode_->feedback[ode_->contact_count++]);
+    }
+  }
+}
+
+GroundContact RigidBodyPlant::MeasureGround() const {
+  GroundContact g;
+  if (!gear_) return g;
+  const Kinematics k = State();
+  double lowest_m = INFINITY;
+  for (double bx : {gear_->fore_x_m, gear_->aft_x_m}) {
+    // Height of the tyre's bottom: h + bx sin(theta) - z_gear cos(theta).
+    lowest_m = std::min(lowest_m,
+                        -k.z_m + bx * std::sin(k.theta_rad) - gear_->z_m * std::cos(k.theta_rad));
+  }
+  for (int i = 0; i < ode_->contact_count; ++i) g.load_N += ode_->feedback[i].f1[1];
+  g.touching = ode_->contact_count > 0;
+  g.penetration_m = std::max(0.0, -lowest_m);
+  g.clearance_m = std::max(0.0, lowest_m);
+  return g;
 }
 
 RigidBodyPlant::~RigidBodyPlant() = default;
@@ -87,6 +158,7 @@ void RigidBodyPlant::Step(const aero::BodyVector& force_body_N, double moment_Nm
   // Body z is down in the report, body Y is up in ODE.
   dBodyAddRelForce(ode_->body, force_body_N.x, -force_body_N.z, 0);
   dBodyAddRelTorque(ode_->body, 0, 0, moment_Nm);
+  if (gear_) CollideWithRunway(dt_s);
   dWorldStep(ode_->world, dt_s);
 
   // Realign as ODE's demo_plane2d does: the joint holds the plane only to the solver's
@@ -101,6 +173,8 @@ void RigidBodyPlant::Step(const aero::BodyVector& force_body_N, double moment_Nm
   dBodySetPosition(ode_->body, p[0], p[1], 0);
   const dReal* v = dBodyGetLinearVel(ode_->body);
   dBodySetLinearVel(ode_->body, v[0], v[1], 0);
+  ground_ = MeasureGround();  // reads the contact forces of this step
+  if (gear_) dJointGroupEmpty(ode_->contacts);
 }
 
 }  // namespace vtol::plant

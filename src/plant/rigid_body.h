@@ -4,22 +4,28 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "aero/body_axes.h"
 #include "plant/kinematics.h"
 #include "plant/plant.h"
+#include "tables/gear.h"
 
 namespace vtol::plant {
 
 class RigidBodyPlant final : public Plant {
  public:
-  RigidBodyPlant(double mass_kg, double iyy_kgm2, double gravity_mps2, const Kinematics& start);
+  // With gear, the fore and aft tyres collide with the runway plane (height 0) through
+  // ODE contacts: a spring-damper normal force and Coulomb friction.
+  RigidBodyPlant(double mass_kg, double iyy_kgm2, double gravity_mps2, const Kinematics& start,
+                 const std::optional<tables::GearData>& gear = std::nullopt);
   ~RigidBodyPlant();
   RigidBodyPlant(const RigidBodyPlant&) = delete;
   RigidBodyPlant& operator=(const RigidBodyPlant&) = delete;
 
   Kinematics State() const override;
   PlaneResidual Residual() const override;
+  GroundContact Ground() const override { return ground_; }
 
   // Sets the body's mass (fuel burn, eq. 26); the pitch inertia stays that of Table B-I.
   void SetMass(double mass_kg) override;
@@ -33,8 +39,13 @@ class RigidBodyPlant final : public Plant {
 
  private:
   struct OdeObjects;
+  void CollideWithRunway(double dt_s);
+  GroundContact MeasureGround() const;
+
   std::unique_ptr<OdeObjects> ode_;
   double iyy_kgm2_;
+  std::optional<tables::GearData> gear_;
+  GroundContact ground_;
 };
 
 }  // namespace vtol::plant

@@ -13,6 +13,8 @@ SimModel LoadModel(const std::filesystem::path& data_dir) {
                                       t / "table_b4_rod_minus1500fpm.csv"}),
              fcs::LoadFcsGains(t / "figure4_fcs_gains.csv"),
              guidance::GuidanceSchedule::LoadTable3(t / "table3_stored_guidance.csv"),
+             guidance::LoadTable2(t / "table2_weights.csv"),
+             tables::LoadGear(t / "gear_assumed.csv"),
              {},
              {}};
   m.aero_constants = {m.vehicle.mass_kg, m.vehicle.iyy_kgm2, units::kGravity_mps2};

@@ -8,6 +8,8 @@
 #include "fcs/control_law.h"
 #include "fcs/gains.h"
 #include "guidance/schedule.h"
+#include "guidance/synthesis.h"
+#include "tables/gear.h"
 #include "tables/trim_table.h"
 #include "tables/vehicle.h"
 
@@ -18,6 +20,8 @@ struct SimModel {
   tables::TrimTable trim;               // Tables B-II..B-IV
   fcs::FcsGains gains;                  // Figure 4
   guidance::GuidanceSchedule schedule;  // Table 3 (or another schedule)
+  guidance::SynthesisWeights weights;   // Table 2
+  tables::GearData gear;                // our landing-gear estimate, for touchdown
   aero::NearTrimConstants aero_constants;
   fcs::ControlLimits limits;
 };

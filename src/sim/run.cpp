@@ -1,12 +1,17 @@
 #include "sim/run.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
 #include "sim/simulation.h"
 #include "tables/units.h"
 
 namespace vtol::sim {
 namespace {
 
-LogRow MakeRow(const SimState& state, const StepSignals& s) {
+LogRow MakeRow(const SimState& state, const StepSignals& s, const plant::Plant& plant) {
   using units::kDegPerRad;
   return {state.t_s,
           s.kin.x_m,
@@ -21,10 +26,12 @@ LogRow MakeRow(const SimState& state, const StepSignals& s) {
           state.mass_kg,
           s.command.vxc_mps,
           s.command.vzc_mps,
-          s.nominal.zn_m,
-          -s.nominal.zn_m,
+          s.guidance.zn_m,
+          -s.guidance.zn_m,
           s.v_air_mps.x,
-          s.v_air_mps.z};
+          s.v_air_mps.z,
+          s.guidance.xn_m,
+          plant.Ground().load_N};
 }
 
 void AccumulateLimits(const fcs::FcsOutput& c, const fcs::ControlLimits& lim, double dt,
@@ -64,18 +71,63 @@ const char* ToString(RunStatus status) {
   return "?";
 }
 
+namespace {
+
+// Watches the landing: the first contact, then the gear's worst, then rest.
+class TouchdownWatch {
+ public:
+  // Returns true once the helicopter is at rest on the runway.
+  bool Observe(const Simulation& sim, bool point_mass, double dc_min_cm) {
+    const plant::GroundContact g = sim.plant().Ground();
+    const plant::Kinematics& k = sim.signals().kin;
+    const double t = sim.state().t_s;
+    if (!report_ && g.touching) {
+      report_ = TouchdownReport{t, k.x_m, k.vz_mps, k.vx_mps, k.theta_rad * units::kDegPerRad};
+    }
+    if (!report_) return false;
+    report_->peak_gear_load_N = std::max(report_->peak_gear_load_N, g.load_N);
+    report_->max_penetration_m = std::max(report_->max_penetration_m, g.penetration_m);
+    report_->max_bounce_m = std::max(report_->max_bounce_m, g.clearance_m);
+    // A point mass stops where it meets the ground; the rigid body must settle, with the
+    // collective fully down.
+    const bool still = std::abs(k.vx_mps) < 0.01 && std::abs(k.vz_mps) < 0.01 &&
+                       std::abs(k.q_radps) < 1e-3 && sim.signals().controls.dc_cm <= dc_min_cm &&
+                       g.touching;
+    still_since_s_ = still ? std::min(still_since_s_, t) : INFINITY;
+    if (point_mass || t - still_since_s_ >= kRestHold_s) {
+      report_->rest_t_s = t;
+      return true;
+    }
+    return false;
+  }
+  const std::optional<TouchdownReport>& report() const { return report_; }
+
+ private:
+  static constexpr double kRestHold_s = 2.0;  // still for this long counts as at rest
+  std::optional<TouchdownReport> report_;
+  double still_since_s_ = INFINITY;
+};
+
+}  // namespace
+
 RunResult RunScene(const SimModel& model, const SceneDef& scene) {
   const double dt = scene.sim.dt_s;
   const double stop_x = scene.sim.stop_x_m;
+  const bool to_touchdown = scene.sim.stop == SceneDef::Sim::Stop::kTouchdown;
+  const bool point_mass = scene.sim.model != plant::PlantModel::kRigid;
   Simulation sim(model, scene);
   RunResult r;
   r.log.reserve(static_cast<std::size_t>(scene.sim.max_time_s / dt * 0.25));
-  r.log.push_back(MakeRow(sim.state(), sim.signals()));
+  r.log.push_back(MakeRow(sim.state(), sim.signals(), sim.plant()));
+  bool passed_stop_x = false;
+  TouchdownWatch watch;
   while (true) {
     if (sim.state().t_s >= scene.sim.max_time_s) {
       r.status = RunStatus::kTimeout;
-      r.reason = "did not reach x = " + std::to_string(stop_x) + " m within " +
-                 std::to_string(scene.sim.max_time_s) + " s";
+      r.reason = fmt::format(
+          "did not {} within {} s",
+          to_touchdown ? "land and come to rest" : fmt::format("reach x = {} m", stop_x),
+          scene.sim.max_time_s);
       break;
     }
     AccumulateLimits(sim.signals().controls, model.limits, dt, r.limits);
@@ -86,13 +138,16 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene) {
       break;
     }
     ++r.steps;
-    r.log.push_back(MakeRow(sim.state(), sim.signals()));
-    if (sim.signals().kin.x_m >= stop_x) {
+    r.log.push_back(MakeRow(sim.state(), sim.signals(), sim.plant()));
+    if (!passed_stop_x && sim.signals().kin.x_m >= stop_x) {
+      passed_stop_x = true;
       const LogRow& before = r.log[r.log.size() - 2];
-      r.terminal = Interpolate(before, r.log.back(), stop_x, model.schedule.At(stop_x));
-      break;
+      r.terminal = Interpolate(before, r.log.back(), stop_x, sim.guidance().approach.At(stop_x));
+      if (!to_touchdown) break;
     }
+    if (to_touchdown && watch.Observe(sim, point_mass, model.limits.dc_min_cm)) break;
   }
+  r.touchdown = watch.report();
   r.fuel_burned_kg = sim.state().fuel_burned_kg;
   return r;
 }

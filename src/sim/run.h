@@ -2,6 +2,7 @@
 // figures its summary reports.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,8 @@ namespace vtol::sim {
 struct LogRow {
   double t_s, x_m, z_m, h_m, vx_mps, vz_mps, theta_deg, q_dps, de_cm, dc_cm, mass_kg;
   double vxc_mps, vzc_mps, zn_m, hn_m, vx_air_mps, vz_air_mps;
+  double xn_m;         // the nominal's range (= x_m on the range-indexed law)
+  double gear_load_N;  // runway force on the gear (touchdown runs)
 };
 
 // Seconds each control spent on each travel limit.
@@ -29,11 +32,22 @@ struct TerminalState {
   TerminalErrors errors;  // against the schedule's nominal at x_m, signs as in Table 4
 };
 
+// The landing, for runs flown to touchdown: the state at the first runway contact, and
+// what the gear went through until the helicopter came to rest.
+struct TouchdownReport {
+  double t_s = 0, x_m = 0, vz_mps = 0, vx_mps = 0, theta_deg = 0;
+  double peak_gear_load_N = 0;   // 0 for the point-mass models, which have no gear
+  double max_penetration_m = 0;  // deepest tyre below the runway
+  double max_bounce_m = 0;       // highest tyre clearance after the first contact
+  double rest_t_s = 0;           // when it came to rest (the run's end)
+};
+
 struct RunResult {
   RunStatus status = RunStatus::kReachedStop;
-  std::string reason;       // why a run that did not reach the stop range ended
-  std::vector<LogRow> log;  // every step, and the terminal instant last
-  TerminalState terminal;   // valid when status == kReachedStop
+  std::string reason;                        // why a run that did not reach the stop range ended
+  std::vector<LogRow> log;                   // every step
+  TerminalState terminal;                    // at stop_x_m; valid when status == kReachedStop
+  std::optional<TouchdownReport> touchdown;  // runs flown to touchdown that landed
   LimitTimes limits;
   double fuel_burned_kg = 0;
   double outside_table_s = 0;  // time the look-up velocity lay outside Tables B-II..B-IV
@@ -41,7 +55,8 @@ struct RunResult {
 };
 
 // Flies the scene until x reaches scene.sim.stop_x_m (the terminal values are interpolated
-// to exactly that range), the state goes non-finite, or scene.sim.max_time_s passes.
+// to exactly that range) or, with stop = touchdown, until it has landed and come to rest;
+// or until the state goes non-finite or scene.sim.max_time_s passes.
 RunResult RunScene(const SimModel& model, const SceneDef& scene);
 
 const char* ToString(RunStatus status);

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "aero/near_trim.h"
+#include "guidance/nominal_trajectory.h"
+#include "guidance/synthesis.h"
 #include "plant/plant.h"
 #include "sim/wind.h"
 
@@ -37,12 +39,24 @@ struct SceneDef {
     aero::TrimVelocity trim_velocity = aero::TrimVelocity::kInertial;
   } aero;
 
+  struct Guidance {
+    enum class Schedule { kTable3, kSynthesized } schedule = Schedule::kTable3;
+    // Overrides of Table 2's weights for the synthesized schedule (eqs. 9-11).
+    std::optional<double> dz_f_m, dz_0_m, dvxc_0_mps, dvzc_0_mps;
+    // The time-indexed synthesis of the terminal phases (flown when stop = touchdown).
+    guidance::AxisWeights terminal_x{2.0, 0.5, 0.0};
+    guidance::AxisWeights terminal_z{1.0, 0.5, 0.0};
+  } guidance;
+
+  guidance::NominalParams nominal;  // Figure 5's path (synthesized schedule, terminal phases)
+
   struct Sim {
+    enum class Stop { kStartFlare, kTouchdown } stop = Stop::kStartFlare;
     plant::PlantModel model = plant::PlantModel::kRigid;
     double lag_time_constant_s = 1.0;  // tau of the point-mass-lag model
     double dt_s = 0.01;
-    double stop_x_m = -600;   // start-flare range
-    double max_time_s = 600;  // a run that has not reached stop_x_m by then fails
+    double stop_x_m = -600;   // start-flare range: terminal errors are taken here
+    double max_time_s = 600;  // a run that has not stopped by then fails
   } sim;
 
   std::optional<TerminalErrors> expect;  // the report's Table 4 values, if any

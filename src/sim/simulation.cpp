@@ -1,10 +1,12 @@
 #include "sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "plant/point_mass.h"
 #include "plant/rigid_body.h"
+#include "sim/guidance_setup.h"
 
 namespace vtol::sim {
 namespace {
@@ -24,14 +26,18 @@ std::unique_ptr<plant::Plant> MakePlant(const SimModel& model, const SceneDef& s
     case plant::PlantModel::kRigid:
       break;
   }
+  // The gear exists only where the run means to land.
+  std::optional<tables::GearData> gear;
+  if (scene.sim.stop == SceneDef::Sim::Stop::kTouchdown) gear = model.gear;
   return std::make_unique<plant::RigidBodyPlant>(ic.state.mass_kg, model.vehicle.iyy_kgm2,
-                                                 model.aero_constants.gravity_mps2, ic.kin);
+                                                 model.aero_constants.gravity_mps2, ic.kin, gear);
 }
 
 }  // namespace
 
-InitialCondition MakeInitialCondition(const SimModel& model, const SceneDef& scene) {
-  const guidance::GuidancePoint start = model.schedule.At(model.schedule.first_x_m());
+InitialCondition MakeInitialCondition(const SimModel& model, const SceneDef& scene,
+                                      const guidance::GuidanceModel& guidance) {
+  const guidance::GuidancePoint start = guidance.approach.At(guidance.approach.first_x_m());
   InitialCondition ic;
   ic.kin.x_m = start.x_m;
   ic.kin.z_m = start.zn_m - scene.initial.altitude_offset_m;
@@ -48,15 +54,17 @@ InitialCondition MakeInitialCondition(const SimModel& model, const SceneDef& sce
 }
 
 StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
-                            const plant::Kinematics& kin, const SimState& state) {
+                            const guidance::GuidanceModel& guidance, const plant::Kinematics& kin,
+                            const SimState& state) {
   StepSignals s;
   s.kin = kin;
   // Sense: the wind at this altitude and the air-relative velocity.
   s.wind = WindAt(scene.wind, -kin.z_m);
   s.v_air_mps = {kin.vx_mps - s.wind.wx_mps, kin.vz_mps - s.wind.wz_mps};
-  // Guidance, eqs. (16)-(17), from the schedule at the current range.
-  s.nominal = model.schedule.At(kin.x_m);
-  s.command = guidance::ComputeVelocityCommand(s.nominal, kin.z_m);
+  // Guidance, eqs. (16)-(17): on the schedule at the current range, or on the nominal at
+  // the current time once the terminal law flies.
+  s.guidance = guidance::EvaluateGuidance(guidance, state.guidance, state.t_s, kin.x_m, kin.z_m);
+  s.command = s.guidance.command;
   if (scene.sim.model != plant::PlantModel::kRigid) {
     s.loads.lookup = model.trim.Lookup(s.v_air_mps.x, s.v_air_mps.z);
     s.controls.de_cm = s.controls.de_unsaturated_cm = s.loads.lookup.trim.de_o_cm;
@@ -67,6 +75,23 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
   s.controls = fcs::EvaluateFcs(model.gains, model.limits, state.fcs,
                                 {s.command.vxc_mps, s.command.vzc_mps, kin.vx_mps, kin.vz_mps,
                                  kin.theta_rad, kin.q_radps, kin.z_m});
+  if (state.touchdown) {
+    // Weight on wheels: the integrators hold; the pitch loop of eqs. (30)-(31) follows an
+    // attitude command eased from the contact attitude to level (fore and aft tyres at one
+    // height), and the collective is lowered at a steady rate.
+    const auto& td = *state.touchdown;
+    const double since_s = state.t_s - td.t_s;
+    const double ease_rad = std::min(std::abs(td.theta_rad), kDerotationRate_radps * since_s);
+    const double theta_c_rad = td.theta_rad - std::copysign(ease_rad, td.theta_rad);
+    const double de_cm =
+        td.de_cm + model.gains.k_theta_cm_per_rad *
+                       (theta_c_rad - kin.theta_rad - model.gains.t_q_s * kin.q_radps);
+    s.controls.de_unsaturated_cm = de_cm;
+    s.controls.de_cm = std::clamp(de_cm, model.limits.de_min_cm, model.limits.de_max_cm);
+    s.controls.dc_cm = s.controls.dc_unsaturated_cm =
+        std::max(model.limits.dc_min_cm, td.dc_cm - kCollectiveLoweringRate_cm_per_s * since_s);
+    s.controls.rate = {};
+  }
   // Aerodynamics, eqs. (20)-(25).
   const bool trim_on_air = scene.aero.trim_velocity == aero::TrimVelocity::kAir;
   const aero::EarthVector v_inertial{kin.vx_mps, kin.vz_mps};
@@ -78,11 +103,20 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
 }
 
 Simulation::Simulation(const SimModel& model, const SceneDef& scene)
-    : Simulation(model, scene, MakeInitialCondition(model, scene)) {}
+    : Simulation(model, scene, BuildGuidance(model, scene)) {}
 
-Simulation::Simulation(const SimModel& model, const SceneDef& scene, const InitialCondition& ic)
-    : model_(model), scene_(scene), state_(ic.state), plant_(MakePlant(model, scene, ic)) {
-  signals_ = EvaluateSignals(model_, scene_, plant_->State(), state_);
+Simulation::Simulation(const SimModel& model, const SceneDef& scene,
+                       guidance::GuidanceModel guidance)
+    : Simulation(model, scene, guidance, MakeInitialCondition(model, scene, guidance)) {}
+
+Simulation::Simulation(const SimModel& model, const SceneDef& scene,
+                       guidance::GuidanceModel guidance, const InitialCondition& ic)
+    : model_(model),
+      scene_(scene),
+      guidance_(std::move(guidance)),
+      state_(ic.state),
+      plant_(MakePlant(model, scene, ic)) {
+  signals_ = EvaluateSignals(model_, scene_, guidance_, plant_->State(), state_);
 }
 
 bool Simulation::Step() {
@@ -112,7 +146,12 @@ bool Simulation::Step() {
     failure_ = why.str();
     return false;
   }
-  signals_ = EvaluateSignals(model_, scene_, kin, state_);
+  if (!state_.touchdown && plant_->Ground().touching) {
+    state_.touchdown = SimState::Touchdown{state_.t_s, signals_.controls.dc_cm,
+                                           signals_.controls.de_cm, kin.theta_rad};
+  }
+  state_.guidance = guidance::AdvanceGuidance(guidance_, state_.guidance, state_.t_s, kin.x_m);
+  signals_ = EvaluateSignals(model_, scene_, guidance_, kin, state_);
   return true;
 }
 

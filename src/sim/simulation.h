@@ -3,11 +3,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "aero/near_trim.h"
 #include "fcs/control_law.h"
-#include "guidance/schedule.h"
+#include "guidance/guidance_law.h"
 #include "plant/kinematics.h"
 #include "plant/plant.h"
 #include "sim/model.h"
@@ -16,11 +17,24 @@
 
 namespace vtol::sim {
 
+// Weight on wheels (our choices): how fast the collective is lowered once the gear is on
+// the runway, and how fast the pitch loop brings the attitude to the gear's level attitude.
+inline constexpr double kCollectiveLoweringRate_cm_per_s = 1.5;
+inline constexpr double kDerotationRate_radps = 0.035;  // 2 deg/s
+
 // What changes during a run besides the plant's own state (ODE holds the rigid body's).
 struct SimState {
   long steps = 0;  // steps taken; t_s = steps * dt, free of summation drift
   double t_s = 0;
-  fcs::FcsState fcs;          // integrators of eqs. (27)-(29)
+  fcs::FcsState fcs;                 // integrators of eqs. (27)-(29)
+  guidance::GuidanceState guidance;  // which guidance law is flying
+  // Set at the first runway contact: from then on the FCS integrators hold, the pitch loop
+  // lowers the nose onto the gear and the collective is lowered to its stop (weight on
+  // wheels; docs/MODEL.md).
+  struct Touchdown {
+    double t_s = 0, dc_cm = 0, de_cm = 0, theta_rad = 0;
+  };
+  std::optional<Touchdown> touchdown;
   double mass_kg = 0;         // eq. (26)
   double fuel_burned_kg = 0;  // integral of the fuel flow
 };
@@ -29,8 +43,8 @@ struct SimState {
 struct StepSignals {
   plant::Kinematics kin;
   Wind wind;
-  aero::EarthVector v_air_mps;  // inertial minus wind
-  guidance::GuidancePoint nominal;
+  aero::EarthVector v_air_mps;        // inertial minus wind
+  guidance::GuidanceOutput guidance;  // the commands and the nominal they steer to
   guidance::VelocityCommand command;
   fcs::FcsOutput controls;
   aero::NearTrimLoads loads;
@@ -42,14 +56,16 @@ struct InitialCondition {
   plant::Kinematics kin;
   SimState state;
 };
-InitialCondition MakeInitialCondition(const SimModel& model, const SceneDef& scene);
+InitialCondition MakeInitialCondition(const SimModel& model, const SceneDef& scene,
+                                      const guidance::GuidanceModel& guidance);
 
 // The stages of a step before the plant, as one pure function of model, scene and state.
 // For the point-mass models the FCS and the aero forces do not exist: the controls are
 // reported at their trim values for the current velocity, and the look-up still gives the
 // fuel flow and the attitude the point is shown at.
 StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
-                            const plant::Kinematics& kin, const SimState& state);
+                            const guidance::GuidanceModel& guidance, const plant::Kinematics& kin,
+                            const SimState& state);
 
 class Simulation {
  public:
@@ -62,13 +78,17 @@ class Simulation {
   const SimState& state() const { return state_; }
   const StepSignals& signals() const { return signals_; }  // at the current state
   const plant::Plant& plant() const { return *plant_; }
+  const guidance::GuidanceModel& guidance() const { return guidance_; }
   const std::string& failure() const { return failure_; }
 
  private:
-  Simulation(const SimModel& model, const SceneDef& scene, const InitialCondition& ic);
+  Simulation(const SimModel& model, const SceneDef& scene, guidance::GuidanceModel guidance);
+  Simulation(const SimModel& model, const SceneDef& scene, guidance::GuidanceModel guidance,
+             const InitialCondition& ic);
 
   const SimModel& model_;
   SceneDef scene_;
+  guidance::GuidanceModel guidance_;
   SimState state_;
   std::unique_ptr<plant::Plant> plant_;
   StepSignals signals_;

@@ -1,0 +1,54 @@
+#include "guidance/guidance_law.h"
+
+#include "tables/breakpoints.h"
+
+namespace vtol::guidance {
+
+TerminalGuidance MakeTerminalGuidance(const NominalTrajectory& nominal, double x_switch_m,
+                                      const AxisWeights& x, const AxisWeights& z) {
+  TerminalGuidance t{nominal, {}, {}, nominal.TimeAtRange(x_switch_m)};
+  const double duration_s = nominal.duration_s() - t.t_nominal_at_switch_s;
+  t.gains = SynthesizeTimeGains(x, z, duration_s, 0.1);
+  for (const auto& g : t.gains) t.gain_times_s.push_back(g.t_s);
+  return t;
+}
+
+GuidanceOutput EvaluateGuidance(const GuidanceModel& g, const GuidanceState& s, double t_s,
+                                double x_m, double z_m) {
+  GuidanceOutput out;
+  if (!s.terminal || !g.terminal) {
+    const GuidancePoint p = g.approach.At(x_m);
+    out.command = ComputeVelocityCommand(p, z_m);  // eqs. (16)-(17)
+    out.xn_m = x_m;
+    out.zn_m = p.zn_m;
+    out.vxn_mps = p.vxcn_mps;
+    out.vzn_mps = p.vzcn_mps;
+    out.cx_per_s = p.cvx_per_s;
+    out.cz_per_s = p.cvz_per_s;
+    return out;
+  }
+  const TerminalGuidance& term = *g.terminal;
+  const double since_switch_s = t_s - s.t_switch_s;
+  const NominalState n = term.nominal.AtTime(term.t_nominal_at_switch_s + since_switch_s);
+  const tables::Bracket b = tables::FindBracket(term.gain_times_s, since_switch_s);
+  const TimeGainSample& lo = term.gains[b.lower];
+  const TimeGainSample& hi = term.gains[std::min(b.lower + 1, term.gains.size() - 1)];
+  out.cx_per_s = tables::Lerp(lo.cx_per_s, hi.cx_per_s, b.fraction);
+  out.cz_per_s = tables::Lerp(lo.cz_per_s, hi.cz_per_s, b.fraction);
+  // The same law as eqs. (16)-(17), each axis fed back on its own position error.
+  out.command = {n.vx_mps - out.cx_per_s * (x_m - n.x_m), n.vz_mps - out.cz_per_s * (z_m - n.z_m)};
+  out.xn_m = n.x_m;
+  out.zn_m = n.z_m;
+  out.vxn_mps = n.vx_mps;
+  out.vzn_mps = n.vz_mps;
+  out.phase = n.phase;
+  return out;
+}
+
+GuidanceState AdvanceGuidance(const GuidanceModel& g, const GuidanceState& s, double t_s,
+                              double x_m) {
+  if (s.terminal || !g.terminal || x_m < g.approach.last_x_m()) return s;
+  return {true, t_s};
+}
+
+}  // namespace vtol::guidance

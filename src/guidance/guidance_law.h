@@ -1,0 +1,52 @@
+// The whole guidance: the range-indexed law of eqs. (16)-(17) on a schedule (Table 3 or
+// synthesized) down to start-flare, then, if the run goes on to touchdown, the same law
+// indexed by time along the nominal's terminal phases (flare, hold, final deceleration,
+// hover, vertical descent), where V_x -> 0 makes range useless as independent variable.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "guidance/nominal_trajectory.h"
+#include "guidance/schedule.h"
+#include "guidance/synthesis.h"
+
+namespace vtol::guidance {
+
+struct TerminalGuidance {
+  NominalTrajectory nominal;
+  std::vector<double> gain_times_s;  // from the switch
+  std::vector<TimeGainSample> gains;
+  double t_nominal_at_switch_s = 0;  // the nominal's time at the switch range
+};
+
+struct GuidanceModel {
+  GuidanceSchedule approach;                 // range-indexed, to its last point
+  std::optional<TerminalGuidance> terminal;  // time-indexed, after approach.last_x_m()
+};
+
+// Which law is flying; changes once, when the terminal law takes over.
+struct GuidanceState {
+  bool terminal = false;
+  double t_switch_s = 0;
+};
+
+struct GuidanceOutput {
+  VelocityCommand command;
+  double xn_m = 0, zn_m = 0, vxn_mps = 0, vzn_mps = 0;  // the nominal being flown to
+  double cx_per_s = 0, cz_per_s = 0;                    // feedback gains in use
+  int phase = -1;  // nominal phase index when time-indexed; -1 on the range-indexed law
+};
+
+TerminalGuidance MakeTerminalGuidance(const NominalTrajectory& nominal, double x_switch_m,
+                                      const AxisWeights& x, const AxisWeights& z);
+
+GuidanceOutput EvaluateGuidance(const GuidanceModel& g, const GuidanceState& s, double t_s,
+                                double x_m, double z_m);
+
+// The state after this instant: the terminal law takes over once x passes the approach
+// schedule's last range.
+GuidanceState AdvanceGuidance(const GuidanceModel& g, const GuidanceState& s, double t_s,
+                              double x_m);
+
+}  // namespace vtol::guidance

@@ -1,0 +1,127 @@
+#include "guidance/nominal_trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "io/input_error.h"
+
+namespace vtol::guidance {
+namespace {
+
+NominalState Evaluate(const NominalPhase& p, double t_s, int index) {
+  const double tau = std::clamp(t_s - p.t0_s, 0.0, p.duration_s);
+  return {p.t0_s + tau,
+          p.x0_m + p.vx0_mps * tau + 0.5 * p.ax_mps2 * tau * tau,
+          p.z0_m + p.vz0_mps * tau + 0.5 * p.az_mps2 * tau * tau,
+          p.vx0_mps + p.ax_mps2 * tau,
+          p.vz0_mps + p.az_mps2 * tau,
+          p.ax_mps2,
+          p.az_mps2,
+          index};
+}
+
+// Appends a phase starting where the previous one ends.
+void Append(std::vector<NominalPhase>& phases, const std::string& name, double duration_s,
+            double ax_mps2, double az_mps2) {
+  NominalPhase p;
+  p.name = name;
+  p.duration_s = duration_s;
+  p.ax_mps2 = ax_mps2;
+  p.az_mps2 = az_mps2;
+  if (!phases.empty()) {
+    const NominalPhase& prev = phases.back();
+    const NominalState end = Evaluate(prev, prev.t0_s + prev.duration_s, 0);
+    p.t0_s = end.t_s;
+    p.x0_m = end.x_m;
+    p.z0_m = end.z_m;
+    p.vx0_mps = end.vx_mps;
+    p.vz0_mps = end.vz_mps;
+  }
+  phases.push_back(p);
+}
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw InputError("nominal trajectory: " + what);
+}
+
+}  // namespace
+
+NominalTrajectory::NominalTrajectory(const NominalParams& p) : params_(p) {
+  const double v = p.cruise_vx_mps;
+  Require(v > 0 && p.hold_vx_mps > 0 && p.hold_vx_mps < v, "speeds must satisfy 0 < hold < cruise");
+  Require(p.start_x_m < p.transition_start_x_m && p.transition_start_x_m < p.transition_end_x_m,
+          "ranges must increase: start < transition start < transition end");
+  Require(
+      p.start_h_m > p.flare_start_h_m && p.flare_start_h_m > p.flare_end_h_m && p.flare_end_h_m > 0,
+      "heights must decrease: start > flare start > flare end > 0");
+  Require(p.glide_vz_mps > 0 && p.descent_vz_mps > 0 && p.descent_onset_accel_mps2 > 0,
+          "descent rates and the onset acceleration must be positive");
+
+  NominalPhase level;
+  level.name = "level";
+  level.x0_m = p.start_x_m;
+  level.z0_m = -p.start_h_m;
+  level.vx0_mps = v;
+  level.duration_s = (p.transition_start_x_m - p.start_x_m) / v;
+  phases_.push_back(level);
+  // Transition: V_z from 0 to the glide rate at constant acceleration over the given range.
+  const double t_transition = (p.transition_end_x_m - p.transition_start_x_m) / v;
+  Append(phases_, "transition", t_transition, 0, p.glide_vz_mps / t_transition);
+  // Glide to the flare height.
+  const double h_glide_start = -phases_.back().z0_m - 0.5 * p.glide_vz_mps * t_transition;
+  Require(h_glide_start > p.flare_start_h_m, "the transition ends below the flare height");
+  Append(phases_, "glide", (h_glide_start - p.flare_start_h_m) / p.glide_vz_mps, 0, 0);
+  // Flare: V_z to 0 over the height change at constant deceleration; the horizontal
+  // deceleration brings V_x to the hold speed at the same instant (our choice).
+  const double t_flare = 2 * (p.flare_start_h_m - p.flare_end_h_m) / p.glide_vz_mps;
+  Append(phases_, "flare", t_flare, -(v - p.hold_vx_mps) / t_flare, -p.glide_vz_mps / t_flare);
+  Append(phases_, "hold", p.hold_s, 0, 0);
+  // Final deceleration: uniform, from the hold speed to hover exactly over x = 0.
+  const double x_hold_end = phases_.back().x0_m + p.hold_vx_mps * p.hold_s;
+  Require(x_hold_end < 0, "the hold ends past the touchdown point");
+  const double t_final = 2 * (0 - x_hold_end) / p.hold_vx_mps;
+  Append(phases_, "final-deceleration", t_final, -p.hold_vx_mps / t_final, 0);
+  Append(phases_, "hover", p.hover_s, 0, 0);
+  // Vertical descent: accelerate to the descent rate, then hold it to the ground.
+  const double t_onset = p.descent_vz_mps / p.descent_onset_accel_mps2;
+  const double h_onset = 0.5 * p.descent_vz_mps * t_onset;
+  Require(h_onset < p.flare_end_h_m, "the descent onset is deeper than the hover height");
+  Append(phases_, "descent-onset", t_onset, 0, p.descent_onset_accel_mps2);
+  Append(phases_, "descent", (p.flare_end_h_m - h_onset) / p.descent_vz_mps, 0, 0);
+}
+
+double NominalTrajectory::duration_s() const {
+  return phases_.back().t0_s + phases_.back().duration_s;
+}
+
+int NominalTrajectory::PhaseIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < phases_.size(); ++i) {
+    if (phases_[i].name == name) return static_cast<int>(i);
+  }
+  throw std::out_of_range("no nominal phase named " + name);
+}
+
+NominalState NominalTrajectory::AtTime(double t_s) const {
+  std::size_t i = 0;
+  while (i + 1 < phases_.size() && t_s >= phases_[i + 1].t0_s) ++i;
+  return Evaluate(phases_[i], t_s, static_cast<int>(i));
+}
+
+double NominalTrajectory::TimeAtRange(double x_m) const {
+  // x(t) increases strictly until the hover; bisect on it.
+  double lo = 0, hi = phases_[PhaseIndex("hover")].t0_s;
+  if (x_m <= AtTime(lo).x_m) return lo;
+  if (x_m >= AtTime(hi).x_m) return hi;
+  for (int k = 0; k < 80; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (AtTime(mid).x_m < x_m ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+NominalState NominalTrajectory::AtRange(double x_m) const {
+  return AtTime(TimeAtRange(x_m));
+}
+
+}  // namespace vtol::guidance

@@ -1,0 +1,67 @@
+// The nominal approach of TR-64 Figure 5, from x = -3500 m to touchdown, as a chain of
+// constant-acceleration phases: level flight, a constant-vertical-acceleration transition
+// to the glide path, the constant-rate descent, the flare (constant vertical and
+// horizontal accelerations) levelling off, the hold at 5 m/s, a final deceleration to
+// hover above x = 0, a hover, and the vertical descent to touchdown. Position and velocity
+// are continuous at every boundary. Values the report does not give are derived so the
+// path is continuous and ends at x = 0, h = 0 (docs/MODEL.md lists them).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace vtol::guidance {
+
+struct NominalParams {
+  double start_x_m = -3500;
+  double start_h_m = 250;
+  double cruise_vx_mps = 25;
+  double transition_start_x_m = -3000;
+  double transition_end_x_m = -2600;
+  double glide_vz_mps = 2.5;  // -0.1 rad flight path at 25 m/s (V_z positive descending)
+  double flare_start_h_m = 30;
+  double flare_end_h_m = 10;
+  double hold_vx_mps = 5;
+  double hold_s = 20;
+  double hover_s = 5;                     // our choice: settle over the spot before descending
+  double descent_vz_mps = 0.3;            // our choice: vertical descent rate to touchdown
+  double descent_onset_accel_mps2 = 0.1;  // our choice: from hover to the descent rate
+};
+
+// One constant-acceleration piece: the state at its start, and its accelerations.
+struct NominalPhase {
+  std::string name;
+  double t0_s = 0, duration_s = 0;
+  double x0_m = 0, z0_m = 0, vx0_mps = 0, vz0_mps = 0;  // z down, V_z descending
+  double ax_mps2 = 0, az_mps2 = 0;
+};
+
+struct NominalState {
+  double t_s = 0, x_m = 0, z_m = 0, vx_mps = 0, vz_mps = 0, ax_mps2 = 0, az_mps2 = 0;
+  int phase = 0;  // index into NominalTrajectory::phases()
+};
+
+class NominalTrajectory {
+ public:
+  // Throws InputError if the parameters admit no continuous path ending at x = 0.
+  explicit NominalTrajectory(const NominalParams& p = {});
+
+  NominalState AtTime(double t_s) const;  // clamps to [0, end]
+  // For the range-indexed part (x increases strictly until hover): the state where the
+  // path passes x_m; clamps outside [start, hover].
+  NominalState AtRange(double x_m) const;
+
+  const std::vector<NominalPhase>& phases() const { return phases_; }
+  const NominalParams& params() const { return params_; }
+  double duration_s() const;
+  // The time the path reaches x = x_m (range-indexed part).
+  double TimeAtRange(double x_m) const;
+  // Index of the first phase named `name`; throws std::out_of_range if none.
+  int PhaseIndex(const std::string& name) const;
+
+ private:
+  NominalParams params_;
+  std::vector<NominalPhase> phases_;
+};
+
+}  // namespace vtol::guidance

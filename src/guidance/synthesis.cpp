@@ -1,0 +1,102 @@
+#include "guidance/synthesis.h"
+
+#include <cmath>
+
+#include "io/input_error.h"
+#include "tables/quantities.h"
+
+namespace vtol::guidance {
+namespace {
+
+// G B^-1 G^T of eq. (14) at range x: G = (-V_zcn, V_xcn)/V_xcn^2 (eq. 5),
+// B^-1 = (x_f - x_i) diag(dVxc0^2, dVzc0^2) (eq. 11).
+double Gbg(const NominalTrajectory& n, const SynthesisWeights& w, double span_m, double x_m) {
+  const NominalState s = n.AtRange(x_m);
+  const double vx = s.vx_mps, vz = s.vz_mps;
+  return span_m * (vz * vz * w.dvxc_0_mps * w.dvxc_0_mps + vx * vx * w.dvzc_0_mps * w.dvzc_0_mps) /
+         (vx * vx * vx * vx);
+}
+
+}  // namespace
+
+SynthesisWeights LoadTable2(const std::filesystem::path& path) {
+  const auto q = tables::ReadQuantities(
+      path, {{"dz_f", "m"}, {"dz_0", "m"}, {"dVxc_0", "m/s"}, {"dVzc_0", "m/s"}});
+  SynthesisWeights w{q.at("dz_f"), q.at("dz_0"), q.at("dVxc_0"), q.at("dVzc_0")};
+  if (!(w.dz_f_m > 0 && w.dz_0_m > 0 && w.dvxc_0_mps > 0 && w.dvzc_0_mps > 0)) {
+    throw InputError(path, 0, "every weighting parameter must be positive");
+  }
+  return w;
+}
+
+std::vector<RangeGainSample> SynthesizeRangeGains(const NominalTrajectory& nominal,
+                                                  const SynthesisWeights& w, double x_i_m,
+                                                  double x_f_m, double dx_m) {
+  const double span = x_f_m - x_i_m;
+  const double a = 1.0 / (span * w.dz_0_m * w.dz_0_m);                                   // eq. (10)
+  auto dsdx = [&](double x, double s) { return Gbg(nominal, w, span, x) * s * s - a; };  // (14)
+  const int n = static_cast<int>(std::ceil(span / dx_m));
+  const double h = span / n;
+  std::vector<RangeGainSample> out(static_cast<std::size_t>(n) + 1);
+  double s = 1.0 / (w.dz_f_m * w.dz_f_m);  // eqs. (9), (15)
+  for (int i = n; i >= 0; --i) {
+    const double x = x_i_m + h * i;
+    const NominalState ns = nominal.AtRange(x);
+    const double vx = ns.vx_mps, vz = ns.vz_mps;
+    RangeGainSample& g = out[static_cast<std::size_t>(i)];
+    g.x_m = x;
+    g.s = s;
+    g.cvx_per_s = -span * vz * w.dvxc_0_mps * w.dvxc_0_mps / (vx * vx) * s;  // eq. (18)
+    g.cvz_per_s = span * w.dvzc_0_mps * w.dvzc_0_mps / vx * s;  // eq. (19), sign of (13)
+    if (i == 0) break;
+    // One RK4 step backward, from x to x - h.
+    const double k1 = dsdx(x, s);
+    const double k2 = dsdx(x - h / 2, s - h / 2 * k1);
+    const double k3 = dsdx(x - h / 2, s - h / 2 * k2);
+    const double k4 = dsdx(x - h, s - h * k3);
+    s -= h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return out;
+}
+
+GuidanceSchedule MakeSynthesizedSchedule(const NominalTrajectory& nominal,
+                                         const std::vector<RangeGainSample>& gains) {
+  std::vector<GuidancePoint> points;
+  points.reserve(gains.size());
+  for (const RangeGainSample& g : gains) {
+    const NominalState s = nominal.AtRange(g.x_m);
+    points.push_back({g.x_m, s.z_m, s.vx_mps, s.vz_mps, g.cvx_per_s, g.cvz_per_s});
+  }
+  return GuidanceSchedule::FromPoints(std::move(points), "synthesized schedule");
+}
+
+std::vector<TimeGainSample> SynthesizeTimeGains(const AxisWeights& x, const AxisWeights& z,
+                                                double duration_s, double dt_s) {
+  struct Axis {
+    double a, b, s;
+  };
+  auto make = [duration_s](const AxisWeights& w) {
+    const double a = 1.0 / (duration_s * w.dp_0_m * w.dp_0_m);
+    const double b = 1.0 / (duration_s * w.du_0_mps * w.du_0_mps);
+    return Axis{a, b, w.dp_f_m > 0 ? 1.0 / (w.dp_f_m * w.dp_f_m) : 0.0};
+  };
+  Axis ax = make(x), az = make(z);
+  const int n = std::max(1, static_cast<int>(std::ceil(duration_s / dt_s)));
+  const double h = duration_s / n;
+  std::vector<TimeGainSample> out(static_cast<std::size_t>(n) + 1);
+  for (int i = n; i >= 0; --i) {
+    out[static_cast<std::size_t>(i)] = {h * i, ax.s / ax.b, az.s / az.b};
+    if (i == 0) break;
+    for (Axis* axis : {&ax, &az}) {  // RK4 backward in time
+      auto f = [axis](double s) { return s * s / axis->b - axis->a; };
+      const double k1 = f(axis->s);
+      const double k2 = f(axis->s - h / 2 * k1);
+      const double k3 = f(axis->s - h / 2 * k2);
+      const double k4 = f(axis->s - h * k3);
+      axis->s -= h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+  }
+  return out;
+}
+
+}  // namespace vtol::guidance

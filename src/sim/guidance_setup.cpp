@@ -1,0 +1,35 @@
+#include "sim/guidance_setup.h"
+
+namespace vtol::sim {
+
+guidance::SynthesisWeights SceneWeights(const SimModel& model, const SceneDef& scene) {
+  guidance::SynthesisWeights w = model.weights;
+  const auto& g = scene.guidance;
+  if (g.dz_f_m) w.dz_f_m = *g.dz_f_m;
+  if (g.dz_0_m) w.dz_0_m = *g.dz_0_m;
+  if (g.dvxc_0_mps) w.dvxc_0_mps = *g.dvxc_0_mps;
+  if (g.dvzc_0_mps) w.dvzc_0_mps = *g.dvzc_0_mps;
+  return w;
+}
+
+guidance::GuidanceModel BuildGuidance(const SimModel& model, const SceneDef& scene) {
+  const bool synthesized = scene.guidance.schedule == SceneDef::Guidance::Schedule::kSynthesized;
+  const bool to_touchdown = scene.sim.stop == SceneDef::Sim::Stop::kTouchdown;
+  if (!synthesized && !to_touchdown) return {model.schedule, std::nullopt};
+
+  const guidance::NominalTrajectory nominal(scene.nominal);
+  const double x_flare_m = nominal.phases()[nominal.PhaseIndex("flare")].x0_m;
+  guidance::GuidanceModel g{model.schedule, std::nullopt};
+  if (synthesized) {
+    const auto gains = guidance::SynthesizeRangeGains(
+        nominal, SceneWeights(model, scene), scene.nominal.start_x_m, x_flare_m, kSynthesisStep_m);
+    g.approach = guidance::MakeSynthesizedSchedule(nominal, gains);
+  }
+  if (to_touchdown) {
+    g.terminal = guidance::MakeTerminalGuidance(
+        nominal, g.approach.last_x_m(), scene.guidance.terminal_x, scene.guidance.terminal_z);
+  }
+  return g;
+}
+
+}  // namespace vtol::sim

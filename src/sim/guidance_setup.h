@@ -1,0 +1,21 @@
+// The guidance a scene flies, built once per run from the model's tables and the scene's
+// settings: Table 3 or the synthesized schedule for the approach, and the time-indexed
+// terminal law when the scene flies on to touchdown.
+#pragma once
+
+#include "guidance/guidance_law.h"
+#include "sim/model.h"
+#include "sim/scene.h"
+
+namespace vtol::sim {
+
+// Table 2's weights with the scene's overrides.
+guidance::SynthesisWeights SceneWeights(const SimModel& model, const SceneDef& scene);
+
+// Throws InputError if the scene's nominal parameters admit no path.
+guidance::GuidanceModel BuildGuidance(const SimModel& model, const SceneDef& scene);
+
+// Range spacing of the synthesized schedule and of its Riccati integration.
+inline constexpr double kSynthesisStep_m = 1.0;
+
+}  // namespace vtol::sim
