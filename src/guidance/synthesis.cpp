@@ -1,5 +1,6 @@
 #include "guidance/synthesis.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/input_error.h"
@@ -70,11 +71,32 @@ GuidanceSchedule MakeSynthesizedSchedule(const NominalTrajectory& nominal,
   return GuidanceSchedule::FromPoints(std::move(points), "synthesized schedule");
 }
 
+namespace {
+
+struct Axis {
+  double a, b, s;  // weights of the axis and its Riccati variable
+};
+
+// RK4 backward over h on dS/dt = S^2/B - A. A heavy terminal weight makes the equation stiff
+// near t_f (rate 2S/B), so the step is cut to keep RK4 well inside its stability region.
+void StepBackward(Axis& axis, double h) {
+  auto f = [&axis](double s) { return s * s / axis.b - axis.a; };
+  double left = h;
+  while (left > 0) {
+    const double sub = std::min(left, 0.1 * axis.b / (2 * std::abs(axis.s) + 1e-300));
+    const double k1 = f(axis.s);
+    const double k2 = f(axis.s - sub / 2 * k1);
+    const double k3 = f(axis.s - sub / 2 * k2);
+    const double k4 = f(axis.s - sub * k3);
+    axis.s -= sub / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    left -= sub;
+  }
+}
+
+}  // namespace
+
 std::vector<TimeGainSample> SynthesizeTimeGains(const AxisWeights& x, const AxisWeights& z,
                                                 double duration_s, double dt_s) {
-  struct Axis {
-    double a, b, s;
-  };
   auto make = [duration_s](const AxisWeights& w) {
     const double a = 1.0 / (duration_s * w.dp_0_m * w.dp_0_m);
     const double b = 1.0 / (duration_s * w.du_0_mps * w.du_0_mps);
@@ -87,14 +109,7 @@ std::vector<TimeGainSample> SynthesizeTimeGains(const AxisWeights& x, const Axis
   for (int i = n; i >= 0; --i) {
     out[static_cast<std::size_t>(i)] = {h * i, ax.s / ax.b, az.s / az.b};
     if (i == 0) break;
-    for (Axis* axis : {&ax, &az}) {  // RK4 backward in time
-      auto f = [axis](double s) { return s * s / axis->b - axis->a; };
-      const double k1 = f(axis->s);
-      const double k2 = f(axis->s - h / 2 * k1);
-      const double k3 = f(axis->s - h / 2 * k2);
-      const double k4 = f(axis->s - h * k3);
-      axis->s -= h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-    }
+    for (Axis* axis : {&ax, &az}) StepBackward(*axis, h);
   }
   return out;
 }
