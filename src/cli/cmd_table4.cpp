@@ -73,7 +73,7 @@ void PrintTable(const std::vector<sim::SceneDef>& scenes, const std::vector<sim:
   fmt::print("dh [m], dVx [m/s], dVz [m/s]; limits: seconds each control held a stop\n\n");
   const std::string second = other ? other_name : "ours - report";
   fmt::print("{:>3}  {:<20} | {:>25} | {:>25} | {:>25} | {}\n", "run", "scene", "report",
-             "ours (rigid)", second, "limits held [s]");
+             "ours (rigid, table3)", second, "limits held [s]");
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const sim::SceneDef& s = scenes[i];
     const sim::TerminalErrors& rep = *s.expect;
@@ -81,6 +81,27 @@ void PrintTable(const std::vector<sim::SceneDef>& scenes, const std::vector<sim:
                s.name.substr(0, 20), rep.dh_m, rep.dvx_mps, rep.dvz_mps, ErrorsText(rigid[i]),
                other ? ErrorsText((*other)[i]) : DifferenceText(rigid[i], rep),
                LimitsText(rigid[i].limits));
+  }
+}
+
+void PrintTouchdowns(const std::vector<sim::SceneDef>& scenes,
+                     const std::vector<sim::RunResult>& results, const std::string& name) {
+  fmt::print("\nTouchdown ({}): at first contact, and the gear until at rest\n\n", name);
+  fmt::print("{:>3}  {:<20} | {:>8} {:>8} {:>8} {:>8} | {:>10} {:>8} {:>8}\n", "run", "scene",
+             "x [m]", "Vz [m/s]", "Vx [m/s]", "theta", "peak load", "depth", "bounce");
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const auto& r = results[i];
+    if (!r.touchdown) {
+      fmt::print(
+          "{:>3}  {:<20} | ({})\n", scenes[i].report_run, scenes[i].name.substr(0, 20),
+          r.status == sim::RunStatus::kReachedStop ? "no touchdown" : sim::ToString(r.status));
+      continue;
+    }
+    const auto& t = *r.touchdown;
+    fmt::print("{:>3}  {:<20} | {:8.2f} {:8.3f} {:8.3f} {:7.2f}° | {:8.1f}kN {:6.1f}cm {:6.1f}cm\n",
+               scenes[i].report_run, scenes[i].name.substr(0, 20), t.x_m, t.vz_mps, t.vx_mps,
+               t.theta_deg, t.peak_gear_load_N / 1000, t.max_penetration_m * 100,
+               t.max_bounce_m * 100);
   }
 }
 
@@ -115,19 +136,29 @@ int Table4(const Table4Options& o) {
       o.scenes_dir.empty() ? data / "scenes" : std::filesystem::path(o.scenes_dir));
   for (auto& s : scenes) o.overrides.ApplyTo(s);
   const sim::SimModel model = sim::LoadModel(data);
-  // The rigid body always flies; --model adds the chosen point-mass model beside it.
-  const plant::PlantModel other_model = scenes.front().sim.model;
-  for (auto& s : scenes) s.sim.model = plant::PlantModel::kRigid;
-  const std::vector<sim::RunResult> results = sim::RunScenes(model, scenes, o.jobs);
-  std::vector<sim::RunResult> other;
-  const std::string other_name = io::ToString(other_model);
-  if (other_model != plant::PlantModel::kRigid) {
-    std::vector<sim::SceneDef> other_scenes = scenes;
-    for (auto& s : other_scenes) s.sim.model = other_model;
-    other = sim::RunScenes(model, other_scenes, o.jobs);
+  // The rigid body on Table 3's schedule always flies; --model and --schedule add their
+  // variant beside it.
+  const std::vector<sim::SceneDef> variant = scenes;
+  for (auto& s : scenes) {
+    s.sim.model = plant::PlantModel::kRigid;
+    s.guidance.schedule = sim::SceneDef::Guidance::Schedule::kTable3;
   }
+  const std::vector<sim::RunResult> results = sim::RunScenes(model, scenes, o.jobs);
+  std::string other_name;
+  if (variant.front().sim.model != plant::PlantModel::kRigid) {
+    other_name = io::ToString(variant.front().sim.model);
+  }
+  if (variant.front().guidance.schedule == sim::SceneDef::Guidance::Schedule::kSynthesized) {
+    other_name += other_name.empty() ? "synthesized" : ", synthesized";
+  }
+  std::vector<sim::RunResult> other;
+  if (!other_name.empty()) other = sim::RunScenes(model, variant, o.jobs);
   const auto* other_ptr = other.empty() ? nullptr : &other;
   PrintTable(scenes, results, other_ptr, other_name);
+  if (scenes.front().sim.stop == sim::SceneDef::Sim::Stop::kTouchdown) {
+    PrintTouchdowns(scenes, results, "rigid, table3");
+    if (other_ptr) PrintTouchdowns(scenes, *other_ptr, other_name);
+  }
   if (!o.json_path.empty()) {
     io::WriteFileAtomically(o.json_path,
                             MakeJson(scenes, results, other_ptr, other_name).dump(2) + "\n");

@@ -15,6 +15,7 @@ inline constexpr int kExitBadInput = 2;  // bad scene, table or log file; bad op
 void AddRunCommand(CLI::App& app, int* exit_code);
 void AddTable4Command(CLI::App& app, int* exit_code);
 void AddCompareCommand(CLI::App& app, int* exit_code);
+void AddGainsCommand(CLI::App& app, int* exit_code);
 void AddTrimCommand(CLI::App& app, int* exit_code);
 void AddPlotCommand(CLI::App& app, int* exit_code);
 #ifdef VTOL_HAVE_RENDER
