@@ -65,11 +65,25 @@ TEST(Cli, LogEveryThinsTheLogAndKeepsTheLastRow) {
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const char* cmd : {"--help", "run --help", "table4 --help"}) {
+  for (const char* cmd : {"--help", "run --help", "table4 --help", "compare --help", "gains --help",
+                          "trim --help", "plot --help"}) {
     const auto r = RunVtolsim(cmd);
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd << "\n" << r.output;
   }
+}
+
+TEST(Cli, GainsPrintsTable3BesideTheSynthesisAndWritesJson) {
+  TempDir tmp;
+  const auto r = RunVtolsim("gains --at -3200,-1000 --json " + (tmp.path() / "g.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(ReadFile(tmp.path() / "g.json"));
+  ASSERT_EQ(j["points"].size(), 9u);  // Table 3's seven ranges and the two asked for
+  EXPECT_EQ(j["points"][0]["x_m"], -3500.0);
+  EXPECT_NEAR(j["points"][0]["c_vz_per_s"].get<double>(), 0.0085, 0.02 * 0.0085);
+  EXPECT_EQ(j["points"][0]["table3"]["c_vz_per_s"], 0.0085);
+  EXPECT_TRUE(j["points"][8]["table3"].is_null());
+  EXPECT_EQ(RunVtolsim("gains --at -100").exit_code, 2);  // beyond start-flare
 }
 
 TEST(Cli, Table4WritesItsJson) {

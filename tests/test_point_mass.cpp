@@ -104,7 +104,8 @@ TEST(Cli, Table4WithAPointMassModelPrintsBothSideBySide) {
   TempDir tmp;
   const auto r = RunVtolsim("table4 --model point-mass --json " + (tmp.path() / "t.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("ours (rigid)"), std::string::npos);
+  EXPECT_NE(r.output.find("ours (rigid, table3)"), std::string::npos);
+  EXPECT_NE(r.output.find("point-mass"), std::string::npos);
   const auto j = nlohmann::json::parse(ReadFile(tmp.path() / "t.json"));
   EXPECT_TRUE(j["runs"][0]["models"].contains("point-mass"));
   EXPECT_TRUE(j["runs"][0]["ours"].contains("dh_m"));
