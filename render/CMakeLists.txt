@@ -13,6 +13,7 @@ add_library(vtol_render STATIC
   camera.cpp
   flight_log.cpp
   font.cpp
+  frame_farm.cpp
   frame_renderer.cpp
   frame_times.cpp
   frame_writer.cpp

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/atomic_output.h"
+#include "render/frame_farm.h"
 #include "render/frame_times.h"
 #include "render/frame_writer.h"
 #include "render/png_sequence.h"
@@ -66,8 +67,12 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
   config.font_file = options.font_file;
   config.overlay = options.overlay;
   config.rotor_rev_per_s = options.rotor_rev_per_s;
-  FrameRenderer renderer(config);
   const StripChart chart(log);
+  // Renderers first: a missing asset fails before any output or ffmpeg exists.
+  FrameFarm farm(config, options.render_threads, schedule.frame_count,
+                 [&](FrameRenderer& renderer, int64_t i, Image* out) {
+                   renderer.Render(SampleAt(log, schedule.TimeOf(i)), options.camera, &chart, out);
+                 });
 
   std::unique_ptr<AtomicOutput> video_out, frames_out;
   std::unique_ptr<VideoEncoder> encoder;
@@ -97,7 +102,7 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
     FrameWriter writer(sinks);
     Image frame;
     for (int64_t i = 0; i < schedule.frame_count; ++i) {
-      renderer.Render(SampleAt(log, schedule.TimeOf(i)), options.camera, &chart, &frame);
+      farm.Next(&frame);
       writer.Submit(&frame);
       if (options.progress) progress.Update(i + 1);
     }
@@ -111,7 +116,7 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
   stats.frames = schedule.frame_count;
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.fps = static_cast<double>(stats.frames) / std::max(stats.wall_s, 1e-9);
-  stats.gl = renderer.gl_description();
+  stats.gl = farm.gl_description();
   if (options.progress) progress.Finish(stats.frames);
   return stats;
 }

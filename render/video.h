@@ -45,6 +45,7 @@ struct VideoOptions {
   int crf = 20;                   // x264 constant-rate factor
   std::string preset = "veryfast";
   bool overlay = true;
+  int render_threads = 2;        // renderers on alternate frames (see frame_farm.h)
   double rotor_rev_per_s = 1.5;  // shown rotor speed; see RendererConfig
   bool progress = true;          // progress on stderr
 };

@@ -22,6 +22,7 @@ struct RenderArgs {
   std::string assets;
   std::string ffmpeg = "ffmpeg";
   int samples = 4;
+  int threads = 2;
   int crf = 20;
   std::string preset = "veryfast";
   bool no_overlay = false;
@@ -47,6 +48,7 @@ int RunRender(const RenderArgs& args) {
   if (!args.assets.empty()) options.asset_dir = args.assets;
   options.ffmpeg = args.ffmpeg;
   options.samples = args.samples;
+  options.render_threads = args.threads;
   options.crf = args.crf;
   options.preset = args.preset;
   options.overlay = !args.no_overlay;
@@ -90,6 +92,9 @@ void AddRenderCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--ffmpeg", args->ffmpeg, "ffmpeg program (name on PATH or path)")
       ->capture_default_str();
   cmd->add_option("--samples", args->samples, "MSAA samples per pixel (1 = none)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
+  cmd->add_option("--threads", args->threads, "Renderers drawing alternate frames")
       ->capture_default_str()
       ->check(CLI::Range(1, 16));
   cmd->add_option("--crf", args->crf, "x264 quality (lower: better, bigger)")

@@ -82,6 +82,30 @@ TEST(Video, FramesDirectoryGetsNumberedPngs) {
   EXPECT_EQ(dir.EntryCount(), 1u);
 }
 
+TEST(Video, FramesDoNotDependOnTheNumberOfRenderThreads) {
+  ScratchDir dir;
+  const FlightLog log = MakeSyntheticApproach(-600.0, 0.1);
+  VideoOptions options = SmallVideo("");
+  options.end_x_m = -1996.0;  // 5 frames
+  for (const int threads : {1, 3}) {
+    options.frames_dir = dir / ("threads" + std::to_string(threads));
+    options.render_threads = threads;
+    RenderVideo(log, options);
+  }
+  for (int i = 0; i < 5; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", i);
+    std::ifstream a(dir / "threads1" / name, std::ios::binary),
+        b(dir / "threads3" / name, std::ios::binary);
+    const std::string bytes_a((std::istreambuf_iterator<char>(a)),
+                              std::istreambuf_iterator<char>());
+    const std::string bytes_b((std::istreambuf_iterator<char>(b)),
+                              std::istreambuf_iterator<char>());
+    EXPECT_FALSE(bytes_a.empty()) << name;
+    EXPECT_TRUE(bytes_a == bytes_b) << name;
+  }
+}
+
 TEST(Video, AbsentFfmpegFailsBeforeRendering) {
   ScratchDir dir;
   VideoOptions options = SmallVideo(dir / "out.mp4");
