@@ -3,9 +3,16 @@
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "io/input_error.h"
 #include "io/run_outputs.h"
 #include "io/scene_file.h"
+#include "plot/gnuplot_process.h"
+#include "plot/run_plots.h"
+#include "sim/guidance_setup.h"
 #include "sim/run.h"
+#ifdef VTOL_HAVE_RENDER
+#include "render/video.h"
+#endif
 
 namespace vtol::cli {
 namespace {
@@ -14,9 +21,27 @@ struct RunOptions {
   std::string scene_path;
   std::string out_dir;
   int log_every = 1;
+  bool no_plots = false;
+  std::string video_path;
+  std::string camera = "chase";
   SceneOverrides overrides;
   DataOption data;
 };
+
+#ifdef VTOL_HAVE_RENDER
+void RenderRunVideo(const std::filesystem::path& run_dir, const RunOptions& o) {
+  render::VideoOptions v;
+  v.video_path = o.video_path;
+  v.camera = render::ParseCameraKind(o.camera).value_or(render::CameraKind::kChase);
+  try {
+    const render::RenderStats stats = render::RenderVideo(run_dir, v);
+    fmt::print("  video {}: {} frames in {:.1f} s ({:.1f} frames/s)\n", o.video_path, stats.frames,
+               stats.wall_s, stats.fps);
+  } catch (const render::Error& e) {
+    throw InputError(std::string("video: ") + e.what());
+  }
+}
+#endif
 
 void PrintResult(const sim::SceneDef& scene, const sim::RunResult& r,
                  const std::filesystem::path& out) {
@@ -48,10 +73,18 @@ int Run(const RunOptions& o) {
   sim::SceneDef scene = io::LoadScene(o.scene_path);
   o.overrides.ApplyTo(scene);
   const sim::SimModel model = sim::LoadModel(o.data.Resolve());
+  if (!o.no_plots) plot::CheckGnuplot({});  // fail before flying, not after
   const sim::RunResult result = sim::RunScene(model, scene);
   const std::filesystem::path out = o.out_dir.empty() ? "runs/" + scene.name : o.out_dir;
   io::WriteRunDirectory(out, scene, result, o.log_every);
   PrintResult(scene, result, out);
+  if (!o.no_plots) {
+    const auto files = plot::WriteRunPlots(out, sim::BuildGuidance(model, scene).approach);
+    fmt::print("  plots: {} files (altitude, vx, vz, approach; .png and .svg)\n", files.size());
+  }
+#ifdef VTOL_HAVE_RENDER
+  if (!o.video_path.empty()) RenderRunVideo(out, o);
+#endif
   return result.status == sim::RunStatus::kReachedStop ? kExitOk : kExitFailure;
 }
 
@@ -67,6 +100,14 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--out", opts->out_dir, "Output directory (default: runs/<scene name>)");
   cmd->add_option("--log-every", opts->log_every, "Log every N-th step (the last always)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-plots", opts->no_plots,
+                "Skip the plots (DIR/altitude, vx, vz, approach .png/.svg; they need gnuplot)");
+#ifdef VTOL_HAVE_RENDER
+  cmd->add_option("--video", opts->video_path,
+                  "Also render the approach to this MP4 (OSMesa + ffmpeg; see vtolsim render)");
+  cmd->add_option("--camera", opts->camera, "Camera of the video: chase, side, tower, cockpit")
+      ->check(CLI::IsMember({"chase", "side", "tower", "cockpit"}));
+#endif
   opts->overrides.AddTo(cmd);
   opts->data.AddTo(cmd);
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Run(*opts); }); });
