@@ -1,6 +1,7 @@
 // vtolsim plot: the report's figures from our runs and from its tables, drawn by gnuplot.
 #include <fmt/core.h>
 
+#include <cmath>
 #include <map>
 
 #include "cli/commands.h"
@@ -11,6 +12,7 @@
 #include "plot/run_plots.h"
 #include "plot/table4_plots.h"
 #include "plot/trim_plots.h"
+#include "sim/guidance_setup.h"
 #include "sim/model.h"
 
 namespace vtol::cli {
@@ -69,7 +71,25 @@ int Plot(const PlotCommandOptions& o) {
   }
   const fs::path out = o.out_dir;
   if (o.tables) Report(plot::WriteTrimPlots(out, model.trim, options), out);
-  if (o.nominal) Report(plot::WriteNominalPlots(out, model.schedule, {}, {}, options), out);
+  if (o.nominal) {
+    // Beside Table 3: the synthesized schedule (eqs. 14, 18-19) and the whole nominal of
+    // Figure 5 down to touchdown, sampled in time.
+    const guidance::NominalTrajectory nominal;
+    const double x_flare_m = nominal.phases()[nominal.PhaseIndex("flare")].x0_m;
+    const guidance::GuidanceSchedule synthesized = guidance::MakeSynthesizedSchedule(
+        nominal, guidance::SynthesizeRangeGains(nominal, model.weights, nominal.params().start_x_m,
+                                                x_flare_m, sim::kSynthesisStep_m));
+    plot::NominalPath path{"nominal to touchdown (synthesis)", {}, {}, {}};
+    for (double t = 0; t <= nominal.duration_s(); t += 0.5) {
+      const guidance::NominalState n = nominal.AtTime(t);
+      path.x_m.push_back(n.x_m);
+      path.h_m.push_back(-n.z_m);
+      path.speed_mps.push_back(std::hypot(n.vx_mps, n.vz_mps));
+    }
+    Report(plot::WriteNominalPlots(out, model.schedule, {&synthesized, "synthesized (eq. 14)"},
+                                   path, options),
+           out);
+  }
   if (!o.table4_json.empty()) {
     const std::map<std::string, plot::RunLog> logs =
         o.runs_dir.empty() ? std::map<std::string, plot::RunLog>{}

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
@@ -10,6 +11,7 @@
 #include "io/input_error.h"
 #include "io/run_outputs.h"
 #include "io/scene_file.h"
+#include "plot/table4_plots.h"
 #include "sim/batch.h"
 
 namespace vtol::cli {
@@ -18,6 +20,7 @@ namespace {
 struct Table4Options {
   std::string json_path;
   std::string scenes_dir;
+  std::string plots_dir;
   int jobs = 0;
   SceneOverrides overrides;
   DataOption data;
@@ -159,10 +162,23 @@ int Table4(const Table4Options& o) {
     PrintTouchdowns(scenes, results, "rigid, table3");
     if (other_ptr) PrintTouchdowns(scenes, *other_ptr, other_name);
   }
-  if (!o.json_path.empty()) {
-    io::WriteFileAtomically(o.json_path,
+  std::filesystem::path json_path = o.json_path;
+  if (json_path.empty() && !o.plots_dir.empty()) json_path = o.plots_dir + "/table4.json";
+  if (!json_path.empty()) {
+    if (!json_path.parent_path().empty())
+      std::filesystem::create_directories(json_path.parent_path());
+    io::WriteFileAtomically(json_path,
                             MakeJson(scenes, results, other_ptr, other_name).dump(2) + "\n");
-    fmt::print("\nwrote {}\n", o.json_path);
+    fmt::print("\nwrote {}\n", json_path.string());
+  }
+  if (!o.plots_dir.empty()) {
+    std::map<std::string, plot::RunLog> logs;
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      logs.emplace(scenes[i].name, plot::RunLog::FromRows(results[i].log));
+    }
+    const auto files = plot::WriteTable4Plots(o.plots_dir, json_path, logs, model.schedule);
+    fmt::print("wrote {} plot files into {} (table4_errors, table4_altitude)\n", files.size(),
+               o.plots_dir);
   }
   const bool all_ok = std::all_of(results.begin(), results.end(), [](const auto& r) {
     return r.status == sim::RunStatus::kReachedStop;
@@ -179,6 +195,9 @@ void AddTable4Command(CLI::App& app, int* exit_code) {
   cmd->add_option("--json", opts->json_path, "Also write the comparison as JSON to FILE");
   cmd->add_option("--scenes", opts->scenes_dir, "Scenes directory (default: <data>/scenes)");
   cmd->add_option("--jobs,-j", opts->jobs, "Parallel runs (default: one per core)");
+  cmd->add_option("--plots", opts->plots_dir,
+                  "Also draw a contact sheet of every run and a bar chart of the terminal errors "
+                  "beside the report's into DIR (needs gnuplot)");
   opts->overrides.AddTo(cmd);
   opts->data.AddTo(cmd);
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Table4(*opts); }); });
