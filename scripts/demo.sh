@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's main job: install what is missing, build, and run the demo approach —
-# Table 4 side by side with the report (both readings of eqs. 24-25), the demo run's log
-# and summary, its plots and its video when those parts are built. Outputs go to out/.
+# Table 4 side by side with the report (both readings of eqs. 24-25) with its plots, the
+# report's figures, the demo run's log, summary and plots, and its approach video.
+# Outputs go to out/. The video takes about 5 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/install-deps.sh"
@@ -9,10 +10,12 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 vtolsim="$root/build/src/cli/vtolsim"
 out="$root/out"
 mkdir -p "$out"
-"$vtolsim" table4 --json "$out/table4.json"
+"$vtolsim" table4 --json "$out/table4.json" --plots "$out/table4"
 echo
 "$vtolsim" table4 --trim-velocity air --json "$out/table4-air.json"
 echo
-"$vtolsim" run "$root/scenes/demo.toml" --out "$out/demo"
+"$vtolsim" plot --nominal --tables --out "$out/figures"
+echo
+"$vtolsim" run "$root/scenes/demo.toml" --out "$out/demo" --video "$out/demo/approach.mp4"
 echo
 echo "outputs in $out"
