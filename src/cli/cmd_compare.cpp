@@ -1,6 +1,5 @@
 // vtolsim compare SCENE.toml: the scene flown by every plant model, compared along range.
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -82,17 +81,11 @@ int Compare(const CompareOptions& o) {
   const std::vector<sim::MaxDifference> worst = sim::MaxDifferences(c);
 
   const fs::path out = o.out_dir.empty() ? "runs/compare-" + base.name : o.out_dir;
-  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
-  const fs::path tmp =
-      out.parent_path() / fmt::format(".{}.tmp-{}", out.filename().string(), getpid());
-  std::error_code ignored;
-  fs::remove_all(tmp, ignored);
   nlohmann::json summary = {{"scene", base.name}, {"models", nlohmann::json::array()}};
-  try {
-    fs::create_directory(tmp);
+  io::WriteDirectoryAtomically(out, [&](const fs::path& tmp) {
     for (std::size_t m = 0; m < results.size(); ++m) {
       io::WriteRunDirectory(tmp / io::ToString(kModels[m]), scenes[m], results[m], 1);
-      nlohmann::json entry = io::MakeSummary(scenes[m], results[m]);
+      const nlohmann::json entry = io::MakeSummary(scenes[m], results[m]);
       summary["models"].push_back(
           {{"model", io::ToString(kModels[m])},
            {"status", entry["status"]},
@@ -102,12 +95,7 @@ int Compare(const CompareOptions& o) {
     }
     WriteCompareCsv(tmp / "compare.csv", c);
     std::ofstream(tmp / "compare.json", std::ios::binary) << summary.dump(2) << '\n';
-    fs::remove_all(out);
-    fs::rename(tmp, out);
-  } catch (...) {
-    fs::remove_all(tmp, ignored);
-    throw;
-  }
+  });
 
   fmt::print(
       "{}: terminal errors at x = {} m and the largest differences from the rigid body "

@@ -116,27 +116,32 @@ void WriteFileAtomically(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-void WriteRunDirectory(const fs::path& dir, const sim::SceneDef& scene,
-                       const sim::RunResult& result, int log_every) {
+void WriteDirectoryAtomically(const fs::path& dir,
+                              const std::function<void(const fs::path& tmp)>& fill) {
   if (!dir.parent_path().empty()) fs::create_directories(dir.parent_path());
   const fs::path tmp = TemporarySibling(dir);
   std::error_code ignored;
   fs::remove_all(tmp, ignored);
   try {
     fs::create_directory(tmp);
-    {
-      std::ofstream log(tmp / "log.csv", std::ios::binary);
-      WriteLogCsv(log, result.log, log_every);
-      std::ofstream summary(tmp / "summary.json", std::ios::binary);
-      summary << MakeSummary(scene, result).dump(2) << '\n';
-      if (!log || !summary) throw std::runtime_error("cannot write into " + tmp.string());
-    }
+    fill(tmp);
     fs::remove_all(dir);
     fs::rename(tmp, dir);
   } catch (...) {
     fs::remove_all(tmp, ignored);
     throw;
   }
+}
+
+void WriteRunDirectory(const fs::path& dir, const sim::SceneDef& scene,
+                       const sim::RunResult& result, int log_every) {
+  WriteDirectoryAtomically(dir, [&](const fs::path& tmp) {
+    std::ofstream log(tmp / "log.csv", std::ios::binary);
+    WriteLogCsv(log, result.log, log_every);
+    std::ofstream summary(tmp / "summary.json", std::ios::binary);
+    summary << MakeSummary(scene, result).dump(2) << '\n';
+    if (!log || !summary) throw std::runtime_error("cannot write into " + tmp.string());
+  });
 }
 
 }  // namespace vtol::io

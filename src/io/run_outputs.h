@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -24,6 +25,11 @@ nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& res
 // place (replacing an earlier run's directory); on any failure nothing is left behind.
 void WriteRunDirectory(const std::filesystem::path& dir, const sim::SceneDef& scene,
                        const sim::RunResult& result, int log_every);
+
+// Creates a temporary sibling of `dir`, lets `fill` write into it, and renames it into
+// place (replacing an earlier `dir`); if `fill` throws, nothing is left behind.
+void WriteDirectoryAtomically(const std::filesystem::path& dir,
+                              const std::function<void(const std::filesystem::path& tmp)>& fill);
 
 // Writes `text` to `path` through a temporary file and a rename.
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
