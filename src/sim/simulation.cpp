@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "fcs/weight_on_wheels.h"
 #include "plant/point_mass.h"
 #include "plant/rigid_body.h"
 #include "sim/guidance_setup.h"
@@ -76,21 +77,8 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
                                 {s.command.vxc_mps, s.command.vzc_mps, kin.vx_mps, kin.vz_mps,
                                  kin.theta_rad, kin.q_radps, kin.z_m});
   if (state.touchdown) {
-    // Weight on wheels: the integrators hold; the pitch loop of eqs. (30)-(31) follows an
-    // attitude command eased from the contact attitude to level (fore and aft tyres at one
-    // height), and the collective is lowered at a steady rate.
-    const auto& td = *state.touchdown;
-    const double since_s = state.t_s - td.t_s;
-    const double ease_rad = std::min(std::abs(td.theta_rad), kDerotationRate_radps * since_s);
-    const double theta_c_rad = td.theta_rad - std::copysign(ease_rad, td.theta_rad);
-    const double de_cm =
-        td.de_cm + model.gains.k_theta_cm_per_rad *
-                       (theta_c_rad - kin.theta_rad - model.gains.t_q_s * kin.q_radps);
-    s.controls.de_unsaturated_cm = de_cm;
-    s.controls.de_cm = std::clamp(de_cm, model.limits.de_min_cm, model.limits.de_max_cm);
-    s.controls.dc_cm = s.controls.dc_unsaturated_cm =
-        std::max(model.limits.dc_min_cm, td.dc_cm - kCollectiveLoweringRate_cm_per_s * since_s);
-    s.controls.rate = {};
+    s.controls = fcs::WeightOnWheelsControls(model.gains, model.limits, *state.touchdown, state.t_s,
+                                             kin.theta_rad, kin.q_radps);
   }
   // Aerodynamics, eqs. (20)-(25).
   const bool trim_on_air = scene.aero.trim_velocity == aero::TrimVelocity::kAir;
@@ -147,8 +135,12 @@ bool Simulation::Step() {
     return false;
   }
   if (!state_.touchdown && plant_->Ground().touching) {
-    state_.touchdown = SimState::Touchdown{state_.t_s, signals_.controls.dc_cm,
-                                           signals_.controls.de_cm, kin.theta_rad};
+    fcs::WeightOnWheels w;
+    w.contact_t_s = state_.t_s;
+    w.contact_theta_rad = kin.theta_rad;
+    w.contact_de_cm = signals_.controls.de_cm;
+    w.contact_dc_cm = signals_.controls.dc_cm;
+    state_.touchdown = w;
   }
   state_.guidance = guidance::AdvanceGuidance(guidance_, state_.guidance, state_.t_s, kin.x_m);
   signals_ = EvaluateSignals(model_, scene_, guidance_, kin, state_);

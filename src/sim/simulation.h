@@ -8,6 +8,7 @@
 
 #include "aero/near_trim.h"
 #include "fcs/control_law.h"
+#include "fcs/weight_on_wheels.h"
 #include "guidance/guidance_law.h"
 #include "plant/kinematics.h"
 #include "plant/plant.h"
@@ -17,24 +18,14 @@
 
 namespace vtol::sim {
 
-// Weight on wheels (our choices): how fast the collective is lowered once the gear is on
-// the runway, and how fast the pitch loop brings the attitude to the gear's level attitude.
-inline constexpr double kCollectiveLoweringRate_cm_per_s = 1.5;
-inline constexpr double kDerotationRate_radps = 0.035;  // 2 deg/s
-
 // What changes during a run besides the plant's own state (ODE holds the rigid body's).
 struct SimState {
   long steps = 0;  // steps taken; t_s = steps * dt, free of summation drift
   double t_s = 0;
   fcs::FcsState fcs;                 // integrators of eqs. (27)-(29)
   guidance::GuidanceState guidance;  // which guidance law is flying
-  // Set at the first runway contact: from then on the FCS integrators hold, the pitch loop
-  // lowers the nose onto the gear and the collective is lowered to its stop (weight on
-  // wheels; docs/MODEL.md).
-  struct Touchdown {
-    double t_s = 0, dc_cm = 0, de_cm = 0, theta_rad = 0;
-  };
-  std::optional<Touchdown> touchdown;
+  // Set at the first runway contact: from then on the weight-on-wheels controls fly.
+  std::optional<fcs::WeightOnWheels> touchdown;
   double mass_kg = 0;         // eq. (26)
   double fuel_burned_kg = 0;  // integral of the fuel flow
 };
