@@ -10,8 +10,11 @@
 #include "cli/common.h"
 #include "io/run_outputs.h"
 #include "io/scene_file.h"
+#include "plot/compare_plots.h"
+#include "plot/gnuplot_process.h"
 #include "sim/batch.h"
 #include "sim/compare.h"
+#include "sim/guidance_setup.h"
 
 namespace vtol::cli {
 namespace {
@@ -25,6 +28,7 @@ struct CompareOptions {
   std::string scene_path;
   std::string out_dir;
   double step_m = 10;
+  bool no_plots = false;
   SceneOverrides overrides;
   DataOption data;
 };
@@ -69,6 +73,7 @@ int Compare(const CompareOptions& o) {
   sim::SceneDef base = io::LoadScene(o.scene_path);
   o.overrides.ApplyTo(base);
   const sim::SimModel model = sim::LoadModel(o.data.Resolve());
+  if (!o.no_plots) plot::CheckGnuplot({});  // fail before flying, not after
   std::vector<sim::SceneDef> scenes;
   for (auto m : kModels) {
     scenes.push_back(base);
@@ -116,6 +121,10 @@ int Compare(const CompareOptions& o) {
   }
   fmt::print("\nwrote {}/ (compare.csv, compare.json, and each model's log.csv, summary.json)\n",
              out.string());
+  if (!o.no_plots) {
+    plot::WriteComparePlots(out, sim::BuildGuidance(model, base).approach);
+    fmt::print("plots: {}/compare.png, .svg\n", out.string());
+  }
   return kExitOk;
 }
 
@@ -131,6 +140,7 @@ void AddCompareCommand(CLI::App& app, int* exit_code) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", opts->out_dir, "Output directory (default: runs/compare-<scene name>)");
+  cmd->add_flag("--no-plots", opts->no_plots, "Skip DIR/compare.png and .svg (they need gnuplot)");
   cmd->add_option("--step", opts->step_m, "Range spacing of compare.csv [m]")
       ->check(CLI::Range(0.1, 500.0));
   opts->overrides.AddTo(cmd, /*with_model=*/false);
