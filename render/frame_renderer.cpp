@@ -1,5 +1,6 @@
 #include "render/frame_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -46,6 +47,33 @@ Mat4f ShadowMatrix(const Vec3f& sun_dir, float plane_y) {
   m(2, 1) = -kz;
   m(2, 3) = kz * plane_y;
   return m;
+}
+
+// The part of the screen (normalized device coordinates) where the sky can show: the
+// screen square clipped to the half-plane above a line a little below the horizon. The
+// world direction through NDC (x, y) is forward + x right_scaled + y up_scaled, so its
+// height dir.y is linear in x and y; a pixel is kept where dir.y > -margin |dir|, made
+// conservative with the largest |dir| on the screen. The terrain (a 60 km square, its
+// edge >= 26 km from the approach) covers everything below that line, so the sky,
+// shaded per pixel at infinite depth, need not be rasterized over the ground.
+std::vector<Vec2f> SkyPolygon(const Vec3f& forward, const Vec3f& right_scaled,
+                              const Vec3f& up_scaled, float eye_height_m) {
+  const float margin = std::max(eye_height_m, 0.0f) / 20000.0f + 0.01f;
+  const float max_length =
+      std::sqrt(forward.squaredNorm() + right_scaled.squaredNorm() + up_scaled.squaredNorm());
+  const auto height = [&](const Vec2f& p) {
+    return forward.y() + p.x() * right_scaled.y() + p.y() * up_scaled.y() + margin * max_length;
+  };
+  const std::vector<Vec2f> square = {Vec2f(-1, -1), Vec2f(1, -1), Vec2f(1, 1), Vec2f(-1, 1)};
+  std::vector<Vec2f> kept;
+  for (size_t i = 0; i < square.size(); ++i) {
+    const Vec2f& a = square[i];
+    const Vec2f& b = square[(i + 1) % square.size()];
+    const float ha = height(a), hb = height(b);
+    if (ha >= 0.0f) kept.push_back(a);
+    if ((ha >= 0.0f) != (hb >= 0.0f)) kept.push_back(a + (b - a) * (ha / (ha - hb)));
+  }
+  return kept;  // 0 (looking at the ground only), 3, 4 or 5 corners
 }
 
 ModelData LoadAsset(const std::filesystem::path& dir, const char* name) {
@@ -182,11 +210,19 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   const Vec3f up = camera.view.block<1, 3>(1, 0).transpose();
   const Vec3f forward = -camera.view.block<1, 3>(2, 0).transpose();
   r.sky_program.Set("u_forward", forward);
-  r.sky_program.Set("u_right_scaled", Vec3f(right / camera.projection(0, 0)));
-  r.sky_program.Set("u_up_scaled", Vec3f(up / camera.projection(1, 1)));
-  glBindVertexArray(r.empty_vao.get());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
+  const Vec3f right_scaled = right / camera.projection(0, 0);
+  const Vec3f up_scaled = up / camera.projection(1, 1);
+  r.sky_program.Set("u_right_scaled", right_scaled);
+  r.sky_program.Set("u_up_scaled", up_scaled);
+  const std::vector<Vec2f> sky = SkyPolygon(forward, right_scaled, up_scaled, camera.eye_m.y());
+  if (sky.size() >= 3) {
+    static const char* const kCorners[5] = {"u_corner0", "u_corner1", "u_corner2", "u_corner3",
+                                            "u_corner4"};
+    for (size_t i = 0; i < 5; ++i) r.sky_program.Set(kCorners[i], sky[std::min(i, sky.size() - 1)]);
+    glBindVertexArray(r.empty_vao.get());
+    glDrawArrays(GL_TRIANGLE_FAN, 0, static_cast<GLsizei>(sky.size()));
+    glBindVertexArray(0);
+  }
   glDepthFunc(GL_GREATER);
   glDepthMask(GL_TRUE);
 

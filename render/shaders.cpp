@@ -112,10 +112,13 @@ void main() {
 )";
 
 const char* const kSkyVertex = R"(#version 330 core
+// A fan of up to five corners in normalized device coordinates: the part of the screen
+// above (and a little below) the horizon, where the terrain cannot reach.
+uniform vec2 u_corner0, u_corner1, u_corner2, u_corner3, u_corner4;
 out vec2 v_ndc;
 void main() {
-  // One triangle covering the screen, from the vertex index alone.
-  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
+  vec2 corners[5] = vec2[5](u_corner0, u_corner1, u_corner2, u_corner3, u_corner4);
+  vec2 p = corners[gl_VertexID];
   v_ndc = p;
   gl_Position = vec4(p, 0.0, 1.0);  // depth 0: infinitely far (reversed Z)
 }
