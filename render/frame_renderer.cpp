@@ -174,7 +174,7 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
     p.Set("u_haze_color", light.haze_color);
   };
 
-  // Opaque geometry: airfield, then the helicopter.
+  // Opaque geometry: the helicopter, then the airfield.
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);
@@ -191,13 +191,14 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   r.scene_program.Set("u_noise", 1);
   r.scene_program.Set("u_fields", 2);
   r.ground_textures.Bind(1, 2);
-  r.airfield.Draw(r.scene_program, Mat4f::Identity(), {}, DrawPass::kOpaque);
+  // The helicopter first: the ground behind it then fails the depth test before shading.
   if (camera.inside_aircraft) {
     // From the pilot's seat: the panel, window frames and rotors, not the hull around.
     r.helicopter.Draw(r.scene_program, aircraft_to_world, rotors, DrawPass::kInterior);
   } else {
     r.helicopter.Draw(r.scene_program, aircraft_to_world, rotors, DrawPass::kOpaque);
   }
+  r.airfield.Draw(r.scene_program, Mat4f::Identity(), {}, DrawPass::kOpaque, &view_projection);
 
   // Sky where nothing opaque was drawn: its depth, 0, equals only the cleared value.
   glDepthFunc(GL_EQUAL);

@@ -1,6 +1,9 @@
 #include "render/gpu_model.h"
 
+#include <cmath>
+#include <limits>
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include "render/error.h"
@@ -28,6 +31,32 @@ void Append(const MeshData& mesh, const Mat4f& transform, CpuBatch* batch) {
   }
   for (const unsigned index : mesh.indices) batch->indices.push_back(base + index);
 }
+
+constexpr float kCell_m = 1000.0f;  // ground cells of static geometry, for culling
+
+}  // namespace
+
+// True when every corner of the batch's box is beyond one and the same clip plane.
+bool GpuModel::OutsideFrustum(const Mat4f& clip_from_model, const Batch& batch) {
+  int outside[5] = {0, 0, 0, 0, 0};  // left, right, bottom, top, behind the eye
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec4f p(corner & 1 ? batch.box_max.x() : batch.box_min.x(),
+                  corner & 2 ? batch.box_max.y() : batch.box_min.y(),
+                  corner & 4 ? batch.box_max.z() : batch.box_min.z(), 1.0f);
+    const Vec4f c = clip_from_model * p;
+    outside[0] += c.x() < -c.w();
+    outside[1] += c.x() > c.w();
+    outside[2] += c.y() < -c.w();
+    outside[3] += c.y() > c.w();
+    outside[4] += c.w() <= 0.0f;
+  }
+  for (const int count : outside) {
+    if (count == 8) return true;
+  }
+  return false;
+}
+
+namespace {
 
 int SurfaceKind(const std::string& material_name) {
   // The shader adds procedural detail to these broad surfaces (fields, pavement texture),
@@ -71,11 +100,17 @@ GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& anima
     }
   }
 
-  std::map<std::pair<int, unsigned>, CpuBatch> cpu;  // (slot, material) -> geometry
+  // (slot, material, cell) -> geometry. Static nodes are grouped by the ground cell their
+  // origin is in, so that batches outside the view can be culled; the helicopter's nodes
+  // all fall in one cell.
+  std::map<std::tuple<int, unsigned, int, int>, CpuBatch> cpu;
   for (size_t i = 0; i < n; ++i) {
+    const Vec3f origin = relative[i].block<3, 1>(0, 3);
+    const int cell_x = slot[i] < 0 ? static_cast<int>(std::floor(origin.x() / kCell_m)) : 0;
+    const int cell_z = slot[i] < 0 ? static_cast<int>(std::floor(origin.z() / kCell_m)) : 0;
     for (const unsigned m : model.nodes[i].meshes) {
       const MeshData& mesh = model.meshes[m];
-      Append(mesh, relative[i], &cpu[{slot[i], mesh.material}]);
+      Append(mesh, relative[i], &cpu[{slot[i], mesh.material, cell_x, cell_z}]);
     }
   }
   for (const MaterialData& material : materials_)
@@ -84,8 +119,15 @@ GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& anima
   for (const auto& [key, geometry] : cpu) {
     if (geometry.indices.empty()) continue;
     Batch batch;
-    batch.animated_slot = key.first;
-    batch.material = key.second;
+    batch.animated_slot = std::get<0>(key);
+    batch.material = std::get<1>(key);
+    batch.box_min = Vec3f::Constant(std::numeric_limits<float>::infinity());
+    batch.box_max = -batch.box_min;
+    for (size_t v = 0; v + 5 < geometry.vertices.size(); v += 6) {
+      const Vec3f p(geometry.vertices[v], geometry.vertices[v + 1], geometry.vertices[v + 2]);
+      batch.box_min = batch.box_min.cwiseMin(p);
+      batch.box_max = batch.box_max.cwiseMax(p);
+    }
     batch.index_count = static_cast<GLsizei>(geometry.indices.size());
     triangle_count_ += geometry.indices.size() / 3;
     glBindVertexArray(batch.vao.get());
@@ -108,7 +150,8 @@ GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& anima
 }
 
 void GpuModel::Draw(const ShaderProgram& program, const Mat4f& model_to_world,
-                    const std::vector<Mat4f>& animated, DrawPass pass) const {
+                    const std::vector<Mat4f>& animated, DrawPass pass,
+                    const Mat4f* view_projection) const {
   for (const Batch& batch : batches_) {
     const MaterialData& material = materials_[batch.material];
     const bool translucent = material.alpha < 0.999f;
@@ -122,6 +165,7 @@ void GpuModel::Draw(const ShaderProgram& program, const Mat4f& model_to_world,
       const auto s = static_cast<size_t>(batch.animated_slot);
       model = model * animated_base_[s] * (s < animated.size() ? animated[s] : Mat4f::Identity());
     }
+    if (view_projection != nullptr && OutsideFrustum(*view_projection * model, batch)) continue;
     program.Set("u_model", model);
     program.Set("u_color", material.color_linear);
     program.Set("u_alpha", material.alpha);

@@ -1,7 +1,8 @@
 // GpuModel: a ModelData uploaded to GL for drawing. Static geometry is baked into model
-// space and merged into one batch per material (the airfield's ~2000 tree instances become
-// a handful of draw calls); each named animated node keeps its own batches, drawn with an
-// extra transform supplied per frame (the rotors' spin).
+// space and merged into one batch per material and square cell of the ground (the
+// airfield's ~2000 tree instances become a few dozen draw calls, and the cells outside the
+// view are skipped); each named animated node keeps its own batches, drawn with an extra
+// transform supplied per frame (the rotors' spin).
 #pragma once
 
 #include <string>
@@ -27,8 +28,11 @@ class GpuModel {
   // Draws the batches of `pass` with `program` in use. model_to_world places the model;
   // animated[i] is applied in the frame of animated_nodes[i] (identity: at rest). Sets
   // u_model and the material uniforms u_color, u_alpha, u_emissive, u_roughness, u_surface.
+  // With view_projection given, batches whose bounding box lies wholly outside the view
+  // frustum are skipped (culled on the CPU: llvmpipe's vertex work runs on one thread).
   void Draw(const ShaderProgram& program, const Mat4f& model_to_world,
-            const std::vector<Mat4f>& animated, DrawPass pass) const;
+            const std::vector<Mat4f>& animated, DrawPass pass,
+            const Mat4f* view_projection = nullptr) const;
 
   size_t triangle_count() const { return triangle_count_; }
 
@@ -39,8 +43,11 @@ class GpuModel {
     GlBuffer indices;
     GLsizei index_count = 0;
     unsigned material = 0;
-    int animated_slot = -1;  // -1: static
+    int animated_slot = -1;                                  // -1: static
+    Vec3f box_min = Vec3f::Zero(), box_max = Vec3f::Zero();  // model (or slot) space
   };
+  static bool OutsideFrustum(const Mat4f& clip_from_model, const Batch& batch);
+
   std::vector<Batch> batches_;
   std::vector<MaterialData> materials_;
   std::vector<int> surface_kind_;     // per material: 0 plain, 1 terrain, 2 pavement

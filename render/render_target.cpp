@@ -27,11 +27,14 @@ RenderTarget::RenderTarget(int width_px, int height_px, int samples)
                 std::to_string(samples));
   }
   // Float depth with reversed Z (see math.h) for uniform precision out to the horizon.
+  // Mesa rounds a request for 1 sample up to its smallest multisample count (4 on
+  // llvmpipe): 1 means single-sampled storage.
+  const GLsizei storage_samples = samples > 1 ? samples : 0;
   glBindRenderbuffer(GL_RENDERBUFFER, draw_color_.get());
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width_px, height_px);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, storage_samples, GL_RGBA8, width_px, height_px);
   glBindRenderbuffer(GL_RENDERBUFFER, draw_depth_.get());
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT32F, width_px,
-                                   height_px);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, storage_samples, GL_DEPTH_COMPONENT32F,
+                                   width_px, height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.get());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                             draw_color_.get());
