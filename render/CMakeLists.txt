@@ -11,6 +11,7 @@ set(VTOL_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEP
 add_library(vtol_render STATIC
   atomic_output.cpp
   camera.cpp
+  edge_smoothing.cpp
   flight_log.cpp
   font.cpp
   frame_farm.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "render/edge_smoothing.h"
 #include "render/error.h"
 #include "render/font.h"
 #include "render/gl.h"
@@ -117,6 +118,9 @@ struct FrameRenderer::Impl {
   RenderTarget target;
   OverlayPainter painter;
   GroundTextures ground_textures;
+  std::vector<SkipRect> overlay_rects;  // left alone by the edge smoothing
+  std::vector<float> luma_scratch;
+  std::vector<uint8_t> copy_scratch;
   GlVertexArray empty_vao;  // the sky triangle needs a bound VAO but no attributes
   Lighting lighting;
 };
@@ -249,12 +253,16 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
 
+  r.overlay_rects.clear();
   if (r.config.overlay) {
     r.painter.Begin(w, h);
-    DrawOverlay(&r.painter, sample, chart, camera_name, w, h);
+    DrawOverlay(&r.painter, sample, chart, camera_name, w, h, &r.overlay_rects);
     r.painter.Flush();
   }
   r.target.ResolveInto(out);
+  if (r.config.samples == 1 && r.config.smooth_edges) {
+    SmoothEdges(out, r.overlay_rects, &r.luma_scratch, &r.copy_scratch);
+  }
 }
 
 }  // namespace vtol::render

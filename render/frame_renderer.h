@@ -20,7 +20,11 @@ std::filesystem::path DefaultFontFile();
 struct RendererConfig {
   int width_px = 1280;
   int height_px = 720;
-  int samples = 4;  // MSAA samples per pixel (1 = none); llvmpipe offers up to 4
+  // MSAA samples per pixel; llvmpipe offers 1 or 4. With 1 (the default) the edges are
+  // smoothed on the CPU after read-back (FXAA, render/edge_smoothing.h): 4x MSAA doubles
+  // llvmpipe's cost of the whole frame.
+  int samples = 1;
+  bool smooth_edges = true;                             // the FXAA pass, with 1 sample only
   std::filesystem::path asset_dir = DefaultAssetDir();  // helicopter.glb, airfield.glb
   std::filesystem::path font_file = DefaultFontFile();
   bool overlay = true;  // text panel and strip chart

@@ -34,7 +34,13 @@ float OverlayTextPx(int height_px) {
 }
 
 void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const StripChart* chart,
-                 const std::string& camera_name, int width_px, int height_px) {
+                 const std::string& camera_name, int width_px, int height_px,
+                 std::vector<SkipRect>* covered) {
+  const auto cover = [&](float x0, float y0, float x1, float y1) {
+    if (covered == nullptr) return;
+    covered->push_back(SkipRect{static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0)),
+                                static_cast<int>(std::ceil(x1)), static_cast<int>(std::ceil(y1))});
+  };
   const Font& font = painter->font();
   const float text_px = font.pixel_height();
   const float margin = 0.8f * text_px, line = 1.3f * text_px;
@@ -54,6 +60,7 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
   const float x1 = x0 + 2.0f * margin + label_w + value_w;
   const float y1 = y0 + 2.0f * margin + line * static_cast<float>(rows.size() + 1);
   painter->Rect(x0, y0, x1, y1, kPanel);
+  cover(x0, y0, x1, y1);
   float y = y0 + margin + text_px;
   painter->Text(x0 + margin, y, Upper(sample.phase), kPhase);
   const std::string camera = "camera: " + camera_name;
@@ -69,6 +76,7 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
     const auto right = static_cast<float>(width_px) - margin;
     const auto bottom = static_cast<float>(height_px) - margin;
     chart->Draw(painter, PixelRect{right - w, bottom - h, right, bottom}, sample);
+    cover(right - w, bottom - h, right, bottom);
   }
 }
 

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "render/edge_smoothing.h"
 #include "render/flight_log.h"
 #include "render/overlay_painter.h"
 #include "render/strip_chart.h"
@@ -11,8 +13,10 @@
 namespace vtol::render {
 
 // Batches the overlay into painter (the caller flushes). chart may be null.
+// covered, if given, receives the panels' rectangles (left alone by edge smoothing).
 void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const StripChart* chart,
-                 const std::string& camera_name, int width_px, int height_px);
+                 const std::string& camera_name, int width_px, int height_px,
+                 std::vector<SkipRect>* covered = nullptr);
 
 // The overlay's text size for a frame height: 20 px at 720 p, scaled, at least 10 px.
 float OverlayTextPx(int height_px);

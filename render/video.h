@@ -41,7 +41,7 @@ struct VideoOptions {
   std::filesystem::path asset_dir = DefaultAssetDir();
   std::filesystem::path font_file = DefaultFontFile();
   std::string ffmpeg = "ffmpeg";  // searched on $PATH, or a path
-  int samples = 4;                // MSAA samples per pixel
+  int samples = 1;                // MSAA samples per pixel; 1: FXAA on the CPU instead
   int crf = 20;                   // x264 constant-rate factor
   std::string preset = "veryfast";
   bool overlay = true;

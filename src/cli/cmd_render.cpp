@@ -21,7 +21,7 @@ struct RenderArgs {
   std::optional<double> end_x_m;
   std::string assets;
   std::string ffmpeg = "ffmpeg";
-  int samples = 4;
+  int samples = 1;
   int threads = 2;
   int crf = 20;
   std::string preset = "veryfast";
@@ -91,7 +91,8 @@ void AddRenderCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--assets", args->assets, "Directory holding helicopter.glb and airfield.glb");
   cmd->add_option("--ffmpeg", args->ffmpeg, "ffmpeg program (name on PATH or path)")
       ->capture_default_str();
-  cmd->add_option("--samples", args->samples, "MSAA samples per pixel (1 = none)")
+  cmd->add_option("--samples", args->samples,
+                  "MSAA samples per pixel (1: edges smoothed by FXAA instead; 4: MSAA, ~2x slower)")
       ->capture_default_str()
       ->check(CLI::Range(1, 16));
   cmd->add_option("--threads", args->threads, "Renderers drawing alternate frames")
