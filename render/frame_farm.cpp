@@ -42,7 +42,8 @@ void FrameFarm::Next(Image* out) {
   changed_.wait(lock, [&] { return failure_ || done_.count(next_) > 0; });
   if (failure_) std::rethrow_exception(failure_);
   auto it = done_.find(next_);
-  *out = std::move(it->second);
+  std::swap(*out, it->second);  // the caller's old image goes back for reuse
+  if (!it->second.rgba.empty()) spare_.push_back(std::move(it->second));
   done_.erase(it);
   ++next_;
   lock.unlock();
@@ -67,6 +68,13 @@ void FrameFarm::Work(int worker) {
         if (stop_ || failure_) return;
       }
       Image frame;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!spare_.empty()) {
+          frame = std::move(spare_.back());
+          spare_.pop_back();
+        }
+      }
       draw_(renderer, i, &frame);
       {
         std::lock_guard<std::mutex> lock(mutex_);

@@ -48,6 +48,7 @@ class FrameFarm {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::map<int64_t, Image> done_;  // rendered, not yet handed out
+  std::vector<Image> spare_;       // handed back by Next: reused, not reallocated
   int64_t next_ = 0;               // the index Next hands out next
   int ready_ = 0;                  // workers whose renderer is built
   bool stop_ = false;

@@ -19,7 +19,7 @@ void CheckComplete(const char* what) {
 }  // namespace
 
 RenderTarget::RenderTarget(int width_px, int height_px, int samples)
-    : width_px_(width_px), height_px_(height_px) {
+    : width_px_(width_px), height_px_(height_px), samples_(samples) {
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   if (samples < 1 || samples > max_samples) {
@@ -58,11 +58,15 @@ void RenderTarget::BindForDrawing() const {
 }
 
 void RenderTarget::ResolveInto(Image* out) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
-  glBlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
+  if (samples_ > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
+    glBlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
+  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());  // nothing to resolve
+  }
   const size_t row_bytes = static_cast<size_t>(width_px_) * 4;
   bottom_up_.resize(row_bytes * static_cast<size_t>(height_px_));
   glPixelStorei(GL_PACK_ALIGNMENT, 4);

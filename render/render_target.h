@@ -29,6 +29,7 @@ class RenderTarget {
   GlFramebuffer resolve_fbo_;
   GlRenderbuffer resolve_color_;
   std::vector<uint8_t> bottom_up_;  // glReadPixels order, reused across frames
+  int samples_ = 1;
 };
 
 }  // namespace vtol::render
