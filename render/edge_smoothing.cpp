@@ -29,9 +29,16 @@ void SmoothEdges(Image* image, const std::vector<SkipRect>& skip, std::vector<fl
               (0.587f / 255.0f) * static_cast<float>(in[4 * i + 1]) +
               (0.114f / 255.0f) * static_cast<float>(in[4 * i + 2]);
   }
-  std::vector<uint8_t>& src = *copy_scratch;  // unmodified colours, read while writing
-  src.assign(image->rgba.begin(), image->rgba.end());
+  // The unmodified colours of the rows above and at the one being smoothed (a pixel's
+  // result reads its neighbours across the edge, one row or column away; rows below are
+  // not yet changed).
+  const size_t row_bytes = 4 * static_cast<size_t>(w);
+  std::vector<uint8_t>& rows = *copy_scratch;
+  rows.resize(2 * row_bytes);
   uint8_t* out = image->rgba.data();
+  uint8_t* original_above = rows.data();
+  uint8_t* original_here = rows.data() + row_bytes;
+  std::memcpy(original_here, out, row_bytes);  // row 0, never changed
   const auto L = [&](int x, int y) {
     x = std::clamp(x, 0, w - 1);
     y = std::clamp(y, 0, h - 1);
@@ -39,6 +46,8 @@ void SmoothEdges(Image* image, const std::vector<SkipRect>& skip, std::vector<fl
   };
   std::vector<uint8_t> skipped_row(static_cast<size_t>(w));
   for (int y = 1; y < h - 1; ++y) {
+    std::swap(original_above, original_here);
+    std::memcpy(original_here, out + static_cast<size_t>(y) * row_bytes, row_bytes);
     std::fill(skipped_row.begin(), skipped_row.end(), 0);
     for (const SkipRect& r : skip) {
       if (y < r.y0 || y >= r.y1) continue;
@@ -103,14 +112,16 @@ void SmoothEdges(Image* image, const std::vector<SkipRect>& skip, std::vector<fl
       const float weight = std::max(edge_offset, subpix);
       if (weight <= 0.0f) continue;
       const int ox = horizontal ? x : x + across, oy = horizontal ? y + across : y;
-      const size_t i =
-          4 * (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x));
-      const size_t j =
-          4 * (static_cast<size_t>(oy) * static_cast<size_t>(w) + static_cast<size_t>(ox));
+      const uint8_t* here = original_here + 4 * static_cast<size_t>(x);
+      const uint8_t* other = (oy < y    ? original_above
+                              : oy == y ? original_here
+                                        : out + static_cast<size_t>(oy) * row_bytes) +
+                             4 * static_cast<size_t>(ox);
+      uint8_t* dst = out + static_cast<size_t>(y) * row_bytes + 4 * static_cast<size_t>(x);
       for (int c = 0; c < 3; ++c) {
-        const float v = static_cast<float>(src[i + c]) +
-                        weight * (static_cast<float>(src[j + c]) - static_cast<float>(src[i + c]));
-        out[i + c] = static_cast<uint8_t>(v + 0.5f);
+        const float v = static_cast<float>(here[c]) +
+                        weight * (static_cast<float>(other[c]) - static_cast<float>(here[c]));
+        dst[c] = static_cast<uint8_t>(v + 0.5f);
       }
     }
   }

@@ -15,7 +15,7 @@ struct SkipRect {  // pixels x0 <= x < x1, y0 <= y < y1 are left as they are
 
 // Smooths the edges of *image (RGBA, sRGB, rows top to bottom) in place; pixels inside
 // `skip` (the overlay's panels, whose text is anti-aliased already) are not changed.
-// scratch is reused between calls to avoid allocations.
+// The scratch buffers are reused between calls to avoid allocations.
 void SmoothEdges(Image* image, const std::vector<SkipRect>& skip, std::vector<float>* luma_scratch,
                  std::vector<uint8_t>* copy_scratch);
 
