@@ -14,15 +14,7 @@ namespace vtol::test {
 namespace {
 
 std::vector<sim::SceneDef> Table4Scenes() {
-  std::vector<sim::SceneDef> scenes;
-  for (const auto& e : std::filesystem::directory_iterator(DataDir() / "scenes")) {
-    if (e.path().extension() != ".toml") continue;
-    sim::SceneDef s = io::LoadScene(e.path());
-    if (s.report_run > 0 && s.expect) scenes.push_back(s);
-  }
-  std::sort(scenes.begin(), scenes.end(),
-            [](const auto& a, const auto& b) { return a.report_run < b.report_run; });
-  return scenes;
+  return io::LoadReportScenes(DataDir() / "scenes");
 }
 
 TEST(Table4, EveryRunOfTheReportHasAScene) {

@@ -25,8 +25,7 @@ int Gains(const GainsOptions& o) {
   const guidance::NominalTrajectory nominal;
   const double xi = nominal.params().start_x_m;
   const double xf = nominal.phases()[nominal.PhaseIndex("flare")].x0_m;
-  const auto gains =
-      guidance::SynthesizeRangeGains(nominal, model.weights, xi, xf, sim::kSynthesisStep_m);
+  const auto gains = sim::SynthesizeApproachGains(nominal, model.weights);
   std::vector<double> xs;
   for (const auto& p : model.schedule.points()) xs.push_back(p.x_m);
   for (double x : o.at_m) {

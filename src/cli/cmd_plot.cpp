@@ -75,10 +75,8 @@ int Plot(const PlotCommandOptions& o) {
     // Beside Table 3: the synthesized schedule (eqs. 14, 18-19) and the whole nominal of
     // Figure 5 down to touchdown, sampled in time.
     const guidance::NominalTrajectory nominal;
-    const double x_flare_m = nominal.phases()[nominal.PhaseIndex("flare")].x0_m;
     const guidance::GuidanceSchedule synthesized = guidance::MakeSynthesizedSchedule(
-        nominal, guidance::SynthesizeRangeGains(nominal, model.weights, nominal.params().start_x_m,
-                                                x_flare_m, sim::kSynthesisStep_m));
+        nominal, sim::SynthesizeApproachGains(nominal, model.weights));
     plot::NominalPath path{"nominal to touchdown (synthesis)", {}, {}, {}};
     for (double t = 0; t <= nominal.duration_s(); t += 0.5) {
       const guidance::NominalState n = nominal.AtTime(t);

@@ -26,22 +26,6 @@ struct Table4Options {
   DataOption data;
 };
 
-// The scenes of Table 4: every *.toml in the directory with a run number and expected
-// values, ordered by run number.
-std::vector<sim::SceneDef> LoadTable4Scenes(const std::filesystem::path& dir) {
-  if (!std::filesystem::is_directory(dir)) throw InputError(dir, 0, "not a scenes directory");
-  std::vector<sim::SceneDef> scenes;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != ".toml") continue;
-    sim::SceneDef scene = io::LoadScene(entry.path());
-    if (scene.report_run > 0 && scene.expect) scenes.push_back(std::move(scene));
-  }
-  if (scenes.empty()) throw InputError(dir, 0, "no scene with a 'run' number and [expect]");
-  std::sort(scenes.begin(), scenes.end(),
-            [](const auto& a, const auto& b) { return a.report_run < b.report_run; });
-  return scenes;
-}
-
 std::string ErrorsText(const sim::RunResult& r) {
   if (r.status != sim::RunStatus::kReachedStop)
     return "(" + std::string(sim::ToString(r.status)) + ")";
@@ -135,7 +119,7 @@ nlohmann::json MakeJson(const std::vector<sim::SceneDef>& scenes,
 
 int Table4(const Table4Options& o) {
   const std::filesystem::path data = o.data.Resolve();
-  std::vector<sim::SceneDef> scenes = LoadTable4Scenes(
+  std::vector<sim::SceneDef> scenes = io::LoadReportScenes(
       o.scenes_dir.empty() ? data / "scenes" : std::filesystem::path(o.scenes_dir));
   for (auto& s : scenes) o.overrides.ApplyTo(s);
   const sim::SimModel model = sim::LoadModel(data);

@@ -266,3 +266,21 @@ sim::SceneDef LoadScene(const std::filesystem::path& path) {
 }
 
 }  // namespace vtol::io
+
+namespace vtol::io {
+
+std::vector<sim::SceneDef> LoadReportScenes(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir, 0, "not a scenes directory");
+  std::vector<sim::SceneDef> scenes;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".toml") continue;
+    sim::SceneDef scene = LoadScene(entry.path());
+    if (scene.report_run > 0 && scene.expect) scenes.push_back(std::move(scene));
+  }
+  if (scenes.empty()) throw InputError(dir, 0, "no scene with a 'run' number and [expect]");
+  std::sort(scenes.begin(), scenes.end(),
+            [](const auto& a, const auto& b) { return a.report_run < b.report_run; });
+  return scenes;
+}
+
+}  // namespace vtol::io

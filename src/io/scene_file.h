@@ -17,12 +17,17 @@
 
 #include <filesystem>
 #include <string_view>
+#include <vector>
 
 #include "sim/scene.h"
 
 namespace vtol::io {
 
 sim::SceneDef LoadScene(const std::filesystem::path& path);
+
+// The scenes of TR-64 Table 4 in `dir`: every *.toml with a `run` number and [expect],
+// ordered by run number. Throws InputError if there is none or one is bad.
+std::vector<sim::SceneDef> LoadReportScenes(const std::filesystem::path& dir);
 
 // The same, from text (for tests and for --set style overrides); `origin` names it in errors.
 sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin);

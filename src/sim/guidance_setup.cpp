@@ -12,18 +12,23 @@ guidance::SynthesisWeights SceneWeights(const SimModel& model, const SceneDef& s
   return w;
 }
 
+std::vector<guidance::RangeGainSample> SynthesizeApproachGains(
+    const guidance::NominalTrajectory& nominal, const guidance::SynthesisWeights& weights) {
+  const double x_flare_m = nominal.phases()[nominal.PhaseIndex("flare")].x0_m;
+  return guidance::SynthesizeRangeGains(nominal, weights, nominal.params().start_x_m, x_flare_m,
+                                        kSynthesisStep_m);
+}
+
 guidance::GuidanceModel BuildGuidance(const SimModel& model, const SceneDef& scene) {
   const bool synthesized = scene.guidance.schedule == SceneDef::Guidance::Schedule::kSynthesized;
   const bool to_touchdown = scene.sim.stop == SceneDef::Sim::Stop::kTouchdown;
   if (!synthesized && !to_touchdown) return {model.schedule, std::nullopt};
 
   const guidance::NominalTrajectory nominal(scene.nominal);
-  const double x_flare_m = nominal.phases()[nominal.PhaseIndex("flare")].x0_m;
   guidance::GuidanceModel g{model.schedule, std::nullopt};
   if (synthesized) {
-    const auto gains = guidance::SynthesizeRangeGains(
-        nominal, SceneWeights(model, scene), scene.nominal.start_x_m, x_flare_m, kSynthesisStep_m);
-    g.approach = guidance::MakeSynthesizedSchedule(nominal, gains);
+    g.approach = guidance::MakeSynthesizedSchedule(
+        nominal, SynthesizeApproachGains(nominal, SceneWeights(model, scene)));
   }
   if (to_touchdown) {
     g.terminal = guidance::MakeTerminalGuidance(

@@ -9,13 +9,18 @@
 
 namespace vtol::sim {
 
+// Range spacing of the synthesized schedule and of its Riccati integration.
+inline constexpr double kSynthesisStep_m = 1.0;
+
 // Table 2's weights with the scene's overrides.
 guidance::SynthesisWeights SceneWeights(const SimModel& model, const SceneDef& scene);
 
+// Eq. (14) on the nominal's approach, from its start to the start of its flare (the
+// report's x_i = -3500 m, x_f = -600 m), sampled every kSynthesisStep_m.
+std::vector<guidance::RangeGainSample> SynthesizeApproachGains(
+    const guidance::NominalTrajectory& nominal, const guidance::SynthesisWeights& weights);
+
 // Throws InputError if the scene's nominal parameters admit no path.
 guidance::GuidanceModel BuildGuidance(const SimModel& model, const SceneDef& scene);
-
-// Range spacing of the synthesized schedule and of its Riccati integration.
-inline constexpr double kSynthesisStep_m = 1.0;
 
 }  // namespace vtol::sim
