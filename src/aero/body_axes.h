@@ -24,9 +24,4 @@ inline BodyVector ToBodyAxes(const EarthVector& v, double theta_rad) {
   return {v.x * c - v.z * s, v.x * s + v.z * c};
 }
 
-inline EarthVector ToEarthAxes(const BodyVector& v, double theta_rad) {
-  const double c = std::cos(theta_rad), s = std::sin(theta_rad);
-  return {v.x * c + v.z * s, -v.x * s + v.z * c};
-}
-
 }  // namespace vtol::aero
