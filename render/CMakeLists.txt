@@ -29,6 +29,7 @@ add_library(vtol_render STATIC
   png_sequence.cpp
   progress.cpp
   render_target.cpp
+  scene_programs.cpp
   shader_program.cpp
   shaders.cpp
   strip_chart.cpp

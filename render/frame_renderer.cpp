@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
 
 #include "render/edge_smoothing.h"
@@ -16,6 +17,7 @@
 #include "render/overlay.h"
 #include "render/overlay_painter.h"
 #include "render/render_target.h"
+#include "render/scene_programs.h"
 #include "render/shader_program.h"
 #include "render/shaders.h"
 
@@ -77,6 +79,12 @@ std::vector<Vec2f> SkyPolygon(const Vec3f& forward, const Vec3f& right_scaled,
   return kept;  // 0 (looking at the ground only), 3, 4 or 5 corners
 }
 
+std::set<unsigned> SceneVariants(const GpuModel& a, const GpuModel& b) {
+  std::set<unsigned> variants = a.scene_variants();
+  variants.merge(b.scene_variants());
+  return variants;
+}
+
 ModelData LoadAsset(const std::filesystem::path& dir, const char* name) {
   return LoadModel(dir / name);
 }
@@ -96,11 +104,11 @@ struct FrameRenderer::Impl {
         helicopter_data(LoadAsset(c.asset_dir, "helicopter.glb")),
         airfield_data(LoadAsset(c.asset_dir, "airfield.glb")),
         font(c.font_file, OverlayTextPx(c.height_px)),
-        scene_program("scene", shaders::kSceneVertex, shaders::kSceneFragment),
         sky_program("sky", shaders::kSkyVertex, shaders::kSkyFragment),
         shadow_program("shadow", shaders::kShadowVertex, shaders::kShadowFragment),
         helicopter(helicopter_data, kRotorNodes),
         airfield(airfield_data, {}),
+        scene_programs(SceneVariants(helicopter, airfield)),
         target(c.width_px, c.height_px, c.samples),
         painter(font) {}
 
@@ -110,11 +118,11 @@ struct FrameRenderer::Impl {
   ModelData airfield_data;
   Font font;
   GlContext context;  // must outlive every GL object below (declared after it)
-  ShaderProgram scene_program;
   ShaderProgram sky_program;
   ShaderProgram shadow_program;
   GpuModel helicopter;
   GpuModel airfield;
+  ScenePrograms scene_programs;
   RenderTarget target;
   OverlayPainter painter;
   GroundTextures ground_textures;
@@ -185,24 +193,28 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   glDepthMask(GL_TRUE);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
-  r.scene_program.Use();
-  set_sky(r.scene_program);
-  r.scene_program.Set("u_view_projection", view_projection);
-  r.scene_program.Set("u_eye", camera.eye_m);
-  r.scene_program.Set("u_sky_ambient", light.sky_ambient);
-  r.scene_program.Set("u_ground_ambient", light.ground_ambient);
-  r.scene_program.Set("u_haze_density", light.haze_density_per_m);
-  r.scene_program.Set("u_noise", 1);
-  r.scene_program.Set("u_fields", 2);
   r.ground_textures.Bind(1, 2);
+  r.scene_programs.BeginFrame([&](const ShaderProgram& p) {
+    set_sky(p);
+    p.Set("u_view_projection", view_projection);
+    p.Set("u_eye", camera.eye_m);
+    p.Set("u_sky_ambient", light.sky_ambient);
+    p.Set("u_ground_ambient", light.ground_ambient);
+    p.Set("u_haze_density", light.haze_density_per_m);
+    p.Set("u_noise", 1);
+    p.Set("u_fields", 2);
+  });
+  const GpuModel::ProgramFor scene = [&](unsigned features) -> const ShaderProgram& {
+    return r.scene_programs.Use(features);
+  };
   // The helicopter first: the ground behind it then fails the depth test before shading.
   if (camera.inside_aircraft) {
     // From the pilot's seat: the panel, window frames and rotors, not the hull around.
-    r.helicopter.Draw(r.scene_program, aircraft_to_world, rotors, DrawPass::kInterior);
+    r.helicopter.Draw(scene, aircraft_to_world, rotors, DrawPass::kInterior);
   } else {
-    r.helicopter.Draw(r.scene_program, aircraft_to_world, rotors, DrawPass::kOpaque);
+    r.helicopter.Draw(scene, aircraft_to_world, rotors, DrawPass::kOpaque);
   }
-  r.airfield.Draw(r.scene_program, Mat4f::Identity(), {}, DrawPass::kOpaque, &view_projection);
+  r.airfield.Draw(scene, Mat4f::Identity(), {}, DrawPass::kOpaque, &view_projection);
 
   // Sky where nothing opaque was drawn: its depth, 0, equals only the cleared value.
   glDepthFunc(GL_EQUAL);
@@ -243,13 +255,13 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   r.shadow_program.Set("u_eye", camera.eye_m);
   r.shadow_program.Set("u_haze_density", light.haze_density_per_m);
   r.shadow_program.Set("u_shadow_alpha", 0.55f);
-  r.helicopter.Draw(r.shadow_program, aircraft_to_world, rotors, DrawPass::kOpaque);
+  r.helicopter.Draw([&](unsigned) -> const ShaderProgram& { return r.shadow_program; },
+                    aircraft_to_world, rotors, DrawPass::kOpaque);
 
   // Translucent rotor discs last, without depth writes.
   glEnable(GL_CULL_FACE);
   glDepthMask(GL_FALSE);
-  r.scene_program.Use();
-  r.helicopter.Draw(r.scene_program, aircraft_to_world, rotors, DrawPass::kTranslucent);
+  r.helicopter.Draw(scene, aircraft_to_world, rotors, DrawPass::kTranslucent);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "render/error.h"
+#include "render/scene_programs.h"
 
 namespace vtol::render {
 namespace {
@@ -56,21 +57,6 @@ bool GpuModel::OutsideFrustum(const Mat4f& clip_from_model, const Batch& batch) 
   return false;
 }
 
-namespace {
-
-int SurfaceKind(const std::string& material_name) {
-  // The shader adds procedural detail to these broad surfaces (fields, pavement texture),
-  // the motion and distance cues a flat colour would lack.
-  if (material_name == "grass") return 1;
-  if (material_name == "asphalt" || material_name == "shoulder" || material_name == "concrete" ||
-      material_name == "road") {
-    return 2;
-  }
-  return 0;
-}
-
-}  // namespace
-
 GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& animated_nodes)
     : materials_(model.materials) {
   // Which animated slot each node belongs to (-1: static), and its transform relative to
@@ -113,8 +99,7 @@ GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& anima
       Append(mesh, relative[i], &cpu[{slot[i], mesh.material, cell_x, cell_z}]);
     }
   }
-  for (const MaterialData& material : materials_)
-    surface_kind_.push_back(SurfaceKind(material.name));
+  for (const MaterialData& material : materials_) features_.push_back(SceneFeatures(material));
 
   for (const auto& [key, geometry] : cpu) {
     if (geometry.indices.empty()) continue;
@@ -149,7 +134,13 @@ GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& anima
   }
 }
 
-void GpuModel::Draw(const ShaderProgram& program, const Mat4f& model_to_world,
+std::set<unsigned> GpuModel::scene_variants() const {
+  std::set<unsigned> variants;
+  for (const Batch& batch : batches_) variants.insert(features_[batch.material]);
+  return variants;
+}
+
+void GpuModel::Draw(const ProgramFor& program_for, const Mat4f& model_to_world,
                     const std::vector<Mat4f>& animated, DrawPass pass,
                     const Mat4f* view_projection) const {
   for (const Batch& batch : batches_) {
@@ -166,12 +157,12 @@ void GpuModel::Draw(const ShaderProgram& program, const Mat4f& model_to_world,
       model = model * animated_base_[s] * (s < animated.size() ? animated[s] : Mat4f::Identity());
     }
     if (view_projection != nullptr && OutsideFrustum(*view_projection * model, batch)) continue;
+    const ShaderProgram& program = program_for(features_[batch.material]);
     program.Set("u_model", model);
     program.Set("u_color", material.color_linear);
     program.Set("u_alpha", material.alpha);
     program.Set("u_emissive", material.emissive);
     program.Set("u_roughness", material.roughness);
-    program.Set("u_surface", surface_kind_[batch.material]);
     glBindVertexArray(batch.vao.get());
     glDrawElements(GL_TRIANGLES, batch.index_count, GL_UNSIGNED_INT, nullptr);
   }

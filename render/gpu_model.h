@@ -5,6 +5,8 @@
 // transform supplied per frame (the rotors' spin).
 #pragma once
 
+#include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,16 +27,22 @@ class GpuModel {
   // Throws Error if a name in animated_nodes is not a node of the model.
   GpuModel(const ModelData& model, const std::vector<std::string>& animated_nodes);
 
-  // Draws the batches of `pass` with `program` in use. model_to_world places the model;
-  // animated[i] is applied in the frame of animated_nodes[i] (identity: at rest). Sets
-  // u_model and the material uniforms u_color, u_alpha, u_emissive, u_roughness, u_surface.
+  // Puts in use the program for a batch, given its material's SceneFeatures.
+  using ProgramFor = std::function<const ShaderProgram&(unsigned scene_features)>;
+
+  // Draws the batches of `pass`, each with the program `program_for` puts in use.
+  // model_to_world places the model; animated[i] is applied in the frame of
+  // animated_nodes[i] (identity: at rest). Sets u_model and the material uniforms
+  // u_color, u_alpha, u_emissive, u_roughness.
   // With view_projection given, batches whose bounding box lies wholly outside the view
   // frustum are skipped (culled on the CPU: llvmpipe's vertex work runs on one thread).
-  void Draw(const ShaderProgram& program, const Mat4f& model_to_world,
+  void Draw(const ProgramFor& program_for, const Mat4f& model_to_world,
             const std::vector<Mat4f>& animated, DrawPass pass,
             const Mat4f* view_projection = nullptr) const;
 
   size_t triangle_count() const { return triangle_count_; }
+  // The SceneFeatures of the materials the batches use: the scene variants to compile.
+  std::set<unsigned> scene_variants() const;
 
  private:
   struct Batch {
@@ -50,7 +58,7 @@ class GpuModel {
 
   std::vector<Batch> batches_;
   std::vector<MaterialData> materials_;
-  std::vector<int> surface_kind_;     // per material: 0 plain, 1 terrain, 2 pavement
+  std::vector<unsigned> features_;    // per material: its SceneFeatures
   std::vector<Mat4f> animated_base_;  // model-space frame of each animated node
   size_t triangle_count_ = 0;
 };

@@ -25,7 +25,9 @@ namespace vtol::render::shaders {
   "  return 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3;\n"  \
   "}\n"
 
-const char* const kSceneVertex = R"(#version 330 core
+// The scene program is compiled per variant (render/scene_programs.h): the "#version"
+// line and the feature defines come first, then these sources.
+const char* const kSceneVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;
@@ -40,14 +42,13 @@ void main() {
 }
 )";
 
-const char* const kSceneFragment = "#version 330 core\n" VTOL_SKY_GLSL R"(
+const char* const kSceneFragment = VTOL_SKY_GLSL R"(
 in vec3 v_world;
 in vec3 v_normal;
 uniform vec3 u_color;
 uniform float u_alpha;
 uniform vec3 u_emissive;
 uniform float u_roughness;
-uniform int u_surface;  // 0 plain, 1 terrain, 2 pavement
 uniform vec3 u_eye;
 uniform vec3 u_sky_ambient;
 uniform vec3 u_ground_ambient;
@@ -81,31 +82,34 @@ void main() {
   vec3 to_eye = u_eye - v_world;
   float distance_m = length(to_eye);
   vec3 v = to_eye / distance_m;
-  if (dot(n, v) < 0.0) n = -n;  // two-sided translucent discs
+#ifdef TWO_SIDED
+  if (dot(n, v) < 0.0) n = -n;
+#endif
 
   vec3 albedo = u_color;
-  if (u_surface == 1) {
-    albedo = Terrain(u_color, v_world.xz);
-  } else if (u_surface == 2) {
-    albedo *= 0.85 + 0.3 * texture(u_noise, v_world.xz / 20.0).r;
-  }
+#if defined(TERRAIN_DETAIL)
+  albedo = Terrain(u_color, v_world.xz);
+#elif defined(PAVEMENT_DETAIL)
+  albedo *= 0.85 + 0.3 * texture(u_noise, v_world.xz / 20.0).r;
+#endif
   float n_dot_l = max(dot(n, u_sun_dir), 0.0);
   vec3 ambient = mix(u_ground_ambient, u_sky_ambient, 0.5 + 0.5 * n.y);
   vec3 color = albedo * (ambient + u_sun_color * n_dot_l);
-  // Glossy surfaces: a Blinn-Phong highlight and a Fresnel-weighted sky reflection.
-  // (Branches on uniforms cost nothing where they are not taken: rough surfaces skip it.)
+#ifdef GLOSSY
+  // A Blinn-Phong highlight and a Fresnel-weighted sky reflection.
   float gloss = 1.0 - u_roughness;
-  if (gloss > 0.25) {
-    vec3 h = normalize(u_sun_dir + v);
-    float shininess = mix(8.0, 400.0, gloss * gloss);
-    color += u_sun_color * gloss * 0.5 * pow(max(dot(n, h), 0.0), shininess) * step(0.0, n_dot_l);
-    float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(n, v), 0.0), 5.0);
-    color += gloss * gloss * fresnel * Sky(reflect(-v, n)) * 0.6;
-  }
-  color += u_emissive * 3.0;
+  vec3 h = normalize(u_sun_dir + v);
+  float shininess = mix(8.0, 400.0, gloss * gloss);
+  color += u_sun_color * gloss * 0.5 * pow(max(dot(n, h), 0.0), shininess) * step(0.0, n_dot_l);
+  float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(n, v), 0.0), 5.0);
+  color += gloss * gloss * fresnel * Sky(reflect(-v, n)) * 0.6;
+#endif
 
   float haze = 1.0 - exp(-distance_m * u_haze_density);
-  if (dot(u_emissive, u_emissive) > 0.0) haze *= 0.4;  // lamps shine through the haze
+#ifdef EMISSIVE
+  color += u_emissive * 3.0;
+  haze *= 0.4;  // lamps shine through the haze
+#endif
   color = mix(color, u_haze_color, haze);
   frag_color = vec4(EncodeSrgb(color), u_alpha);
 }

@@ -5,7 +5,8 @@
 namespace vtol::render::shaders {
 
 // Lit geometry: sun + sky/ground ambient, a specular lobe and sky reflection by
-// roughness, procedural detail on terrain and pavement, distance haze.
+// roughness, procedural detail on terrain and pavement, distance haze. Without a
+// "#version" line: ScenePrograms prefixes it and the defines of each variant.
 extern const char* const kSceneVertex;
 extern const char* const kSceneFragment;
 
