@@ -65,35 +65,19 @@ VideoEncoder::VideoEncoder(const EncoderOptions& options, const std::filesystem:
     ::close(log_fd);
     throw Error(std::string("cannot create the pipe to ffmpeg: ") + std::strerror(errno));
   }
-  const std::vector<std::string> args = {options.ffmpeg.string(),
-                                         "-hide_banner",
-                                         "-loglevel",
-                                         "error",
-                                         "-f",
-                                         "rawvideo",
-                                         "-pix_fmt",
-                                         "rgba",
-                                         "-video_size",
-                                         fmt::format("{}x{}", options.width_px, options.height_px),
-                                         "-framerate",
-                                         fmt::format("{}", options.fps),
-                                         "-i",
-                                         "pipe:0",
-                                         "-an",
-                                         "-c:v",
-                                         "libx264",
-                                         "-preset",
-                                         options.preset,
-                                         "-crf",
-                                         std::to_string(options.crf),
-                                         "-pix_fmt",
-                                         "yuv420p",
-                                         "-movflags",
-                                         "+faststart",
-                                         "-f",
-                                         "mp4",
-                                         "-y",
-                                         output.string()};
+  const std::vector<std::string> args = {
+      options.ffmpeg.string(), "-hide_banner", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt",
+      "rgba", "-video_size", fmt::format("{}x{}", options.width_px, options.height_px),
+      "-framerate", fmt::format("{}", options.fps), "-i", "pipe:0", "-an",
+      // BT.709 YCbCr, limited range, tagged as such: the
+      // matrix players assume for HD (ffmpeg's own
+      // default, BT.601 untagged, shifts reds and greens).
+      "-vf", "scale=out_color_matrix=bt709:out_range=tv", "-colorspace", "bt709",
+      "-color_primaries", "bt709", "-color_trc",
+      "iec61966-2-1",  // the frames are sRGB-encoded
+      "-color_range", "tv", "-c:v", "libx264", "-preset", options.preset, "-crf",
+      std::to_string(options.crf), "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4",
+      "-y", output.string()};
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -66,6 +67,55 @@ TEST(Video, ThreeSecondsMakeAValidMp4OfNinetyFrames) {
   EXPECT_EQ(code, 0);
   EXPECT_EQ(probe, "h264,192,108,30/1,90\n");
   EXPECT_EQ(dir.EntryCount(), 2u);  // log.csv and approach.mp4: no temporaries left
+}
+
+std::string ReadBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The MP4 carries BT.709 YCbCr in limited range, tagged so: its luma is the BT.709 luma
+// of the rendered sRGB frame (written as PNG beside it), Y = 16 + 219 (0.2126 R' + 0.7152
+// G' + 0.0722 B'). ffmpeg's untagged default, BT.601, is off by a mean 1.4 levels on
+// this frame's greens, and HD players would decode it with the wrong matrix.
+TEST(Video, IsTaggedBt709AndItsLumaIsTheBt709LumaOfTheFrame) {
+  ScratchDir dir;
+  VideoOptions options = SmallVideo(dir / "clip.mp4");
+  options.frames_dir = dir / "frames";
+  options.end_x_m = -1999.0;  // one frame
+  options.crf = 8;            // near-lossless, so that the difference is the matrix's
+  RenderVideo(MakeSyntheticApproach(-600.0, 0.1), options);
+  int code = 0;
+  const std::string tags = RunShell(
+      "ffprobe -v error -select_streams v:0 -show_entries "
+      "stream=pix_fmt,color_range,color_space,color_primaries,color_transfer -of csv=p=0 " +
+          (dir / "clip.mp4").string(),
+      &code);
+  EXPECT_EQ(tags, "yuv420p,tv,bt709,iec61966-2-1,bt709\n");
+  const auto decode_first_frame = [&](const std::string& input, const std::string& pix_fmt,
+                                      const std::string& output) {
+    RunShell("ffmpeg -v error -i " + (dir / input).string() + " -frames:v 1 -f rawvideo -pix_fmt " +
+                 pix_fmt + " " + (dir / output).string(),
+             &code);
+    return code;
+  };
+  ASSERT_EQ(decode_first_frame("frames/frame_000000.png", "rgb24", "frame.rgb"), 0);
+  ASSERT_EQ(decode_first_frame("clip.mp4", "yuv420p", "frame.yuv"), 0);  // Y plane first
+  const std::string rgb = ReadBytes(dir / "frame.rgb"), yuv = ReadBytes(dir / "frame.yuv");
+  const size_t pixels = 192 * 108;
+  ASSERT_EQ(rgb.size(), 3 * pixels);
+  ASSERT_EQ(yuv.size(), pixels * 3 / 2);
+  double sum = 0.0, sum_abs = 0.0;
+  for (size_t i = 0; i < pixels; ++i) {
+    const auto channel = [&](size_t c) { return static_cast<uint8_t>(rgb[3 * i + c]) / 255.0; };
+    const double expected =
+        16.0 + 219.0 * (0.2126 * channel(0) + 0.7152 * channel(1) + 0.0722 * channel(2));
+    const double error = static_cast<uint8_t>(yuv[i]) - expected;
+    sum += error;
+    sum_abs += std::abs(error);
+  }
+  EXPECT_LT(std::abs(sum / pixels), 0.75);
+  EXPECT_LT(sum_abs / pixels, 1.5);
 }
 
 TEST(Video, FramesDirectoryGetsNumberedPngs) {
