@@ -1,8 +1,8 @@
 // Renderer benchmarks (Google Benchmark), never run as tests:
 //   build-render/render/bench/bench_render [--benchmark_filter=...]
-// BM_RenderFrame: one 1280x720 frame per iteration (render + read back), by camera and
-// MSAA samples. BM_RenderAndEncode: the end-to-end rate of RenderVideo (render, writer
-// thread, ffmpeg H.264) over 4 s of the synthetic approach.
+// BM_RenderFrame: one 1280x720 frame per iteration (render, read back, FXAA with one
+// sample), by camera (chase, side, tower, cockpit) and samples. BM_RenderAndEncode: the end-to-end
+// rate of RenderVideo (render, writer thread, ffmpeg H.264) over 4 s of the synthetic approach.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -35,11 +35,11 @@ void BM_RenderFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderFrame)
     ->ArgNames({"camera", "samples"})
-    ->Args({0, 4})
-    ->Args({0, 1})
-    ->Args({1, 4})
-    ->Args({2, 4})
-    ->Args({3, 4})
+    ->Args({0, 1})  // the default: one sample and FXAA
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({3, 1})
+    ->Args({0, 4})  // 4x MSAA, for comparison
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -60,7 +60,7 @@ void BM_RenderAndEncode(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderAndEncode)
     ->ArgName("samples")
-    ->Arg(4)
+    ->Arg(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);
