@@ -2,7 +2,7 @@
 # The README's main job: install what is missing, build, and run the demo approach —
 # Table 4 side by side with the report (both readings of eqs. 24-25) with its plots, the
 # report's figures, the demo run's log, summary and plots, and its approach video.
-# Outputs go to out/. The video takes about 2-3 minutes on 2 cores.
+# Outputs go to out/. The video takes about 2 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/install-deps.sh"
