@@ -182,15 +182,14 @@ FlightSample SampleAt(const FlightLog& log, double t_s) {
   s.de_cm = lerp(log.de_cm);
   s.dc_cm = lerp(log.dc_cm);
   s.hn_m = lerp(log.hn_m);
-  s.phase = log.phase.empty() ? DerivePhase(s.x_m, s.h_m) : log.phase[w < 1.0 ? i : i + 1];
+  s.phase = log.phase.empty() ? DerivePhase(s.x_m) : log.phase[w < 1.0 ? i : i + 1];
   return s;
 }
 
-std::string DerivePhase(double x_m, double h_m) {
-  if (h_m < 0.5 && std::abs(x_m) < 100.0) return "touchdown";
+std::string DerivePhase(double x_m) {
   if (x_m < -3000.0) return "level";
   if (x_m < -2600.0) return "transition";
-  if (x_m < -600.0) return "glide slope";
+  if (x_m < -600.0) return "glide";
   return "flare";
 }
 

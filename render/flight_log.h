@@ -56,8 +56,9 @@ void ValidateFlightLog(const FlightLog& log);
 // ends). The phase is the logged label of the earlier row, or DerivePhase when absent.
 FlightSample SampleAt(const FlightLog& log, double t_s);
 
-// The approach phase implied by position when the log does not say: the nominal profile's
-// segments (level to x = -3000 m, transition to -2600 m, glide slope to -600 m, flare).
-std::string DerivePhase(double x_m, double h_m);
+// The approach phase implied by position when the log has no "phase" column (vtolsim's
+// logs have one): the nominal's segments, named as vtolsim names them (level to
+// x = -3000 m, transition to -2600 m, glide to -600 m, then flare).
+std::string DerivePhase(double x_m);
 
 }  // namespace vtol::render

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -16,18 +17,26 @@ const Rgba kLabel{0.7f, 0.75f, 0.82f, 1.0f};
 const Rgba kValue{1.0f, 1.0f, 1.0f, 1.0f};
 const Rgba kPhase{1.0f, 0.78f, 0.2f, 1.0f};
 
-// A value with its unit, or "--" when the log does not carry it.
-std::string Format(double value, const char* format) {
-  return std::isfinite(value) ? fmt::format(fmt::runtime(format), value) : std::string("--");
-}
+}  // namespace
 
-std::string Upper(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+std::string FormatReading(double value, const char* format) {
+  if (!std::isfinite(value)) return "--";
+  std::string text = fmt::format(fmt::runtime(format), value);
+  const size_t number_end = text.find(' ');
+  if (text[0] == '-' && text.find_first_of("123456789") >= std::min(number_end, text.size())) {
+    text[0] = '+';
+    if (std::string_view(format).find('+') == std::string_view::npos) text.erase(0, 1);
+  }
   return text;
 }
 
-}  // namespace
+// "final-deceleration" -> "FINAL DECELERATION".
+std::string PhaseLabel(std::string phase) {
+  std::transform(phase.begin(), phase.end(), phase.begin(), [](unsigned char c) {
+    return c == '-' ? ' ' : static_cast<char>(std::toupper(c));
+  });
+  return phase;
+}
 
 float OverlayTextPx(int height_px) {
   return std::max(10.0f, std::round(20.0f * static_cast<float>(height_px) / 720.0f));
@@ -45,14 +54,14 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
   const float text_px = font.pixel_height();
   const float margin = 0.8f * text_px, line = 1.3f * text_px;
   const std::vector<std::pair<std::string, std::string>> rows = {
-      {"time", Format(sample.t_s, "{:.2f} s")},
-      {"range", Format(-sample.x_m, "{:.0f} m")},
-      {"altitude", Format(sample.h_m, "{:.1f} m")},
-      {"Vx", Format(sample.vx_mps, "{:.2f} m/s")},
-      {"Vz (descent +)", Format(sample.vz_mps, "{:+.2f} m/s")},
-      {"\u03B8", Format(sample.theta_deg, "{:+.2f}\u00B0")},
-      {"\u03B4c collective", Format(sample.dc_cm, "{:+.2f} cm")},
-      {"\u03B4e longitudinal", Format(sample.de_cm, "{:+.2f} cm")},
+      {"time", FormatReading(sample.t_s, "{:.2f} s")},
+      {"range", FormatReading(-sample.x_m, "{:.0f} m")},
+      {"altitude", FormatReading(sample.h_m, "{:.1f} m")},
+      {"Vx", FormatReading(sample.vx_mps, "{:.2f} m/s")},
+      {"Vz (descent +)", FormatReading(sample.vz_mps, "{:+.2f} m/s")},
+      {"\u03B8", FormatReading(sample.theta_deg, "{:+.2f}\u00B0")},
+      {"\u03B4c collective", FormatReading(sample.dc_cm, "{:+.2f} cm")},
+      {"\u03B4e longitudinal", FormatReading(sample.de_cm, "{:+.2f} cm")},
   };
   const float label_w = font.Width("\u03B4e longitudinal") + text_px;
   const float value_w = font.Width("-0000.00 m/s");
@@ -62,7 +71,7 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
   painter->Rect(x0, y0, x1, y1, kPanel);
   cover(x0, y0, x1, y1);
   float y = y0 + margin + text_px;
-  painter->Text(x0 + margin, y, Upper(sample.phase), kPhase);
+  painter->Text(x0 + margin, y, PhaseLabel(sample.phase), kPhase);
   const std::string camera = "camera: " + camera_name;
   painter->Text(x1 - margin - font.Width(camera), y, camera, kLabel);
   for (const auto& [label, value] : rows) {

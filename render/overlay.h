@@ -18,6 +18,11 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
                  const std::string& camera_name, int width_px, int height_px,
                  std::vector<SkipRect>* covered = nullptr);
 
+// A reading for the panel: `value` formatted by the fmt `format` (e.g. "{:+.2f} m/s"), or
+// "--" when it is not finite (the log does not carry it). A value that rounds to zero
+// shows no minus sign: "-0.00" of a helicopter at rest reads as motion.
+std::string FormatReading(double value, const char* format);
+
 // The overlay's text size for a frame height: 20 px at 720 p, scaled, at least 10 px.
 float OverlayTextPx(int height_px);
 

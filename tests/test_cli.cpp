@@ -24,7 +24,7 @@ TEST(Cli, RunWritesLogAndSummary) {
   const std::string log = ReadFile(tmp.path() / "out/log.csv");
   EXPECT_EQ(log.substr(0, log.find('\n')),
             "t_s,x_m,z_m,h_m,vx_mps,vz_mps,theta_deg,q_dps,de_cm,dc_cm,mass_kg,vxc_mps,vzc_mps,"
-            "zn_m,hn_m,vx_air_mps,vz_air_mps,xn_m,gear_load_N");
+            "zn_m,hn_m,vx_air_mps,vz_air_mps,xn_m,gear_load_N,phase");
   const auto summary = nlohmann::json::parse(ReadFile(tmp.path() / "out/summary.json"));
   EXPECT_EQ(summary["scene"], "run11-high50");
   EXPECT_EQ(summary["terminal"]["x_m"], -600.0);

@@ -158,6 +158,30 @@ TEST(Touchdown, NominalApproachLandsOnTheSpotAndComesToRest) {
   EXPECT_NEAR(r.terminal.errors.dh_m, 0, 0.02);
 }
 
+TEST(Touchdown, TheLogNamesEveryPhaseInTurnAndWhereItBegins) {
+  const sim::RunResult r = sim::RunScene(Model(), ToTouchdown("run10-nominal.toml"));
+  ASSERT_EQ(r.status, sim::RunStatus::kReachedStop) << r.reason;
+  std::vector<std::string> phases;
+  std::vector<const sim::LogRow*> first_rows;
+  for (const sim::LogRow& row : r.log) {
+    if (phases.empty() || phases.back() != row.phase) {
+      phases.emplace_back(row.phase);
+      first_rows.push_back(&row);
+    }
+  }
+  const std::vector<std::string> expected = {
+      "level", "transition",    "glide",   "flare",    "hold", "final-deceleration",
+      "hover", "descent-onset", "descent", "on-ground"};
+  ASSERT_EQ(phases, expected);
+  // The range-indexed phases begin at Figure 5's ranges, the flare where Table 3 ends.
+  EXPECT_NEAR(first_rows[1]->x_m, -3000.0, 0.5);
+  EXPECT_NEAR(first_rows[2]->x_m, -2600.0, 0.5);
+  EXPECT_NEAR(first_rows[3]->x_m, -600.0, 0.5);
+  // On the ground from the first contact: the gear carries load from that row on.
+  EXPECT_NEAR(first_rows.back()->t_s, r.touchdown->t_s, 1e-9);
+  EXPECT_GT(first_rows.back()->gear_load_N, 0.0);
+}
+
 TEST(Touchdown, EveryTable4RunButTheUpdraftLands) {
   std::vector<sim::SceneDef> scenes;
   for (const char* s :

@@ -25,6 +25,7 @@ GuidanceOutput EvaluateGuidance(const GuidanceModel& g, const GuidanceState& s, 
     out.vzn_mps = p.vzcn_mps;
     out.cx_per_s = p.cvx_per_s;
     out.cz_per_s = p.cvz_per_s;
+    out.phase = g.nominal.PhaseAtRange(x_m);
     return out;
   }
   const TerminalGuidance& term = *g.terminal;

@@ -23,6 +23,7 @@ struct TerminalGuidance {
 struct GuidanceModel {
   GuidanceSchedule approach;                 // range-indexed, to its last point
   std::optional<TerminalGuidance> terminal;  // time-indexed, after approach.last_x_m()
+  NominalTrajectory nominal;                 // Figure 5's path: names the phase flown
 };
 
 // Which law is flying; changes once, when the terminal law takes over.
@@ -35,7 +36,7 @@ struct GuidanceOutput {
   VelocityCommand command;
   double xn_m = 0, zn_m = 0, vxn_mps = 0, vzn_mps = 0;  // the nominal being flown to
   double cx_per_s = 0, cz_per_s = 0;                    // feedback gains in use
-  int phase = -1;  // nominal phase index when time-indexed; -1 on the range-indexed law
+  int phase = 0;  // index into the nominal's phases: by range, then by time (terminal law)
 };
 
 TerminalGuidance MakeTerminalGuidance(const NominalTrajectory& nominal, double x_switch_m,

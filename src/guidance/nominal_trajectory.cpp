@@ -22,8 +22,8 @@ NominalState Evaluate(const NominalPhase& p, double t_s, int index) {
 }
 
 // Appends a phase starting where the previous one ends.
-void Append(std::vector<NominalPhase>& phases, const std::string& name, double duration_s,
-            double ax_mps2, double az_mps2) {
+void Append(std::vector<NominalPhase>& phases, const char* name, double duration_s, double ax_mps2,
+            double az_mps2) {
   NominalPhase p;
   p.name = name;
   p.duration_s = duration_s;
@@ -118,6 +118,13 @@ double NominalTrajectory::TimeAtRange(double x_m) const {
     (AtTime(mid).x_m < x_m ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+int NominalTrajectory::PhaseAtRange(double x_m) const {
+  const int hover = PhaseIndex("hover");
+  int phase = 0;
+  while (phase + 1 < hover && x_m >= phases_[static_cast<std::size_t>(phase + 1)].x0_m) ++phase;
+  return phase;
 }
 
 NominalState NominalTrajectory::AtRange(double x_m) const {

@@ -30,7 +30,7 @@ struct NominalParams {
 
 // One constant-acceleration piece: the state at its start, and its accelerations.
 struct NominalPhase {
-  std::string name;
+  const char* name = "";  // a string literal: logs keep it beyond the trajectory's life
   double t0_s = 0, duration_s = 0;
   double x0_m = 0, z0_m = 0, vx0_mps = 0, vz0_mps = 0;  // z down, V_z descending
   double ax_mps2 = 0, az_mps2 = 0;
@@ -56,6 +56,9 @@ class NominalTrajectory {
   double duration_s() const;
   // The time the path reaches x = x_m (range-indexed part).
   double TimeAtRange(double x_m) const;
+  // Index of the phase the path is in where it passes x_m (range-indexed part: the phases
+  // before the hover); clamps outside them.
+  int PhaseAtRange(double x_m) const;
   // Index of the first phase named `name`; throws std::out_of_range if none.
   int PhaseIndex(const std::string& name) const;
 

@@ -26,9 +26,9 @@ nlohmann::json ErrorsJson(const sim::TerminalErrors& e) {
 
 const std::vector<std::string>& LogColumns() {
   static const std::vector<std::string> columns = {
-      "t_s",   "x_m",        "z_m",        "h_m",     "vx_mps",     "vz_mps",  "theta_deg",
-      "q_dps", "de_cm",      "dc_cm",      "mass_kg", "vxc_mps",    "vzc_mps", "zn_m",
-      "hn_m",  "vx_air_mps", "vz_air_mps", "xn_m",    "gear_load_N"};
+      "t_s",   "x_m",        "z_m",        "h_m",     "vx_mps",      "vz_mps",  "theta_deg",
+      "q_dps", "de_cm",      "dc_cm",      "mass_kg", "vxc_mps",     "vzc_mps", "zn_m",
+      "hn_m",  "vx_air_mps", "vz_air_mps", "xn_m",    "gear_load_N", "phase"};
   return columns;
 }
 
@@ -40,10 +40,10 @@ void WriteLogCsv(std::ostream& out, const std::vector<sim::LogRow>& log, int eve
   for (std::size_t i = 0; i < log.size(); ++i) {
     if (i % static_cast<std::size_t>(every) != 0 && i + 1 != log.size()) continue;
     const sim::LogRow& r = log[i];
-    line = fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.t_s, r.x_m,
-                       r.z_m, r.h_m, r.vx_mps, r.vz_mps, r.theta_deg, r.q_dps, r.de_cm, r.dc_cm,
-                       r.mass_kg, r.vxc_mps, r.vzc_mps, r.zn_m, r.hn_m, r.vx_air_mps, r.vz_air_mps,
-                       r.xn_m, r.gear_load_N);
+    line = fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.t_s,
+                       r.x_m, r.z_m, r.h_m, r.vx_mps, r.vz_mps, r.theta_deg, r.q_dps, r.de_cm,
+                       r.dc_cm, r.mass_kg, r.vxc_mps, r.vzc_mps, r.zn_m, r.hn_m, r.vx_air_mps,
+                       r.vz_air_mps, r.xn_m, r.gear_load_N, r.phase);
     out << line;
   }
 }

@@ -36,23 +36,30 @@ RunLog RunLog::Read(const std::filesystem::path& csv) {
   log.source_ = csv.string();
   std::string line;
   int line_no = 0;
+  std::vector<int> column_of_field;  // -1: a text column (the phase), not plotted
   while (std::getline(in, line)) {
     ++line_no;
     const std::string_view text = Trimmed(line);
     if (text.empty()) continue;
     const std::vector<std::string_view> fields = SplitFields(text);
-    if (log.names_.empty()) {
-      for (const auto f : fields) log.names_.emplace_back(Trimmed(f));
+    if (column_of_field.empty()) {
+      for (const auto f : fields) {
+        const bool is_text = Trimmed(f) == "phase";
+        column_of_field.push_back(is_text ? -1 : static_cast<int>(log.names_.size()));
+        if (!is_text) log.names_.emplace_back(Trimmed(f));
+      }
       log.columns_.resize(log.names_.size());
       continue;
     }
-    if (fields.size() != log.names_.size()) {
+    if (fields.size() != column_of_field.size()) {
       throw InputError(csv, line_no,
-                       "expected " + std::to_string(log.names_.size()) + " fields, found " +
+                       "expected " + std::to_string(column_of_field.size()) + " fields, found " +
                            std::to_string(fields.size()));
     }
-    for (std::size_t c = 0; c < fields.size(); ++c) {
-      const std::string_view f = Trimmed(fields[c]);
+    for (std::size_t field = 0; field < fields.size(); ++field) {
+      if (column_of_field[field] < 0) continue;
+      const auto c = static_cast<std::size_t>(column_of_field[field]);
+      const std::string_view f = Trimmed(fields[field]);
       double v = 0;
       const auto [end, error] = std::from_chars(f.data(), f.data() + f.size(), v);
       if (error != std::errc() || end != f.data() + f.size()) {
@@ -62,7 +69,7 @@ RunLog RunLog::Read(const std::filesystem::path& csv) {
       log.columns_[c].push_back(v);
     }
   }
-  if (log.names_.empty()) throw InputError(csv, 0, "empty run log (no header)");
+  if (column_of_field.empty()) throw InputError(csv, 0, "empty run log (no header)");
   return log;
 }
 

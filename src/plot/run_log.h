@@ -13,8 +13,8 @@ namespace vtol::plot {
 class RunLog {
  public:
   // Reads log.csv. Non-finite numbers (nan, inf) are kept: a run that went non-finite is
-  // plotted up to where it did. Throws InputError naming file, line and column on a
-  // missing file, a ragged row or a field that is not a number.
+  // plotted up to where it did. The text column "phase" is skipped. Throws InputError naming file,
+  // line and column on a missing file, a ragged row or a field that is not a number.
   static RunLog Read(const std::filesystem::path& csv);
 
   // The columns the plots use, from an in-memory log (e.g. `vtolsim table4`'s results).

@@ -22,10 +22,10 @@ std::vector<guidance::RangeGainSample> SynthesizeApproachGains(
 guidance::GuidanceModel BuildGuidance(const SimModel& model, const SceneDef& scene) {
   const bool synthesized = scene.guidance.schedule == SceneDef::Guidance::Schedule::kSynthesized;
   const bool to_touchdown = scene.sim.stop == SceneDef::Sim::Stop::kTouchdown;
-  if (!synthesized && !to_touchdown) return {model.schedule, std::nullopt};
-
   const guidance::NominalTrajectory nominal(scene.nominal);
-  guidance::GuidanceModel g{model.schedule, std::nullopt};
+  guidance::GuidanceModel g{model.schedule, std::nullopt, nominal};
+  if (!synthesized && !to_touchdown) return g;
+
   if (synthesized) {
     g.approach = guidance::MakeSynthesizedSchedule(
         nominal, SynthesizeApproachGains(nominal, SceneWeights(model, scene)));

@@ -11,8 +11,11 @@
 namespace vtol::sim {
 namespace {
 
-LogRow MakeRow(const SimState& state, const StepSignals& s, const plant::Plant& plant) {
+LogRow MakeRow(const Simulation& sim) {
   using units::kDegPerRad;
+  const SimState& state = sim.state();
+  const StepSignals& s = sim.signals();
+  const auto phase = static_cast<std::size_t>(s.guidance.phase);
   return {state.t_s,
           s.kin.x_m,
           s.kin.z_m,
@@ -31,7 +34,8 @@ LogRow MakeRow(const SimState& state, const StepSignals& s, const plant::Plant& 
           s.v_air_mps.x,
           s.v_air_mps.z,
           s.guidance.xn_m,
-          plant.Ground().load_N};
+          sim.plant().Ground().load_N,
+          state.touchdown ? kOnGroundPhase : sim.guidance().nominal.phases()[phase].name};
 }
 
 void AccumulateLimits(const fcs::FcsOutput& c, const fcs::ControlLimits& lim, double dt,
@@ -118,7 +122,7 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene) {
   Simulation sim(model, scene);
   RunResult r;
   r.log.reserve(static_cast<std::size_t>(scene.sim.max_time_s / dt * 0.25));
-  r.log.push_back(MakeRow(sim.state(), sim.signals(), sim.plant()));
+  r.log.push_back(MakeRow(sim));
   bool passed_stop_x = false;
   TouchdownWatch watch;
   while (true) {
@@ -138,7 +142,7 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene) {
       break;
     }
     ++r.steps;
-    r.log.push_back(MakeRow(sim.state(), sim.signals(), sim.plant()));
+    r.log.push_back(MakeRow(sim));
     if (!passed_stop_x && sim.signals().kin.x_m >= stop_x) {
       passed_stop_x = true;
       const LogRow& before = r.log[r.log.size() - 2];

@@ -17,7 +17,11 @@ struct LogRow {
   double vxc_mps, vzc_mps, zn_m, hn_m, vx_air_mps, vz_air_mps;
   double xn_m;         // the nominal's range (= x_m on the range-indexed law)
   double gear_load_N;  // runway force on the gear (touchdown runs)
+  const char* phase;   // the nominal's phase being flown (NominalPhase::name), or
+                       // kOnGroundPhase from the first runway contact
 };
+
+inline constexpr const char* kOnGroundPhase = "on-ground";
 
 // Seconds each control spent on each travel limit.
 struct LimitTimes {

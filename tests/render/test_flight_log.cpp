@@ -96,11 +96,10 @@ TEST(FlightLog, SamplesInterpolateBetweenRowsAndClampAtTheEnds) {
 }
 
 TEST(FlightLog, DerivedPhaseFollowsTheNominalSegments) {
-  EXPECT_EQ(DerivePhase(-3400.0, 250.0), "level");
-  EXPECT_EQ(DerivePhase(-2800.0, 245.0), "transition");
-  EXPECT_EQ(DerivePhase(-1500.0, 120.0), "glide slope");
-  EXPECT_EQ(DerivePhase(-300.0, 10.0), "flare");
-  EXPECT_EQ(DerivePhase(-2.0, 0.1), "touchdown");
+  EXPECT_EQ(DerivePhase(-3400.0), "level");
+  EXPECT_EQ(DerivePhase(-2800.0), "transition");
+  EXPECT_EQ(DerivePhase(-1500.0), "glide");
+  EXPECT_EQ(DerivePhase(-300.0), "flare");
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "render/error.h"
 #include "render/font.h"
 #include "render/frame_renderer.h"
+#include "render/overlay.h"
 #include "render/progress.h"
 #include "render/strip_chart.h"
 
@@ -14,6 +17,15 @@ TEST(StripChart, NiceStepsAreOneTwoFiveTimesAPowerOfTen) {
   EXPECT_FLOAT_EQ(NiceStep(250.0f, 4), 100.0f);
   EXPECT_FLOAT_EQ(NiceStep(30.0f, 4), 10.0f);
   EXPECT_FLOAT_EQ(NiceStep(7.0f, 4), 2.0f);
+}
+
+TEST(Overlay, ReadingsRoundingToZeroHaveNoMinusSign) {
+  EXPECT_EQ(FormatReading(-0.001, "{:.2f} m/s"), "0.00 m/s");
+  EXPECT_EQ(FormatReading(-0.001, "{:+.2f} cm"), "+0.00 cm");
+  EXPECT_EQ(FormatReading(-0.3, "{:.0f} m"), "0 m");
+  EXPECT_EQ(FormatReading(-0.01, "{:+.2f}\u00B0"), "-0.01\u00B0");
+  EXPECT_EQ(FormatReading(-12.5, "{:.1f} m"), "-12.5 m");
+  EXPECT_EQ(FormatReading(std::nan(""), "{:.1f} m"), "--");
 }
 
 TEST(Progress, ReportsFramesRateAndTimeLeft) {
