@@ -244,15 +244,21 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   glDepthMask(GL_TRUE);
 
   // The helicopter's shadow, flattened onto the ground along the sun. Depth writes stay
-  // on and the test strict, so overlapping shadow triangles (all at one depth) darken a
-  // pixel once only.
+  // on and the test strict, and every shadow fragment of a pixel has the same depth
+  // (shaders.cpp), so overlapping shadow triangles darken a pixel once only.
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   r.shadow_program.Use();
   r.shadow_program.Set("u_view_projection", view_projection);
   r.shadow_program.Set("u_shadow", ShadowMatrix(light.sun_dir, kShadowPlaneY_m));
+  r.shadow_program.Set("u_viewport_px", Vec2f(static_cast<float>(w), static_cast<float>(h)));
+  r.shadow_program.Set("u_forward", forward);
+  r.shadow_program.Set("u_right_scaled", right_scaled);
+  r.shadow_program.Set("u_up_scaled", up_scaled);
   r.shadow_program.Set("u_eye", camera.eye_m);
+  r.shadow_program.Set("u_plane_y", kShadowPlaneY_m);
+  r.shadow_program.Set("u_near", camera.projection(2, 3));
   r.shadow_program.Set("u_haze_density", light.haze_density_per_m);
   r.shadow_program.Set("u_shadow_alpha", 0.55f);
   r.helicopter.Draw([&](unsigned) -> const ShaderProgram& { return r.shadow_program; },

@@ -145,22 +145,34 @@ layout(location = 0) in vec3 a_position;
 uniform mat4 u_model;
 uniform mat4 u_shadow;  // projects world points along the sun onto the ground plane
 uniform mat4 u_view_projection;
-out vec3 v_world;
 void main() {
-  vec4 world = u_shadow * u_model * vec4(a_position, 1.0);
-  v_world = world.xyz / world.w;
-  gl_Position = u_view_projection * world;
+  gl_Position = u_view_projection * (u_shadow * u_model * vec4(a_position, 1.0));
 }
 )";
 
+// The shadow's triangles overlap. Each fragment's depth is that of the shadow plane seen
+// through the pixel's centre, computed from the pixel alone, so every triangle covering a
+// pixel gives it the same depth to the last bit: with the strict depth test and depth
+// writes, the first darkens the pixel and the others fail. (Interpolated depths of
+// coplanar triangles differ in the last bits, and left a speckle of doubly dark pixels.)
 const char* const kShadowFragment = R"(#version 330 core
-in vec3 v_world;
+uniform vec2 u_viewport_px;
+uniform vec3 u_forward;       // camera forward, world frame
+uniform vec3 u_right_scaled;  // camera right * tan(fov_x / 2)
+uniform vec3 u_up_scaled;     // camera up * tan(fov_y / 2)
 uniform vec3 u_eye;
+uniform float u_plane_y;  // the shadow plane's height
+uniform float u_near;     // reversed Z: depth = near / distance along forward
 uniform float u_haze_density;
 uniform float u_shadow_alpha;
 out vec4 frag_color;
 void main() {
-  float haze = 1.0 - exp(-length(u_eye - v_world) * u_haze_density);
+  vec2 ndc = gl_FragCoord.xy / u_viewport_px * 2.0 - 1.0;
+  vec3 dir = u_forward + ndc.x * u_right_scaled + ndc.y * u_up_scaled;  // forward part 1
+  float t = (u_plane_y - u_eye.y) / dir.y;
+  if (!(t > 0.0)) discard;  // the plane is not below the eye through this pixel
+  gl_FragDepth = u_near / t;
+  float haze = 1.0 - exp(-t * length(dir) * u_haze_density);
   frag_color = vec4(0.0, 0.0, 0.0, u_shadow_alpha * (1.0 - haze));
 }
 )";

@@ -16,7 +16,8 @@ extern const char* const kSceneFragment;
 extern const char* const kSkyVertex;
 extern const char* const kSkyFragment;
 
-// Planar projected shadow of the aircraft on the ground.
+// Planar projected shadow of the aircraft on the ground, its depth computed per pixel
+// so that overlapping triangles darken a pixel once.
 extern const char* const kShadowVertex;
 extern const char* const kShadowFragment;
 
