@@ -45,8 +45,7 @@ Mat4f AircraftPose::ModelToWorld() const {
 
 AircraftPose PoseFromSample(const FlightSample& sample) {
   AircraftPose pose;
-  pose.cg_m = Vec3f(static_cast<float>(sample.x_m),
-                    static_cast<float>(sample.h_m) + kCgAboveWheels_m, 0.0f);
+  pose.cg_m = Vec3f(static_cast<float>(sample.x_m), static_cast<float>(sample.h_m), 0.0f);
   pose.theta_rad = DegToRad(static_cast<float>(sample.theta_deg));
   return pose;
 }

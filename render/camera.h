@@ -32,7 +32,6 @@ struct AircraftPose {
 // The log's x is downrange and h the altitude of the c.g. above the runway (the simulation's
 // tyres are 2 m below the c.g., tables/gear_assumed.csv, as the model's are): the pose needs
 // no offset, and a landed helicopter logs h = 2 m.
-inline constexpr float kCgAboveWheels_m = 0.0f;
 AircraftPose PoseFromSample(const FlightSample& sample);
 
 struct Camera {

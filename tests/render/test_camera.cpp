@@ -26,7 +26,7 @@ TEST(Camera, NamesRoundTrip) {
 TEST(Camera, PoseMapsTheLogToTheWorldFrame) {
   const AircraftPose pose = PoseAt(-500.0f, 40.0f, 90.0f);
   EXPECT_FLOAT_EQ(pose.cg_m.x(), -500.0f);
-  EXPECT_FLOAT_EQ(pose.cg_m.y(), 40.0f + kCgAboveWheels_m);
+  EXPECT_FLOAT_EQ(pose.cg_m.y(), 40.0f);
   // Nose-up pitch turns the body's forward axis (+X) towards up (+Y).
   const Vec4f nose = pose.ModelToWorld() * Vec4f(1.0f, 0.0f, 0.0f, 0.0f);
   EXPECT_NEAR(nose.y(), 1.0f, 1e-6f);
