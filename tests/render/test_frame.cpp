@@ -2,6 +2,7 @@
 // projection puts the helicopter and the runway markings.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "render/camera.h"
@@ -152,6 +153,32 @@ TEST_F(FrameTest, RotorsTurnWithTime) {
   size_t changed = 0;
   for (size_t i = 0; i < t0.rgba.size(); ++i) changed += t0.rgba[i] != t1.rgba[i];
   EXPECT_GT(changed, 100u);
+}
+
+// The shadow darkens each ground pixel it covers by one factor, 1 - 0.55 of the encoded
+// value (blending works on sRGB-encoded values; haze is negligible here), however many of
+// the flattened helicopter's triangles overlap there: a pixel darkened twice (0.45^2 =
+// 0.20) is a speckle, which showed at grazing views. The ratio of a frame with the shadow
+// to one without, pixel by pixel, cancels the ground's own texture. The helicopter hovers
+// 25 m up, above the picture of a camera 3 m up looking along the ground at its shadow.
+TEST_F(FrameTest, ShadowDarkensEachPixelOnce) {
+  const Vec3f shadow_centre(11.7f, 0.0f, -18.3f);  // 25 m along the sun from (0, 25, 0)
+  const Vec3f across = Vec3f(0.733f, 0.0f, 0.467f).normalized();  // normal to the sun's azimuth
+  const Camera grazing =
+      MakeLookAtCamera(shadow_centre + 20.0f * across + Vec3f(0.0f, 4.0f, 0.0f), shadow_centre,
+                       DegToRad(45.0f), float(kW) / float(kH), Vec3f::UnitY());
+  const Image shadowed = Render(StateAt(0.0, 25.0), grazing);
+  const Image clear = Render(StateAt(-3000.0, 250.0), grazing);
+  int once = 0, twice = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const double ratio = shadowed.Pixel(x, y)[1] / std::max(1.0, double(clear.Pixel(x, y)[1]));
+      once += ratio > 0.38 && ratio < 0.52;
+      twice += ratio < 0.30;
+    }
+  }
+  EXPECT_GT(once, 300) << "no shadow in the picture";
+  EXPECT_EQ(twice, 0) << "pixels darkened twice (of " << once << " darkened once)";
 }
 
 TEST(FrameRendererErrors, MissingAssetIsAClearError) {
