@@ -62,6 +62,7 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
       {"\u03B8", FormatReading(sample.theta_deg, "{:+.2f}\u00B0")},
       {"\u03B4c collective", FormatReading(sample.dc_cm, "{:+.2f} cm")},
       {"\u03B4e longitudinal", FormatReading(sample.de_cm, "{:+.2f} cm")},
+      {"camera", camera_name},
   };
   const float label_w = font.Width("\u03B4e longitudinal") + text_px;
   const float value_w = font.Width("-0000.00 m/s");
@@ -71,9 +72,8 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
   painter->Rect(x0, y0, x1, y1, kPanel);
   cover(x0, y0, x1, y1);
   float y = y0 + margin + text_px;
+  // The phase has the header row to itself: "FINAL DECELERATION" fills it.
   painter->Text(x0 + margin, y, PhaseLabel(sample.phase), kPhase);
-  const std::string camera = "camera: " + camera_name;
-  painter->Text(x1 - margin - font.Width(camera), y, camera, kLabel);
   for (const auto& [label, value] : rows) {
     y += line;
     painter->Text(x0 + margin, y, label, kLabel);

@@ -1,5 +1,6 @@
 // The frame's overlay: a panel of the flight state (time, range, altitude, velocities,
-// pitch, stick positions, phase) at the top left and the strip chart at the bottom right.
+// pitch, stick positions, phase, camera) at the top left and the strip chart at the bottom
+// right.
 #pragma once
 
 #include <string>
