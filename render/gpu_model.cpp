@@ -145,8 +145,7 @@ void GpuModel::Draw(const ProgramFor& program_for, const Mat4f& model_to_world,
                     const Mat4f* view_projection) const {
   for (const Batch& batch : batches_) {
     const MaterialData& material = materials_[batch.material];
-    const bool translucent = material.alpha < 0.999f;
-    if (translucent != (pass == DrawPass::kTranslucent)) continue;
+    if (material.translucent() != (pass == DrawPass::kTranslucent)) continue;
     if (pass == DrawPass::kInterior && batch.animated_slot < 0 &&
         material.name.rfind("cockpit_", 0) != 0) {
       continue;

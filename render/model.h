@@ -16,6 +16,8 @@ struct MaterialData {
   float alpha = 1.0f;              // < 1: drawn in the translucent pass
   Vec3f emissive = Vec3f::Zero();  // self-lit (lamps, beacons)
   float roughness = 0.8f;          // drives the specular highlight's size
+
+  bool translucent() const { return alpha < 0.999f; }
 };
 
 struct MeshData {

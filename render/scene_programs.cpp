@@ -18,7 +18,7 @@ unsigned SceneFeatures(const MaterialData& material) {
   }
   if (1.0f - material.roughness > 0.25f) features |= kGlossy;
   if (material.emissive.squaredNorm() > 0.0f) features |= kEmissive;
-  if (material.alpha < 0.999f) features |= kTwoSided;
+  if (material.translucent()) features |= kTwoSided;
   return features;
 }
 

@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "render/model.h"
+#include "render/scene_programs.h"
 #include "test_util.h"
 
 namespace vtol::render {
@@ -25,6 +26,26 @@ TEST(Assets, CommittedFilesAreWhatTheGeneratorWrites) {
     EXPECT_TRUE(Bytes(dir / name) == Bytes(kAssets / name))
         << name << " is stale: rerun make_assets assets/ and commit";
   }
+}
+
+// Each material is drawn with the shader code its look needs, and no more (llvmpipe pays
+// for every branch a shader holds, taken or not).
+TEST(Assets, MaterialsGetTheShaderVariantTheirLookNeeds) {
+  const ModelData airfield = LoadModel(kAssets / "airfield.glb");
+  const ModelData helicopter = LoadModel(kAssets / "helicopter.glb");
+  const auto features = [](const ModelData& model, const std::string& name) {
+    for (const MaterialData& m : model.materials) {
+      if (m.name == name) return SceneFeatures(m);
+    }
+    ADD_FAILURE() << "no material " << name;
+    return ~0u;
+  };
+  EXPECT_EQ(features(airfield, "grass"), kTerrainDetail);
+  EXPECT_EQ(features(airfield, "asphalt"), kPavementDetail);
+  EXPECT_EQ(features(airfield, "paint_white"), 0u);  // matte, plain
+  EXPECT_EQ(features(airfield, "light_approach"), kEmissive | kGlossy);
+  EXPECT_EQ(features(helicopter, "rotor_blur"), kTwoSided);
+  EXPECT_EQ(features(helicopter, "paint"), kGlossy);
 }
 
 int CountMaterialTriangles(const ModelData& model, int node, const std::string& material) {
