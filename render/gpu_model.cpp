@@ -146,10 +146,9 @@ void GpuModel::Draw(const ProgramFor& program_for, const Mat4f& model_to_world,
   for (const Batch& batch : batches_) {
     const MaterialData& material = materials_[batch.material];
     if (material.translucent() != (pass == DrawPass::kTranslucent)) continue;
-    if (pass == DrawPass::kInterior && batch.animated_slot < 0 &&
-        material.name.rfind("cockpit_", 0) != 0) {
-      continue;
-    }
+    const bool cockpit = material.name.rfind("cockpit_", 0) == 0;
+    if (pass == DrawPass::kOpaque && cockpit) continue;
+    if (pass == DrawPass::kInterior && batch.animated_slot < 0 && !cockpit) continue;
     Mat4f model = model_to_world;
     if (batch.animated_slot >= 0) {
       const auto s = static_cast<size_t>(batch.animated_slot);

@@ -17,9 +17,10 @@
 
 namespace vtol::render {
 
-// kInterior: for a viewer inside the model, the opaque batches of materials named
-// "cockpit_*" and of animated nodes only (the cockpit camera sees the panel, the window
-// frames and the rotors, not the hull around it).
+// kOpaque: the opaque batches a viewer outside sees, all but the cockpit's (materials
+// named "cockpit_*", hidden inside the hull). kInterior: for a viewer inside the model,
+// the opaque batches of the cockpit and of animated nodes only (the cockpit camera sees
+// the panel, the window frames and the rotors, not the hull around it).
 enum class DrawPass { kOpaque, kTranslucent, kInterior };
 
 class GpuModel {
