@@ -45,6 +45,7 @@ void SmoothEdges(Image* image, const std::vector<SkipRect>& skip, std::vector<fl
     return luma[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)];
   };
   std::vector<uint8_t> skipped_row(static_cast<size_t>(w));
+  std::vector<uint8_t> is_edge(static_cast<size_t>(w));
   for (int y = 1; y < h - 1; ++y) {
     std::swap(original_above, original_here);
     std::memcpy(original_here, out + static_cast<size_t>(y) * row_bytes, row_bytes);
@@ -56,13 +57,23 @@ void SmoothEdges(Image* image, const std::vector<SkipRect>& skip, std::vector<fl
     const float* row = &luma[static_cast<size_t>(y) * static_cast<size_t>(w)];
     const float* up = row - w;
     const float* down = row + w;
+    // First the cheap local-contrast test for the whole row, in a branch-free loop the
+    // compiler vectorizes: most pixels are not on an edge and stop here.
     for (int x = 1; x < w - 1; ++x) {
+      const float max_l =
+          std::max(std::max(std::max(row[x], up[x]), std::max(down[x], row[x - 1])), row[x + 1]);
+      const float min_l =
+          std::min(std::min(std::min(row[x], up[x]), std::min(down[x], row[x - 1])), row[x + 1]);
+      is_edge[static_cast<size_t>(x)] =
+          (max_l - min_l >= std::max(kEdgeThresholdMin, max_l * kEdgeThreshold)) &
+          (skipped_row[static_cast<size_t>(x)] == 0);
+    }
+    for (int x = 1; x < w - 1; ++x) {
+      if (!is_edge[static_cast<size_t>(x)]) continue;
       const float m = row[x], n = up[x], s = down[x], west = row[x - 1], e = row[x + 1];
       const float max_l = std::max({m, n, s, west, e});
       const float min_l = std::min({m, n, s, west, e});
       const float range = max_l - min_l;
-      if (range < std::max(kEdgeThresholdMin, max_l * kEdgeThreshold)) continue;
-      if (skipped_row[x]) continue;
       const float nw = up[x - 1], ne = up[x + 1], sw = down[x - 1], se = down[x + 1];
       // Edge orientation: a horizontal edge (luma changes from row to row) or vertical.
       const float edge_horz = std::abs(nw + sw - 2.0f * west) + 2.0f * std::abs(n + s - 2.0f * m) +
