@@ -36,6 +36,7 @@ add_library(vtol_render STATIC
   synthetic_log.cpp
   video.cpp
   video_encoder.cpp
+  ycbcr.cpp
 )
 target_include_directories(vtol_render PUBLIC "${CMAKE_SOURCE_DIR}")
 # Third-party headers are SYSTEM so that our warning flags apply to our code only.

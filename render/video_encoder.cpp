@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "render/error.h"
+#include "render/ycbcr.h"
 
 extern char** environ;  // POSIX: the process environment, passed on to ffmpeg
 
@@ -65,19 +66,20 @@ VideoEncoder::VideoEncoder(const EncoderOptions& options, const std::filesystem:
     ::close(log_fd);
     throw Error(std::string("cannot create the pipe to ffmpeg: ") + std::strerror(errno));
   }
+  // In: raw YCbCr 4:2:0 frames, BT.709 limited range (converted by us, ycbcr.h). Out: H.264
+  // tagged as such, with the sRGB transfer the frames were encoded with: the matrix HD
+  // players assume (ffmpeg's own default, BT.601 untagged, shifts reds and greens).
+  // clang-format off
   const std::vector<std::string> args = {
-      options.ffmpeg.string(), "-hide_banner", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt",
-      "rgba", "-video_size", fmt::format("{}x{}", options.width_px, options.height_px),
+      options.ffmpeg.string(), "-hide_banner", "-loglevel", "error",
+      "-f", "rawvideo", "-pix_fmt", "yuv420p",
+      "-video_size", fmt::format("{}x{}", options.width_px, options.height_px),
       "-framerate", fmt::format("{}", options.fps), "-i", "pipe:0", "-an",
-      // BT.709 YCbCr, limited range, tagged as such: the
-      // matrix players assume for HD (ffmpeg's own
-      // default, BT.601 untagged, shifts reds and greens).
-      "-vf", "scale=out_color_matrix=bt709:out_range=tv", "-colorspace", "bt709",
-      "-color_primaries", "bt709", "-color_trc",
-      "iec61966-2-1",  // the frames are sRGB-encoded
-      "-color_range", "tv", "-c:v", "libx264", "-preset", options.preset, "-crf",
-      std::to_string(options.crf), "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4",
-      "-y", output.string()};
+      "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc", "iec61966-2-1",
+      "-color_range", "tv",
+      "-c:v", "libx264", "-preset", options.preset, "-crf", std::to_string(options.crf),
+      "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", "-y", output.string()};
+  // clang-format on
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -125,8 +127,9 @@ void VideoEncoder::Write(const Image& frame, int64_t index) {
     throw Error(fmt::format("frame {} is {}x{}, the video {}x{}", index, frame.width_px,
                             frame.height_px, options_.width_px, options_.height_px));
   }
-  const uint8_t* data = frame.rgba.data();
-  size_t left = frame.rgba.size();
+  ToYcbcr420Bt709(frame, &ycbcr_);
+  const uint8_t* data = ycbcr_.data();
+  size_t left = ycbcr_.size();
   while (left > 0) {
     const ssize_t sent = ::send(socket_fd_, data, left, MSG_NOSIGNAL);
     if (sent < 0) {

@@ -1,4 +1,5 @@
-// VideoEncoder: an ffmpeg child process encoding raw RGBA frames from a pipe to H.264 MP4.
+// VideoEncoder: an ffmpeg child process encoding frames, sent as raw YCbCr 4:2:0 (ycbcr.h),
+// to H.264 MP4.
 // Frames go over a socket pair rather than a pipe so that a dead ffmpeg gives an error
 // (send with MSG_NOSIGNAL) instead of a process-wide SIGPIPE.
 #pragma once
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/frame_writer.h"
 
@@ -46,6 +48,7 @@ class VideoEncoder : public FrameSink {
   int socket_fd_ = -1;
   pid_t pid_ = -1;
   std::filesystem::path log_path_;
+  std::vector<uint8_t> ycbcr_;  // the frame being sent, converted
 };
 
 }  // namespace vtol::render

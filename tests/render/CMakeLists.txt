@@ -8,6 +8,7 @@ add_executable(render_tests
   test_frame_times.cpp
   test_overlay_parts.cpp
   test_video.cpp
+  test_ycbcr.cpp
 )
 target_link_libraries(render_tests PRIVATE vtol_render GTest::gtest_main fmt::fmt)
 target_compile_options(render_tests PRIVATE ${VTOL_WARNINGS})
