@@ -57,6 +57,11 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
       {"time", FormatReading(sample.t_s, "{:.2f} s")},
       {"range", FormatReading(-sample.x_m, "{:.0f} m")},
       {"altitude", FormatReading(sample.h_m, "{:.1f} m")},
+      // The guidance error the strip chart is too coarse to show; none once on the gear
+      // (the nominal path ends at h = 0, the c.g. rests 2 m up).
+      {"h \u2212 nominal",
+       FormatReading(sample.phase == "on-ground" ? std::nan("") : sample.h_m - sample.hn_m,
+                     "{:+.2f} m")},
       {"Vx", FormatReading(sample.vx_mps, "{:.2f} m/s")},
       {"Vz (descent +)", FormatReading(sample.vz_mps, "{:+.2f} m/s")},
       {"\u03B8", FormatReading(sample.theta_deg, "{:+.2f}\u00B0")},
