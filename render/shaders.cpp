@@ -108,6 +108,9 @@ void main() {
   float haze = 1.0 - exp(-distance_m * u_haze_density);
 #ifdef EMISSIVE
   color += u_emissive * 3.0;
+  // A lamp brighter than white keeps its hue: clipping each channel at 1 would turn the
+  // green threshold lights cyan.
+  color /= max(1.0, max(color.r, max(color.g, color.b)));
   haze *= 0.4;  // lamps shine through the haze
 #endif
   color = mix(color, u_haze_color, haze);
