@@ -25,6 +25,9 @@ TEST(Cli, RunWritesLogAndSummary) {
   EXPECT_EQ(log.substr(0, log.find('\n')),
             "t_s,x_m,z_m,h_m,vx_mps,vz_mps,theta_deg,q_dps,de_cm,dc_cm,mass_kg,vxc_mps,vzc_mps,"
             "zn_m,hn_m,vx_air_mps,vz_air_mps,xn_m,gear_load_N,phase");
+  const std::string first_row =
+      log.substr(log.find('\n') + 1, log.find('\n', log.find('\n') + 1) - log.find('\n') - 1);
+  EXPECT_EQ(first_row.substr(first_row.rfind(',') + 1), "level");
   const auto summary = nlohmann::json::parse(ReadFile(tmp.path() / "out/summary.json"));
   EXPECT_EQ(summary["scene"], "run11-high50");
   EXPECT_EQ(summary["terminal"]["x_m"], -600.0);

@@ -343,6 +343,11 @@ TEST(PlotLog, ReadsColumnsByNameAndRejectsBadRows) {
   }
   WriteFile(tmp.path() / "text.csv", "t_s,x_m\n0,abc\n");
   EXPECT_THROW(plot::RunLog::Read(tmp.path() / "text.csv"), InputError);
+  // The log's one text column, the phase, is skipped; the columns after it still read.
+  WriteFile(tmp.path() / "phase.csv", "t_s,phase,x_m\n0,level,-3500\n0.5,glide,-3490\n");
+  const plot::RunLog with_phase = plot::RunLog::Read(tmp.path() / "phase.csv");
+  EXPECT_EQ(with_phase.Column("x_m")[1], -3490);
+  EXPECT_THROW(with_phase.Column("phase"), InputError);
   EXPECT_THROW(plot::RunLog::Read(tmp.path() / "missing.csv"), InputError);
 }
 

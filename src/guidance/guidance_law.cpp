@@ -6,7 +6,7 @@ namespace vtol::guidance {
 
 TerminalGuidance MakeTerminalGuidance(const NominalTrajectory& nominal, double x_switch_m,
                                       const AxisWeights& x, const AxisWeights& z) {
-  TerminalGuidance t{nominal, {}, {}, nominal.TimeAtRange(x_switch_m)};
+  TerminalGuidance t{{}, {}, nominal.TimeAtRange(x_switch_m)};
   const double duration_s = nominal.duration_s() - t.t_nominal_at_switch_s;
   t.gains = SynthesizeTimeGains(x, z, duration_s, 0.1);
   for (const auto& g : t.gains) t.gain_times_s.push_back(g.t_s);
@@ -30,7 +30,7 @@ GuidanceOutput EvaluateGuidance(const GuidanceModel& g, const GuidanceState& s, 
   }
   const TerminalGuidance& term = *g.terminal;
   const double since_switch_s = t_s - s.t_switch_s;
-  const NominalState n = term.nominal.AtTime(term.t_nominal_at_switch_s + since_switch_s);
+  const NominalState n = g.nominal.AtTime(term.t_nominal_at_switch_s + since_switch_s);
   const tables::Bracket b = tables::FindBracket(term.gain_times_s, since_switch_s);
   const TimeGainSample& lo = term.gains[b.lower];
   const TimeGainSample& hi = term.gains[std::min(b.lower + 1, term.gains.size() - 1)];

@@ -13,8 +13,8 @@
 
 namespace vtol::guidance {
 
+// The time-indexed law along GuidanceModel::nominal, after the switch range.
 struct TerminalGuidance {
-  NominalTrajectory nominal;
   std::vector<double> gain_times_s;  // from the switch
   std::vector<TimeGainSample> gains;
   double t_nominal_at_switch_s = 0;  // the nominal's time at the switch range

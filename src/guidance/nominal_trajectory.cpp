@@ -89,6 +89,7 @@ NominalTrajectory::NominalTrajectory(const NominalParams& p) : params_(p) {
   Require(h_onset < p.flare_end_h_m, "the descent onset is deeper than the hover height");
   Append(phases_, "descent-onset", t_onset, 0, p.descent_onset_accel_mps2);
   Append(phases_, "descent", (p.flare_end_h_m - h_onset) / p.descent_vz_mps, 0, 0);
+  hover_phase_ = PhaseIndex("hover");
 }
 
 double NominalTrajectory::duration_s() const {
@@ -121,9 +122,10 @@ double NominalTrajectory::TimeAtRange(double x_m) const {
 }
 
 int NominalTrajectory::PhaseAtRange(double x_m) const {
-  const int hover = PhaseIndex("hover");
   int phase = 0;
-  while (phase + 1 < hover && x_m >= phases_[static_cast<std::size_t>(phase + 1)].x0_m) ++phase;
+  while (phase + 1 < hover_phase_ && x_m >= phases_[static_cast<std::size_t>(phase + 1)].x0_m) {
+    ++phase;
+  }
   return phase;
 }
 

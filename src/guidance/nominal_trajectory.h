@@ -65,6 +65,7 @@ class NominalTrajectory {
  private:
   NominalParams params_;
   std::vector<NominalPhase> phases_;
+  int hover_phase_ = 0;  // PhaseIndex("hover"), looked up once
 };
 
 }  // namespace vtol::guidance

@@ -35,7 +35,7 @@ LogRow MakeRow(const Simulation& sim) {
           s.v_air_mps.z,
           s.guidance.xn_m,
           sim.plant().Ground().load_N,
-          state.touchdown ? kOnGroundPhase : sim.guidance().nominal.phases()[phase].name};
+          state.touchdown ? kOnGroundPhase : sim.guidance().nominal.phases().at(phase).name};
 }
 
 void AccumulateLimits(const fcs::FcsOutput& c, const fcs::ControlLimits& lim, double dt,

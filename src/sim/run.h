@@ -15,10 +15,10 @@ namespace vtol::sim {
 struct LogRow {
   double t_s, x_m, z_m, h_m, vx_mps, vz_mps, theta_deg, q_dps, de_cm, dc_cm, mass_kg;
   double vxc_mps, vzc_mps, zn_m, hn_m, vx_air_mps, vz_air_mps;
-  double xn_m;         // the nominal's range (= x_m on the range-indexed law)
-  double gear_load_N;  // runway force on the gear (touchdown runs)
-  const char* phase;   // the nominal's phase being flown (NominalPhase::name), or
-                       // kOnGroundPhase from the first runway contact
+  double xn_m;             // the nominal's range (= x_m on the range-indexed law)
+  double gear_load_N;      // runway force on the gear (touchdown runs)
+  const char* phase = "";  // the nominal's phase being flown (NominalPhase::name, a
+                           // literal), or kOnGroundPhase from the first runway contact
 };
 
 inline constexpr const char* kOnGroundPhase = "on-ground";
