@@ -268,6 +268,7 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   glEnable(GL_CULL_FACE);
   glDepthMask(GL_FALSE);
   r.helicopter.Draw(scene, aircraft_to_world, rotors, DrawPass::kTranslucent);
+  r.scene_programs.EndFrame();
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
 

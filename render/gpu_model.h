@@ -28,7 +28,7 @@ class GpuModel {
   // Throws Error if a name in animated_nodes is not a node of the model.
   GpuModel(const ModelData& model, const std::vector<std::string>& animated_nodes);
 
-  // Puts in use the program for a batch, given its material's SceneFeatures.
+  // The program for a batch, given its material's SceneFeatures, put in use.
   using ProgramFor = std::function<const ShaderProgram&(unsigned scene_features)>;
 
   // Draws the batches of `pass`, each with the program `program_for` puts in use.

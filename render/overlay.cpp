@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -17,25 +18,28 @@ const Rgba kLabel{0.7f, 0.75f, 0.82f, 1.0f};
 const Rgba kValue{1.0f, 1.0f, 1.0f, 1.0f};
 const Rgba kPhase{1.0f, 0.78f, 0.2f, 1.0f};
 
-}  // namespace
-
-std::string FormatReading(double value, const char* format) {
-  if (!std::isfinite(value)) return "--";
-  std::string text = fmt::format(fmt::runtime(format), value);
-  const size_t number_end = text.find(' ');
-  if (text[0] == '-' && text.find_first_of("123456789") >= std::min(number_end, text.size())) {
-    text[0] = '+';
-    if (std::string_view(format).find('+') == std::string_view::npos) text.erase(0, 1);
-  }
-  return text;
-}
-
 // "final-deceleration" -> "FINAL DECELERATION".
 std::string PhaseLabel(std::string phase) {
   std::transform(phase.begin(), phase.end(), phase.begin(), [](unsigned char c) {
     return c == '-' ? ' ' : static_cast<char>(std::toupper(c));
   });
   return phase;
+}
+
+}  // namespace
+
+std::string FormatReading(double value, const char* format) {
+  if (!std::isfinite(value)) return "--";
+  std::string text = fmt::format(fmt::runtime(format), value);
+  const size_t minus = text.find('-');
+  if (value < 0.0 && minus != std::string::npos && std::strtod(text.c_str(), nullptr) == 0.0) {
+    if (std::string_view(format).find(":+") != std::string_view::npos) {
+      text[minus] = '+';
+    } else {
+      text.erase(minus, 1);
+    }
+  }
+  return text;
 }
 
 float OverlayTextPx(int height_px) {
@@ -58,7 +62,8 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
       {"range", FormatReading(-sample.x_m, "{:.0f} m")},
       {"altitude", FormatReading(sample.h_m, "{:.1f} m")},
       // The guidance error the strip chart is too coarse to show; none once on the gear
-      // (the nominal path ends at h = 0, the c.g. rests 2 m up).
+      // (the nominal path ends at h = 0, the c.g. rests 2 m up). "on-ground" is vtolsim's
+      // phase name; a log without phases shows the 2 m.
       {"h \u2212 nominal",
        FormatReading(sample.phase == "on-ground" ? std::nan("") : sample.h_m - sample.hn_m,
                      "{:+.2f} m")},

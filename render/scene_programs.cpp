@@ -51,6 +51,7 @@ void ScenePrograms::BeginFrame(std::function<void(const ShaderProgram&)> set_fra
 }
 
 const ShaderProgram& ScenePrograms::Use(unsigned features) {
+  if (!set_frame_uniforms_) throw Error("scene shader used outside BeginFrame/EndFrame");
   const auto found = variants_.find(features);
   if (found == variants_.end()) {
     throw Error("scene shader variant " + std::to_string(features) + " was not compiled");
@@ -58,7 +59,7 @@ const ShaderProgram& ScenePrograms::Use(unsigned features) {
   Variant& variant = found->second;
   variant.program->Use();
   if (variant.frame_set != frame_) {
-    if (set_frame_uniforms_) set_frame_uniforms_(*variant.program);
+    set_frame_uniforms_(*variant.program);
     variant.frame_set = frame_;
   }
   return *variant.program;

@@ -34,11 +34,14 @@ class ScenePrograms {
   explicit ScenePrograms(const std::set<unsigned>& variants);
 
   // Starts a frame: `set_frame_uniforms` will be applied to each variant the first time
-  // it is used in the frame (the camera, the lighting, the texture units).
+  // it is used in the frame (the camera, the lighting, the texture units). EndFrame drops
+  // it (it may refer to the caller's locals).
   void BeginFrame(std::function<void(const ShaderProgram&)> set_frame_uniforms);
+  void EndFrame() { set_frame_uniforms_ = nullptr; }
 
-  // Puts the variant for `features` in use and returns it. Throws Error for a variant
-  // not compiled at construction (a bug: the models' materials define the set).
+  // Puts the variant for `features` in use and returns it. Throws Error outside a frame
+  // or for a variant not compiled at construction (bugs: the models' materials define
+  // the set).
   const ShaderProgram& Use(unsigned features);
 
  private:

@@ -1,5 +1,9 @@
 #include "render/ycbcr.h"
 
+#include <string>
+
+#include "render/error.h"
+
 namespace vtol::render {
 namespace {
 
@@ -24,6 +28,10 @@ constexpr int kCrB = Fixed(-kKb / (2 * (1 - kKr)) * kChroma);
 
 void ToYcbcr420Bt709(const Image& frame, std::vector<uint8_t>* planes) {
   const int w = frame.width_px, h = frame.height_px;
+  if (w % 2 != 0 || h % 2 != 0) {
+    throw Error("YCbCr 4:2:0 needs an even width and height, got " + std::to_string(w) + "x" +
+                std::to_string(h));
+  }
   const size_t luma_size = static_cast<size_t>(w) * static_cast<size_t>(h);
   const size_t chroma_w = static_cast<size_t>(w / 2),
                chroma_size = chroma_w * static_cast<size_t>(h / 2);

@@ -12,7 +12,7 @@
 namespace vtol::render {
 
 // Fills `planes` with Y (w x h bytes), then Cb and Cr (w/2 x h/2 each), rows top to
-// bottom. The frame's width and height must be even (H.264 4:2:0 needs them so).
+// bottom. Throws Error unless the width and height are even (H.264 4:2:0 needs them so).
 void ToYcbcr420Bt709(const Image& frame, std::vector<uint8_t>* planes);
 
 }  // namespace vtol::render

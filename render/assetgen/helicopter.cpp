@@ -4,6 +4,7 @@
 // origin to the centre of gravity, which is what the log's position refers to.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -420,6 +421,8 @@ std::vector<Vec3> PillarPath(float z) {
       skin.emplace_back(x, y, z);
     }
   }
+  if (skin.empty())
+    throw std::logic_error("pillar at z = " + std::to_string(z) + " is below the sills");
   skin.emplace_back(skin.back().x(), 1.25f, z);  // the foot, hidden behind the glareshield
   std::vector<Vec3> path;
   for (size_t i = 0; i < skin.size(); ++i) {

@@ -160,7 +160,7 @@ TEST_F(FrameTest, RotorsTurnWithTime) {
 // the flattened helicopter's triangles overlap there: a pixel darkened twice (0.45^2 =
 // 0.20) is a speckle, which showed at grazing views. The ratio of a frame with the shadow
 // to one without, pixel by pixel, cancels the ground's own texture. The helicopter hovers
-// 25 m up, above the picture of a camera 3 m up looking along the ground at its shadow.
+// 25 m up, above the picture of a camera 4 m up looking along the ground at its shadow.
 TEST_F(FrameTest, ShadowDarkensEachPixelOnce) {
   const Vec3f shadow_centre(11.7f, 0.0f, -18.3f);  // 25 m along the sun from (0, 25, 0)
   const Vec3f across = Vec3f(0.733f, 0.0f, 0.467f).normalized();  // normal to the sun's azimuth

@@ -23,6 +23,7 @@ TEST(Overlay, ReadingsRoundingToZeroHaveNoMinusSign) {
   EXPECT_EQ(FormatReading(-0.001, "{:.2f} m/s"), "0.00 m/s");
   EXPECT_EQ(FormatReading(-0.001, "{:+.2f} cm"), "+0.00 cm");
   EXPECT_EQ(FormatReading(-0.3, "{:.0f} m"), "0 m");
+  EXPECT_EQ(FormatReading(-0.001, "{:>6.2f} m"), " 0.00 m");
   EXPECT_EQ(FormatReading(-0.01, "{:+.2f}\u00B0"), "-0.01\u00B0");
   EXPECT_EQ(FormatReading(-12.5, "{:.1f} m"), "-12.5 m");
   EXPECT_EQ(FormatReading(std::nan(""), "{:.1f} m"), "--");
