@@ -76,7 +76,7 @@ VideoEncoder::VideoEncoder(const EncoderOptions& options, const std::filesystem:
       "-video_size", fmt::format("{}x{}", options.width_px, options.height_px),
       "-framerate", fmt::format("{}", options.fps), "-i", "pipe:0", "-an",
       "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc", "iec61966-2-1",
-      "-color_range", "tv",
+      "-color_range", "tv", "-chroma_sample_location", "center",  // 2x2 block means
       "-c:v", "libx264", "-preset", options.preset, "-crf", std::to_string(options.crf),
       "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", "-y", output.string()};
   // clang-format on

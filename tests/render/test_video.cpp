@@ -88,10 +88,11 @@ TEST(Video, IsTaggedBt709AndItsLumaIsTheBt709LumaOfTheFrame) {
   int code = 0;
   const std::string tags = RunShell(
       "ffprobe -v error -select_streams v:0 -show_entries "
-      "stream=pix_fmt,color_range,color_space,color_primaries,color_transfer -of csv=p=0 " +
+      "stream=pix_fmt,color_range,color_space,color_primaries,color_transfer,chroma_location "
+      "-of csv=p=0 " +
           (dir / "clip.mp4").string(),
       &code);
-  EXPECT_EQ(tags, "yuv420p,tv,bt709,iec61966-2-1,bt709\n");
+  EXPECT_EQ(tags, "yuv420p,tv,bt709,iec61966-2-1,bt709,center\n");
   const auto decode_first_frame = [&](const std::string& input, const std::string& pix_fmt,
                                       const std::string& output) {
     RunShell("ffmpeg -v error -i " + (dir / input).string() + " -frames:v 1 -f rawvideo -pix_fmt " +
