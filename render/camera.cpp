@@ -17,12 +17,20 @@ const Vec3f kPilotEye_body_m(5.55f, -0.05f, 0.45f);
 
 }  // namespace
 
+constexpr CameraKind kCameraKinds[] = {CameraKind::kChase, CameraKind::kSide, CameraKind::kTower,
+                                       CameraKind::kCockpit};
+
 std::optional<CameraKind> ParseCameraKind(const std::string& name) {
-  if (name == "chase") return CameraKind::kChase;
-  if (name == "side") return CameraKind::kSide;
-  if (name == "tower") return CameraKind::kTower;
-  if (name == "cockpit") return CameraKind::kCockpit;
+  for (const CameraKind kind : kCameraKinds) {
+    if (CameraName(kind) == name) return kind;
+  }
   return std::nullopt;
+}
+
+std::vector<std::string> CameraNames() {
+  std::vector<std::string> names;
+  for (const CameraKind kind : kCameraKinds) names.push_back(CameraName(kind));
+  return names;
 }
 
 std::string CameraName(CameraKind kind) {

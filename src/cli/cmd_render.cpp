@@ -1,4 +1,6 @@
 // `vtolsim render RUN_DIR_OR_LOG`: the approach video (and/or PNG frames) of a logged run.
+#include <fmt/format.h>
+
 #include <iostream>
 #include <optional>
 #include <string>
@@ -9,48 +11,28 @@
 namespace vtol::cli {
 namespace {
 
+// The command's options go straight into VideoOptions, whose defaults are the command's.
 struct RenderArgs {
   std::string log;
-  std::string video;
-  std::string frames;
-  std::string camera = "chase";
-  int width_px = 1280;
-  int height_px = 720;
-  double fps = 30.0;
-  std::optional<double> start_x_m;
-  std::optional<double> end_x_m;
-  std::string assets;
-  std::string ffmpeg = "ffmpeg";
-  int samples = 1;
-  int threads = 2;
-  int crf = 20;
-  std::string preset = "veryfast";
+  std::string camera = render::CameraName(render::VideoOptions{}.camera);
   bool no_overlay = false;
   bool quiet = false;
+  render::VideoOptions video;
 };
 
-int RunRender(const RenderArgs& args) {
-  render::VideoOptions options;
+std::string CameraList() {
+  return fmt::format("{}", fmt::join(render::CameraNames(), ", "));
+}
+
+int RunRender(RenderArgs& args) {
   const std::optional<render::CameraKind> camera = render::ParseCameraKind(args.camera);
   if (!camera) {
-    std::cerr << "vtolsim render: unknown camera '" << args.camera
-              << "' (chase, side, tower or cockpit)\n";
+    std::cerr << "vtolsim render: unknown camera '" << args.camera << "' (" << CameraList()
+              << ")\n";
     return kExitBadInput;
   }
+  render::VideoOptions& options = args.video;
   options.camera = *camera;
-  options.video_path = args.video;
-  options.frames_dir = args.frames;
-  options.width_px = args.width_px;
-  options.height_px = args.height_px;
-  options.fps = args.fps;
-  options.start_x_m = args.start_x_m;
-  options.end_x_m = args.end_x_m;
-  if (!args.assets.empty()) options.asset_dir = args.assets;
-  options.ffmpeg = args.ffmpeg;
-  options.samples = args.samples;
-  options.render_threads = args.threads;
-  options.crf = args.crf;
-  options.preset = args.preset;
   options.overlay = !args.no_overlay;
   options.progress = !args.quiet;
   try {
@@ -70,42 +52,43 @@ int RunRender(const RenderArgs& args) {
 
 void AddRenderCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<RenderArgs>();
+  render::VideoOptions& v = args->video;
   CLI::App* cmd = app.add_subcommand(
       "render", "Render the approach of a logged run to an H.264 MP4 and/or PNG frames");
   cmd->add_option("log", args->log, "Run directory (holding log.csv) or a log.csv file")
       ->required();
-  cmd->add_option("--video", args->video, "MP4 file to write");
-  cmd->add_option("--frames", args->frames, "Directory to write frame_NNNNNN.png into");
-  cmd->add_option("--camera", args->camera, "chase, side, tower or cockpit")->capture_default_str();
-  cmd->add_option("--width", args->width_px, "Frame width, pixels")
+  cmd->add_option("--video", v.video_path, "MP4 file to write");
+  cmd->add_option("--frames", v.frames_dir, "Directory to write frame_NNNNNN.png into");
+  cmd->add_option("--camera", args->camera, CameraList())->capture_default_str();
+  cmd->add_option("--width", v.width_px, "Frame width, pixels")
       ->capture_default_str()
       ->check(CLI::Range(16, 8192));
-  cmd->add_option("--height", args->height_px, "Frame height, pixels")
+  cmd->add_option("--height", v.height_px, "Frame height, pixels")
       ->capture_default_str()
       ->check(CLI::Range(16, 8192));
-  cmd->add_option("--fps", args->fps, "Frames per second of flight time")
+  cmd->add_option("--fps", v.fps, "Frames per second of flight time")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 240.0));
-  cmd->add_option("--start-x", args->start_x_m, "Start where the flight reaches this x, m");
-  cmd->add_option("--end-x", args->end_x_m, "End where the flight reaches this x, m");
-  cmd->add_option("--assets", args->assets, "Directory holding helicopter.glb and airfield.glb");
-  cmd->add_option("--ffmpeg", args->ffmpeg, "ffmpeg program (name on PATH or path)")
+  cmd->add_option("--start-x", v.start_x_m, "Start where the flight reaches this x, m");
+  cmd->add_option("--end-x", v.end_x_m, "End where the flight reaches this x, m");
+  cmd->add_option("--assets", v.asset_dir, "Directory holding helicopter.glb and airfield.glb");
+  cmd->add_option("--ffmpeg", v.ffmpeg, "ffmpeg program (name on PATH or path)")
       ->capture_default_str();
-  cmd->add_option("--samples", args->samples,
+  cmd->add_option("--samples", v.samples,
                   "MSAA samples per pixel (1: edges smoothed by FXAA instead; 4: MSAA, ~2x slower)")
       ->capture_default_str()
       ->check(CLI::Range(1, 16));
-  cmd->add_option("--threads", args->threads, "Renderers drawing alternate frames")
+  cmd->add_option("--threads", v.render_threads, "Renderers drawing alternate frames")
       ->capture_default_str()
       ->check(CLI::Range(1, 16));
-  cmd->add_option("--crf", args->crf, "x264 quality (lower: better, bigger)")
+  cmd->add_option("--crf", v.crf, "x264 quality (lower: better, bigger)")
       ->capture_default_str()
       ->check(CLI::Range(0, 51));
-  cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
+  cmd->add_option("--preset", v.preset, "x264 preset")->capture_default_str();
   cmd->add_flag("--no-overlay", args->no_overlay, "Leave out the text panel and strip chart");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args, exit_code] {
-    if (args->video.empty() && args->frames.empty()) {
+    if (args->video.video_path.empty() && args->video.frames_dir.empty()) {
       std::cerr << "vtolsim render: give --video FILE.mp4 and/or --frames DIR\n";
       *exit_code = kExitBadInput;
       return;

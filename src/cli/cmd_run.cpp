@@ -114,8 +114,8 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
 #ifdef VTOL_HAVE_RENDER
   cmd->add_option("--video", opts->video_path,
                   "Also render the approach to this MP4 (OSMesa + ffmpeg; see vtolsim render)");
-  cmd->add_option("--camera", opts->camera, "Camera of the video: chase, side, tower, cockpit")
-      ->check(CLI::IsMember({"chase", "side", "tower", "cockpit"}));
+  cmd->add_option("--camera", opts->camera, "Camera of the video")
+      ->check(CLI::IsMember(render::CameraNames()));
 #endif
   opts->overrides.AddTo(cmd);
   opts->data.AddTo(cmd);
