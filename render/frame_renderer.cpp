@@ -220,17 +220,19 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   glDepthFunc(GL_EQUAL);
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
+  // The world direction through each pixel, for the sky and the shadow: rows of the view
+  // matrix are the camera's right, up and backward axes.
+  const Vec3f forward = -camera.view.block<1, 3>(2, 0).transpose();
+  const Vec3f right_scaled = camera.view.block<1, 3>(0, 0).transpose() / camera.projection(0, 0);
+  const Vec3f up_scaled = camera.view.block<1, 3>(1, 0).transpose() / camera.projection(1, 1);
+  const auto set_view_rays = [&](const ShaderProgram& p) {
+    p.Set("u_forward", forward);
+    p.Set("u_right_scaled", right_scaled);
+    p.Set("u_up_scaled", up_scaled);
+  };
   r.sky_program.Use();
   set_sky(r.sky_program);
-  // Rows of the view matrix are the camera's right, up and backward axes.
-  const Vec3f right = camera.view.block<1, 3>(0, 0).transpose();
-  const Vec3f up = camera.view.block<1, 3>(1, 0).transpose();
-  const Vec3f forward = -camera.view.block<1, 3>(2, 0).transpose();
-  r.sky_program.Set("u_forward", forward);
-  const Vec3f right_scaled = right / camera.projection(0, 0);
-  const Vec3f up_scaled = up / camera.projection(1, 1);
-  r.sky_program.Set("u_right_scaled", right_scaled);
-  r.sky_program.Set("u_up_scaled", up_scaled);
+  set_view_rays(r.sky_program);
   const std::vector<Vec2f> sky = SkyPolygon(forward, right_scaled, up_scaled, camera.eye_m.y());
   if (sky.size() >= 3) {
     static const char* const kCorners[5] = {"u_corner0", "u_corner1", "u_corner2", "u_corner3",
@@ -253,9 +255,7 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   r.shadow_program.Set("u_view_projection", view_projection);
   r.shadow_program.Set("u_shadow", ShadowMatrix(light.sun_dir, kShadowPlaneY_m));
   r.shadow_program.Set("u_viewport_px", Vec2f(static_cast<float>(w), static_cast<float>(h)));
-  r.shadow_program.Set("u_forward", forward);
-  r.shadow_program.Set("u_right_scaled", right_scaled);
-  r.shadow_program.Set("u_up_scaled", up_scaled);
+  set_view_rays(r.shadow_program);
   r.shadow_program.Set("u_eye", camera.eye_m);
   r.shadow_program.Set("u_plane_y", kShadowPlaneY_m);
   r.shadow_program.Set("u_near", camera.projection(2, 3));
