@@ -1,5 +1,5 @@
 # vtol_render: the offscreen renderer. It reads flight logs and never links the simulation
-# library (DESIGN.md: data flows one way).
+# library (DESIGN.md: data flows one way); it writes through the shared base (vtol_base).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(assimp REQUIRED)
@@ -9,7 +9,6 @@ set(VTOL_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEP
     "TrueType font for the overlay text")
 
 add_library(vtol_render STATIC
-  atomic_output.cpp
   camera.cpp
   edge_smoothing.cpp
   flight_log.cpp
@@ -42,7 +41,7 @@ target_include_directories(vtol_render PUBLIC "${CMAKE_SOURCE_DIR}")
 # Third-party headers are SYSTEM so that our warning flags apply to our code only.
 target_include_directories(vtol_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
 target_link_libraries(vtol_render
-  PUBLIC Eigen3::Eigen Threads::Threads
+  PUBLIC vtol_base Eigen3::Eigen Threads::Threads
   PRIVATE PkgConfig::OSMESA PkgConfig::STB assimp::assimp fmt::fmt)
 target_compile_options(vtol_render PRIVATE ${VTOL_WARNINGS})
 target_compile_definitions(vtol_render PRIVATE

@@ -2,7 +2,9 @@
 
 #include <stb_image_write.h>
 
-#include "render/error.h"
+#include <string_view>
+
+#include "base/checked_file.h"
 
 namespace vtol::render {
 
@@ -14,10 +16,17 @@ void WritePng(const Image& image, const std::filesystem::path& path) {
     rgb[j + 1] = image.rgba[i + 1];
     rgb[j + 2] = image.rgba[i + 2];
   }
-  if (stbi_write_png(path.string().c_str(), image.width_px, image.height_px, 3, rgb.data(),
-                     image.width_px * 3) == 0) {
-    throw Error("cannot write PNG '" + path.string() + "'");
+  // Encoded in memory and written by us: stb's own file writer ignores a failing fclose.
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<size_t>(size));
+  };
+  if (stbi_write_png_to_func(append, &png, image.width_px, image.height_px, 3, rgb.data(),
+                             image.width_px * 3) == 0) {
+    throw std::runtime_error("cannot encode PNG '" + path.string() + "'");
   }
+  base::WriteWholeFile(path, png);
 }
 
 }  // namespace vtol::render

@@ -18,7 +18,8 @@ struct Image {
   }
 };
 
-// Writes a PNG (RGB, alpha dropped). Throws Error when the file cannot be written.
+// Writes a PNG (RGB, alpha dropped), every byte checked. Throws base::OutputFailed when the
+// file cannot be written whole (a full disk).
 void WritePng(const Image& image, const std::filesystem::path& path);
 
 }  // namespace vtol::render

@@ -9,7 +9,6 @@
 #include <memory>
 #include <vector>
 
-#include "render/atomic_output.h"
 #include "render/frame_farm.h"
 #include "render/frame_times.h"
 #include "render/frame_writer.h"
@@ -74,12 +73,10 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
                    renderer.Render(SampleAt(log, schedule.TimeOf(i)), options.camera, &chart, out);
                  });
 
-  std::unique_ptr<AtomicOutput> video_out, frames_out;
   std::unique_ptr<VideoEncoder> encoder;
   std::unique_ptr<PngSequence> pngs;
   std::vector<FrameSink*> sinks;
   if (!options.video_path.empty()) {
-    video_out = std::make_unique<AtomicOutput>(options.video_path, false);
     EncoderOptions encoder_options;
     encoder_options.ffmpeg = *ffmpeg;
     encoder_options.width_px = options.width_px;
@@ -87,12 +84,12 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
     encoder_options.fps = options.fps;
     encoder_options.crf = options.crf;
     encoder_options.preset = options.preset;
-    encoder = std::make_unique<VideoEncoder>(encoder_options, video_out->temp_path());
+    encoder = std::make_unique<VideoEncoder>(encoder_options, options.video_path);
     sinks.push_back(encoder.get());
   }
   if (!options.frames_dir.empty()) {
-    frames_out = std::make_unique<AtomicOutput>(options.frames_dir, true);
-    pngs = std::make_unique<PngSequence>(frames_out->temp_path());
+    std::filesystem::create_directories(options.frames_dir);
+    pngs = std::make_unique<PngSequence>(options.frames_dir);
     sinks.push_back(pngs.get());
   }
 
@@ -109,8 +106,6 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
     writer.Drain();
   }
   if (encoder) encoder->Finish();
-  if (video_out) video_out->Commit();
-  if (frames_out) frames_out->Commit();
 
   RenderStats stats;
   stats.frames = schedule.frame_count;

@@ -11,8 +11,9 @@
 //
 // The log is a run directory holding log.csv, a log.csv itself, or an in-memory FlightLog
 // (for `vtolsim run SCENE --video`, without writing the CSV first). Frame i shows the
-// flight at t = t(start_x) + i / fps, interpolated between log rows. Outputs are written
-// under temporary names and renamed when complete: on any error nothing is left behind.
+// flight at t = t(start_x) + i / fps, interpolated between log rows. The video and the
+// frames are written where the options say: the caller gives the staging paths of its
+// outputs (base/output_set.h), which put them in place once complete.
 // Rendering runs on the calling thread (it creates and owns an OSMesa context); encoding
 // runs on a writer thread and in ffmpeg, overlapping the rendering of the next frame.
 #pragma once
@@ -58,7 +59,8 @@ struct RenderStats {
 };
 
 // Throws Error (with a message for the user) on bad options, an unreadable or corrupt
-// log, a missing asset or font, no ffmpeg, or an encoder failure.
+// log, a missing asset or font, or no ffmpeg; base::OutputFailed when a frame cannot be
+// written or ffmpeg fails (a full disk).
 RenderStats RenderVideo(const std::filesystem::path& log_csv_or_run_dir,
                         const VideoOptions& options);
 RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options);

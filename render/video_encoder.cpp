@@ -11,10 +11,11 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
+#include "base/output_errors.h"
+#include "base/temporaries.h"
 #include "render/error.h"
 #include "render/ycbcr.h"
 
@@ -53,17 +54,22 @@ VideoEncoder::VideoEncoder(const EncoderOptions& options, const std::filesystem:
     throw Error(fmt::format("H.264 video needs an even width and height, got {}x{}",
                             options.width_px, options.height_px));
   }
-  // ffmpeg's stderr goes to a temporary file: read only on failure, and never able to
-  // block ffmpeg the way an unread pipe could.
-  std::string log_template =
-      (std::filesystem::temp_directory_path() / "vtolsim-ffmpeg-XXXXXX.log").string();
-  const int log_fd = ::mkostemps(log_template.data(), 4, O_CLOEXEC);
-  if (log_fd < 0) throw Error("cannot create a temporary file for ffmpeg's messages");
-  log_path_ = log_template;
+  // ffmpeg's stderr goes to a file read only on failure, never able to block ffmpeg the way
+  // an unread pipe could. It is unlinked at once (no name left behind, even after a
+  // SIGKILL) and lives beside the output, never in the system's temporary directory.
+  const std::filesystem::path dir =
+      output.has_parent_path() ? output.parent_path() : std::filesystem::path(".");
+  std::string log_template = (dir / ".ffmpeg-XXXXXX").string();
+  log_fd_ = ::mkostemp(log_template.data(), O_CLOEXEC);
+  if (log_fd_ < 0) {
+    throw base::OutputFailed("cannot create a file for ffmpeg's messages in '" + dir.string() +
+                             "': " + std::strerror(errno));
+  }
+  ::unlink(log_template.c_str());
 
   int sockets[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
-    ::close(log_fd);
+    ::close(log_fd_);
     throw Error(std::string("cannot create the pipe to ffmpeg: ") + std::strerror(errno));
   }
   // In: raw YCbCr 4:2:0 frames, BT.709 limited range (converted by us, ycbcr.h). Out: H.264
@@ -88,19 +94,23 @@ VideoEncoder::VideoEncoder(const EncoderOptions& options, const std::filesystem:
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, sockets[1], STDIN_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, log_fd_, STDERR_FILENO);
+  posix_spawnattr_t attributes;
+  base::InitChildSpawnAttributes(&attributes);
   const int spawn_error =
-      ::posix_spawn(&pid_, options.ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+      ::posix_spawn(&pid_, options.ffmpeg.c_str(), &actions, &attributes, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   ::close(sockets[1]);
-  ::close(log_fd);
   if (spawn_error != 0) {
     ::close(sockets[0]);
+    ::close(log_fd_);
     pid_ = -1;
     throw Error("cannot start ffmpeg ('" + options.ffmpeg.string() +
                 "'): " + std::strerror(spawn_error));
   }
   socket_fd_ = sockets[0];
+  base::RegisterChild(pid_);
 }
 
 VideoEncoder::~VideoEncoder() {
@@ -109,14 +119,20 @@ VideoEncoder::~VideoEncoder() {
     ::kill(pid_, SIGTERM);
     int status = 0;
     ::waitpid(pid_, &status, 0);
+    base::UnregisterChild(pid_);
   }
-  std::error_code ec;
-  std::filesystem::remove(log_path_, ec);
+  if (log_fd_ >= 0) ::close(log_fd_);
 }
 
 std::string VideoEncoder::FfmpegMessage() const {
-  std::ifstream in(log_path_);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  char buffer[4096];
+  for (off_t at = 0;;) {
+    const ssize_t n = ::pread(log_fd_, buffer, sizeof buffer, at);
+    if (n <= 0) break;
+    text.append(buffer, static_cast<size_t>(n));
+    at += n;
+  }
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   if (text.size() > 2000) text = "..." + text.substr(text.size() - 2000);
   return text.empty() ? std::string("(no message)") : text;
@@ -134,7 +150,8 @@ void VideoEncoder::Write(const Image& frame, int64_t index) {
     const ssize_t sent = ::send(socket_fd_, data, left, MSG_NOSIGNAL);
     if (sent < 0) {
       if (errno == EINTR) continue;
-      throw Error(fmt::format("ffmpeg stopped reading at frame {}: {}", index, FfmpegMessage()));
+      throw base::OutputFailed(
+          fmt::format("ffmpeg stopped reading at frame {}: {}", index, FfmpegMessage()));
     }
     data += sent;
     left -= static_cast<size_t>(sent);
@@ -148,9 +165,10 @@ void VideoEncoder::Finish() {
   int status = 0;
   while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
+  base::UnregisterChild(pid_);
   pid_ = -1;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw Error("ffmpeg failed: " + FfmpegMessage());
+    throw base::OutputFailed("ffmpeg failed: " + FfmpegMessage());
   }
 }
 

@@ -38,7 +38,8 @@ class VideoEncoder : public FrameSink {
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
   void Write(const Image& frame, int64_t index) override;
-  // Ends the stream and waits for ffmpeg; throws Error with ffmpeg's own message if it failed.
+  // Ends the stream and waits for ffmpeg; throws base::OutputFailed with ffmpeg's own message
+  // if it failed.
   void Finish();
 
  private:
@@ -47,7 +48,7 @@ class VideoEncoder : public FrameSink {
   EncoderOptions options_;
   int socket_fd_ = -1;
   pid_t pid_ = -1;
-  std::filesystem::path log_path_;
+  int log_fd_ = -1;             // ffmpeg's stderr, an unlinked file
   std::vector<uint8_t> ycbcr_;  // the frame being sent, converted
 };
 

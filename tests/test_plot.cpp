@@ -134,7 +134,7 @@ void ExpectNoHiddenFiles(const fs::path& dir) {
 fs::path WriteRun(const fs::path& dir, const std::string& scene_file) {
   const sim::SceneDef scene = LoadSceneNamed(scene_file);
   const sim::RunResult result = sim::RunScene(Model(), scene);
-  io::WriteRunDirectory(dir, scene, result, 1);
+  io::WriteRunFiles(dir, scene, result, 1);
   return dir;
 }
 
@@ -142,7 +142,7 @@ TEST(Plot, RunFiguresShowOursAndTheNominal) {
   TempDir tmp;
   const fs::path run = WriteRun(tmp.path() / "run11", "run11-high50.toml");
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<fs::path> files = plot::WriteRunPlots(run, Model().schedule);
+  const std::vector<fs::path> files = plot::WriteRunPlots(run, run, Model().schedule);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RecordProperty("run_plots_ms", static_cast<int>(seconds * 1000));
@@ -272,7 +272,7 @@ TEST(Plot, CompareFiguresEveryModelAndTheDifferences) {
   }
   WriteFile(tmp.path() / "compare.csv", csv);
   WriteFile(tmp.path() / "compare.json", R"({"scene": "run11-high50", "models": []})");
-  EXPECT_EQ(plot::WriteComparePlots(tmp.path(), Model().schedule).size(), 2u);
+  EXPECT_EQ(plot::WriteComparePlots(tmp.path(), tmp.path(), Model().schedule).size(), 2u);
   const auto figures = plot::CompareFigures(plot::RunLog::Read(tmp.path() / "compare.csv"),
                                             "run11-high50", Model().schedule);
   CheckFigures(figures, tmp.path(), "point-mass");

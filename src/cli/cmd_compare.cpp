@@ -3,9 +3,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
+#include "base/checked_file.h"
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "io/run_outputs.h"
@@ -31,6 +32,7 @@ struct CompareOptions {
   bool no_plots = false;
   SceneOverrides overrides;
   DataOption data;
+  OutputOptions output;
 };
 
 // A model's name as a column-name part: "point-mass" -> "point_mass".
@@ -43,7 +45,7 @@ std::string ColumnName(plant::PlantModel m) {
 // compare.csv: each model's altitude and velocities on a common range grid, and each
 // point-mass model minus the rigid body.
 void WriteCompareCsv(const fs::path& path, const sim::RangeComparison& c) {
-  std::ofstream out(path, std::ios::binary);
+  std::ostringstream out;
   out << "x_m";
   for (auto m : kModels) {
     const std::string n = ColumnName(m);
@@ -66,14 +68,18 @@ void WriteCompareCsv(const fs::path& path, const sim::RangeComparison& c) {
     }
     out << '\n';
   }
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  base::WriteWholeFile(path, out.str());
 }
 
 int Compare(const CompareOptions& o) {
   sim::SceneDef base = io::LoadScene(o.scene_path);
   o.overrides.ApplyTo(base);
   const sim::SimModel model = sim::LoadModel(o.data.Resolve());
-  if (!o.no_plots) plot::CheckGnuplot({});  // fail before flying, not after
+  // Everything is checked before flying: gnuplot and the output directory.
+  if (!o.no_plots) plot::CheckGnuplot({});
+  const fs::path out_dir = o.out_dir.empty() ? DefaultOutputDir("runs/compare-", base, o.scene_path)
+                                             : fs::path(o.out_dir);
+  base::OutputSet out(out_dir, "compare", base::Placement::kOwnDirectory, o.output.policy());
   std::vector<sim::SceneDef> scenes;
   for (auto m : kModels) {
     scenes.push_back(base);
@@ -85,22 +91,22 @@ int Compare(const CompareOptions& o) {
   const sim::RangeComparison c = sim::CompareAlongRange(logs, o.step_m);
   const std::vector<sim::MaxDifference> worst = sim::MaxDifferences(c);
 
-  const fs::path out = o.out_dir.empty() ? "runs/compare-" + base.name : o.out_dir;
   nlohmann::json summary = {{"scene", base.name}, {"models", nlohmann::json::array()}};
-  io::WriteDirectoryAtomically(out, [&](const fs::path& tmp) {
-    for (std::size_t m = 0; m < results.size(); ++m) {
-      io::WriteRunDirectory(tmp / io::ToString(kModels[m]), scenes[m], results[m], 1);
-      const nlohmann::json entry = io::MakeSummary(scenes[m], results[m]);
-      summary["models"].push_back(
-          {{"model", io::ToString(kModels[m])},
-           {"status", entry["status"]},
-           {"terminal", entry["terminal"]},
-           {"max_difference_from_rigid",
-            {{"h_m", worst[m].h_m}, {"vx_mps", worst[m].vx_mps}, {"vz_mps", worst[m].vz_mps}}}});
-    }
-    WriteCompareCsv(tmp / "compare.csv", c);
-    std::ofstream(tmp / "compare.json", std::ios::binary) << summary.dump(2) << '\n';
-  });
+  const fs::path& tmp = out.staging();
+  for (std::size_t m = 0; m < results.size(); ++m) {
+    io::WriteRunFiles(tmp / io::ToString(kModels[m]), scenes[m], results[m], 1);
+    const nlohmann::json entry = io::MakeSummary(scenes[m], results[m]);
+    summary["models"].push_back(
+        {{"model", io::ToString(kModels[m])},
+         {"status", entry["status"]},
+         {"terminal", entry["terminal"]},
+         {"max_difference_from_rigid",
+          {{"h_m", worst[m].h_m}, {"vx_mps", worst[m].vx_mps}, {"vz_mps", worst[m].vz_mps}}}});
+  }
+  WriteCompareCsv(tmp / "compare.csv", c);
+  base::WriteWholeFile(tmp / "compare.json", summary.dump(2) + "\n");
+  if (!o.no_plots) plot::WriteComparePlots(tmp, tmp, sim::BuildGuidance(model, base).approach);
+  out.Commit();
 
   fmt::print(
       "{}: terminal errors at x = {} m and the largest differences from the rigid body "
@@ -119,12 +125,8 @@ int Compare(const CompareOptions& o) {
                io::ToString(kModels[m]), e.dh_m, e.dvx_mps, e.dvz_mps, worst[m].h_m,
                worst[m].vx_mps, worst[m].vz_mps);
   }
-  fmt::print("\nwrote {}/ (compare.csv, compare.json, and each model's log.csv, summary.json)\n",
-             out.string());
-  if (!o.no_plots) {
-    plot::WriteComparePlots(out, sim::BuildGuidance(model, base).approach);
-    fmt::print("plots: {}/compare.png, .svg\n", out.string());
-  }
+  fmt::print("\nwrote {}/ (compare.csv, compare.json, {}and each model's log.csv, summary.json)\n",
+             out_dir.string(), o.no_plots ? "" : "compare.png, compare.svg, ");
   return kExitOk;
 }
 
@@ -139,12 +141,15 @@ void AddCompareCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("scene", opts->scene_path, "Scene file (TOML)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out", opts->out_dir, "Output directory (default: runs/compare-<scene name>)");
+  cmd->add_option(
+      "--out", opts->out_dir,
+      "Output directory: new, empty, or written by vtolsim (default: runs/compare-<scene name>)");
   cmd->add_flag("--no-plots", opts->no_plots, "Skip DIR/compare.png and .svg (they need gnuplot)");
   cmd->add_option("--step", opts->step_m, "Range spacing of compare.csv [m]")
       ->check(CLI::Range(0.1, 500.0));
   opts->overrides.AddTo(cmd, /*with_model=*/false);
   opts->data.AddTo(cmd);
+  opts->output.AddTo(cmd);
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Compare(*opts); }); });
 }
 

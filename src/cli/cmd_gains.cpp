@@ -7,7 +7,6 @@
 #include "cli/common.h"
 #include "guidance/synthesis.h"
 #include "io/input_error.h"
-#include "io/run_outputs.h"
 #include "sim/guidance_setup.h"
 #include "tables/breakpoints.h"
 
@@ -18,9 +17,11 @@ struct GainsOptions {
   std::string json_path;
   std::vector<double> at_m;
   DataOption data;
+  OutputOptions output;
 };
 
 int Gains(const GainsOptions& o) {
+  JsonFile json(o.json_path, o.output.policy());
   const sim::SimModel model = sim::LoadModel(o.data.Resolve());
   const guidance::NominalTrajectory nominal;
   const double xi = nominal.params().start_x_m;
@@ -66,10 +67,8 @@ int Gains(const GainsOptions& o) {
     fmt::print("{:8.1f} | {:12.5f} {:12.5f} | {}\n", xs[i], cvx, cvz, table3);
     points.push_back(point);
   }
-  if (!o.json_path.empty()) {
-    io::WriteFileAtomically(o.json_path, nlohmann::json{{"points", points}}.dump(2) + "\n");
-    fmt::print("\nwrote {}\n", o.json_path);
-  }
+  if (!o.json_path.empty()) fmt::print("\n");
+  json.Write({{"points", points}});
   return kExitOk;
 }
 
@@ -85,6 +84,7 @@ void AddGainsCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--at", opts->at_m, "More ranges [m], comma-separated, e.g. --at -3200,-1000")
       ->delimiter(',');
   opts->data.AddTo(cmd);
+  opts->output.AddTo(cmd);
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Gains(*opts); }); });
 }
 

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/common.h"
@@ -29,6 +31,7 @@ struct PlotCommandOptions {
   std::string out_dir = "plots";
   std::string gnuplot = "gnuplot";
   DataOption data;
+  OutputOptions output;
 };
 
 void Report(const std::vector<fs::path>& files, const fs::path& where) {
@@ -61,16 +64,41 @@ int Plot(const PlotCommandOptions& o) {
     throw InputError("--runs only goes with --table4 FILE");
   }
   const plot::PlotOptions options{o.gnuplot};
+  plot::CheckGnuplot(options);
   const sim::SimModel model = sim::LoadModel(o.data.Resolve());
+  // Every output is checked before anything is drawn. The figures of a run go into its
+  // directory beside the log; the others into --out, an output directory of its own, as
+  // one output named by what was drawn (so `plot --tables` replaces only those figures).
+  std::vector<std::unique_ptr<base::OutputSet>> run_outputs;
   for (const std::string& dir : o.run_dirs) {
-    // A `vtolsim compare` directory holds compare.csv; a run directory, log.csv.
-    Report(fs::exists(fs::path(dir) / "compare.csv")
-               ? plot::WriteComparePlots(dir, model.schedule, options)
-               : plot::WriteRunPlots(dir, model.schedule, options),
-           dir);
+    run_outputs.push_back(std::make_unique<base::OutputSet>(
+        dir, "plot", base::Placement::kIntoDirectory, o.output.policy()));
   }
-  const fs::path out = o.out_dir;
-  if (o.tables) Report(plot::WriteTrimPlots(out, model.trim, options), out);
+  std::string drawn;
+  if (o.tables) drawn += " --tables";
+  if (o.nominal) drawn += " --nominal";
+  if (!o.table4_json.empty()) drawn += " --table4";
+  std::optional<base::OutputSet> figures;
+  if (!drawn.empty()) {
+    figures.emplace(o.out_dir, "plot" + drawn, base::Placement::kOwnDirectory, o.output.policy());
+  }
+  for (std::size_t i = 0; i < o.run_dirs.size(); ++i) {
+    // A `vtolsim compare` directory holds compare.csv; a run directory, log.csv.
+    const fs::path dir = o.run_dirs[i];
+    const fs::path& into = run_outputs[i]->staging();
+    const auto files = fs::exists(dir / "compare.csv")
+                           ? plot::WriteComparePlots(dir, into, model.schedule, options)
+                           : plot::WriteRunPlots(dir, into, model.schedule, options);
+    run_outputs[i]->Commit();
+    Report(files, dir);
+  }
+  if (!figures) return kExitOk;
+  const fs::path& into = figures->staging();
+  std::vector<fs::path> files;
+  const auto add = [&](const std::vector<fs::path>& more) {
+    files.insert(files.end(), more.begin(), more.end());
+  };
+  if (o.tables) add(plot::WriteTrimPlots(into, model.trim, options));
   if (o.nominal) {
     // Beside Table 3: the synthesized schedule (eqs. 14, 18-19) and the whole nominal of
     // Figure 5 down to touchdown, sampled in time.
@@ -84,16 +112,17 @@ int Plot(const PlotCommandOptions& o) {
       path.h_m.push_back(-n.z_m);
       path.speed_mps.push_back(std::hypot(n.vx_mps, n.vz_mps));
     }
-    Report(plot::WriteNominalPlots(out, model.schedule, {&synthesized, "synthesized (eq. 14)"},
-                                   path, options),
-           out);
+    add(plot::WriteNominalPlots(into, model.schedule, {&synthesized, "synthesized (eq. 14)"}, path,
+                                options));
   }
   if (!o.table4_json.empty()) {
     const std::map<std::string, plot::RunLog> logs =
         o.runs_dir.empty() ? std::map<std::string, plot::RunLog>{}
                            : LogsUnder(o.runs_dir, plot::ReadTable4Json(o.table4_json));
-    Report(plot::WriteTable4Plots(out, o.table4_json, logs, model.schedule, options), out);
+    add(plot::WriteTable4Plots(into, o.table4_json, logs, model.schedule, options));
   }
+  figures->Commit();
+  Report(files, o.out_dir);
   return kExitOk;
 }
 
@@ -130,12 +159,14 @@ void AddPlotCommand(CLI::App& app, int* exit_code) {
                   "The gnuplot program, with the pngcairo and svg terminals (default: gnuplot "
                   "on PATH; Debian package gnuplot-nox)");
   opts->data.AddTo(cmd);
+  opts->output.AddTo(cmd);
   cmd->footer(
       "Examples:\n"
       "  vtolsim run scenes/run11-high50.toml --out runs/run11 && vtolsim plot runs/run11\n"
       "  vtolsim plot --tables --nominal --out plots\n"
       "  vtolsim table4 --json t4.json && vtolsim plot --table4 t4.json --out plots\n"
-      "Files appear whole or not at all; a missing gnuplot is exit code 2.");
+      "Files appear whole or not at all, and only files vtolsim wrote are replaced; a missing "
+      "gnuplot is exit code 2.");
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Plot(*opts); }); });
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/common.h"
+#include "io/input_error.h"
 #include "render/video.h"
 
 namespace vtol::cli {
@@ -18,32 +20,45 @@ struct RenderArgs {
   bool no_overlay = false;
   bool quiet = false;
   render::VideoOptions video;
+  OutputOptions output;
 };
 
 std::string CameraList() {
   return fmt::format("{}", fmt::join(render::CameraNames(), ", "));
 }
 
-int RunRender(RenderArgs& args) {
+int RunRender(const RenderArgs& args) {
   const std::optional<render::CameraKind> camera = render::ParseCameraKind(args.camera);
   if (!camera) {
-    std::cerr << "vtolsim render: unknown camera '" << args.camera << "' (" << CameraList()
-              << ")\n";
-    return kExitBadInput;
+    throw InputError("unknown camera '" + args.camera + "' (" + CameraList() + ")");
   }
-  render::VideoOptions& options = args.video;
+  render::VideoOptions options = args.video;
   options.camera = *camera;
   options.overlay = !args.no_overlay;
   options.progress = !args.quiet;
+  // Both outputs are checked before the first frame, and written under temporary names.
+  std::optional<base::FileOutput> video;
+  std::optional<base::OutputSet> frames;
+  if (!args.video.video_path.empty()) {
+    video.emplace(args.video.video_path, args.output.policy());
+    options.video_path = video->temp_path();
+  }
+  if (!args.video.frames_dir.empty()) {
+    frames.emplace(args.video.frames_dir, "render --frames", base::Placement::kOwnDirectory,
+                   args.output.policy());
+    options.frames_dir = frames->staging();
+  }
+  render::RenderStats stats;
   try {
-    const render::RenderStats stats = render::RenderVideo(args.log, options);
-    if (!args.quiet) {
-      std::cerr << "vtolsim render: " << stats.frames << " frames in " << stats.wall_s << " s ("
-                << stats.fps << " fps; " << stats.gl << ")\n";
-    }
+    stats = render::RenderVideo(args.log, options);
   } catch (const render::Error& e) {
-    std::cerr << "vtolsim render: " << e.what() << "\n";
-    return kExitBadInput;
+    throw InputError(e.what());
+  }
+  if (video) video->Commit();
+  if (frames) frames->Commit();
+  if (!args.quiet) {
+    std::cerr << "vtolsim render: " << stats.frames << " frames in " << stats.wall_s << " s ("
+              << stats.fps << " fps; " << stats.gl << ")\n";
   }
   return kExitOk;
 }
@@ -84,16 +99,20 @@ void AddRenderCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--crf", v.crf, "x264 quality (lower: better, bigger)")
       ->capture_default_str()
       ->check(CLI::Range(0, 51));
-  cmd->add_option("--preset", v.preset, "x264 preset")->capture_default_str();
+  cmd->add_option("--preset", v.preset, "x264 preset")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
+                             "slow", "slower", "veryslow", "placebo"}));
   cmd->add_flag("--no-overlay", args->no_overlay, "Leave out the text panel and strip chart");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
+  args->output.AddTo(cmd);
   cmd->callback([args, exit_code] {
-    if (args->video.video_path.empty() && args->video.frames_dir.empty()) {
-      std::cerr << "vtolsim render: give --video FILE.mp4 and/or --frames DIR\n";
-      *exit_code = kExitBadInput;
-      return;
-    }
-    *exit_code = RunRender(*args);
+    *exit_code = Guarded([&] {
+      if (args->video.video_path.empty() && args->video.frames_dir.empty()) {
+        throw InputError("give --video FILE.mp4 and/or --frames DIR");
+      }
+      return RunRender(*args);
+    });
   });
 }
 

@@ -1,6 +1,8 @@
 // vtolsim run SCENE.toml: fly one scene, write its log and summary.
 #include <fmt/core.h>
 
+#include <optional>
+
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "io/input_error.h"
@@ -12,10 +14,13 @@
 #include "sim/run.h"
 #ifdef VTOL_HAVE_RENDER
 #include "render/video.h"
+#include "render/video_encoder.h"
 #endif
 
 namespace vtol::cli {
 namespace {
+
+namespace fs = std::filesystem;
 
 struct RunOptions {
   std::string scene_path;
@@ -26,12 +31,13 @@ struct RunOptions {
   std::string camera = "chase";
   SceneOverrides overrides;
   DataOption data;
+  OutputOptions output;
 };
 
 #ifdef VTOL_HAVE_RENDER
-void RenderRunVideo(const std::filesystem::path& run_dir, const RunOptions& o) {
+void RenderRunVideo(const fs::path& run_dir, const fs::path& video_path, const RunOptions& o) {
   render::VideoOptions v;
-  v.video_path = o.video_path;
+  v.video_path = video_path;
   v.camera = render::ParseCameraKind(o.camera).value_or(render::CameraKind::kChase);
   try {
     const render::RenderStats stats = render::RenderVideo(run_dir, v);
@@ -43,8 +49,7 @@ void RenderRunVideo(const std::filesystem::path& run_dir, const RunOptions& o) {
 }
 #endif
 
-void PrintResult(const sim::SceneDef& scene, const sim::RunResult& r,
-                 const std::filesystem::path& out) {
+void PrintResult(const sim::SceneDef& scene, const sim::RunResult& r) {
   fmt::print("{}: {}\n", scene.name, sim::ToString(r.status));
   if (r.status != sim::RunStatus::kReachedStop) {
     fmt::print("  {}\n", r.reason);
@@ -75,25 +80,40 @@ void PrintResult(const sim::SceneDef& scene, const sim::RunResult& r,
       "(min/max); stick {:.2f} s / {:.2f} s; outside tables {:.2f} s\n",
       r.fuel_burned_kg, r.limits.collective_min_s, r.limits.collective_max_s,
       r.limits.longitudinal_min_s, r.limits.longitudinal_max_s, r.outside_table_s);
-  fmt::print("  wrote {}\n", out.string());
 }
 
 int Run(const RunOptions& o) {
   sim::SceneDef scene = io::LoadScene(o.scene_path);
   o.overrides.ApplyTo(scene);
   const sim::SimModel model = sim::LoadModel(o.data.Resolve());
-  if (!o.no_plots) plot::CheckGnuplot({});  // fail before flying, not after
+  // Everything is checked before flying: gnuplot, ffmpeg, and every output path.
+  if (!o.no_plots) plot::CheckGnuplot({});
+  const fs::path out_dir =
+      o.out_dir.empty() ? DefaultOutputDir("runs/", scene, o.scene_path) : fs::path(o.out_dir);
+  base::OutputSet out(out_dir, "run", base::Placement::kOwnDirectory, o.output.policy());
+  std::optional<FileTarget> video;
+#ifdef VTOL_HAVE_RENDER
+  if (!o.video_path.empty()) {
+    if (!render::FindExecutable("ffmpeg")) {
+      throw InputError("--video needs ffmpeg on PATH (Debian: apt-get install ffmpeg)");
+    }
+    video.emplace(o.video_path, &out, o.output.policy());
+  }
+#endif
   const sim::RunResult result = sim::RunScene(model, scene);
-  const std::filesystem::path out = o.out_dir.empty() ? "runs/" + scene.name : o.out_dir;
-  io::WriteRunDirectory(out, scene, result, o.log_every);
-  PrintResult(scene, result, out);
+  PrintResult(scene, result);
+  io::WriteRunFiles(out.staging(), scene, result, o.log_every);
   if (!o.no_plots) {
-    const auto files = plot::WriteRunPlots(out, sim::BuildGuidance(model, scene).approach);
+    const auto files = plot::WriteRunPlots(out.staging(), out.staging(),
+                                           sim::BuildGuidance(model, scene).approach);
     fmt::print("  plots: {} files (altitude, vx, vz, approach; .png and .svg)\n", files.size());
   }
 #ifdef VTOL_HAVE_RENDER
-  if (!o.video_path.empty()) RenderRunVideo(out, o);
+  if (video) RenderRunVideo(out.staging(), video->path(), o);
 #endif
+  out.Commit();
+  if (video) video->Commit();
+  fmt::print("  wrote {}{}\n", out_dir.string(), video ? " and " + o.video_path : "");
   return result.status == sim::RunStatus::kReachedStop ? kExitOk : kExitFailure;
 }
 
@@ -106,7 +126,9 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("scene", opts->scene_path, "Scene file (TOML), e.g. scenes/run11.toml")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out", opts->out_dir, "Output directory (default: runs/<scene name>)");
+  cmd->add_option(
+      "--out", opts->out_dir,
+      "Output directory: new, empty, or written by vtolsim (default: runs/<scene name>)");
   cmd->add_option("--log-every", opts->log_every, "Log every N-th step (the last always)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-plots", opts->no_plots,
@@ -119,6 +141,7 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
 #endif
   opts->overrides.AddTo(cmd);
   opts->data.AddTo(cmd);
+  opts->output.AddTo(cmd);
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Run(*opts); }); });
 }
 

@@ -2,15 +2,17 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
+#include "base/checked_file.h"
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "io/input_error.h"
 #include "io/run_outputs.h"
 #include "io/scene_file.h"
+#include "plot/gnuplot_process.h"
 #include "plot/table4_plots.h"
 #include "sim/batch.h"
 
@@ -24,6 +26,7 @@ struct Table4Options {
   int jobs = 0;
   SceneOverrides overrides;
   DataOption data;
+  OutputOptions output;
 };
 
 std::string ErrorsText(const sim::RunResult& r) {
@@ -123,6 +126,18 @@ int Table4(const Table4Options& o) {
       o.scenes_dir.empty() ? data / "scenes" : std::filesystem::path(o.scenes_dir));
   for (auto& s : scenes) o.overrides.ApplyTo(s);
   const sim::SimModel model = sim::LoadModel(data);
+  // Every output is checked before flying. Without --json, the JSON goes with the plots.
+  std::optional<base::OutputSet> plots;
+  if (!o.plots_dir.empty()) {
+    plot::CheckGnuplot({});
+    plots.emplace(o.plots_dir, "table4 --plots", base::Placement::kOwnDirectory, o.output.policy());
+  }
+  std::optional<FileTarget> json;
+  if (!o.json_path.empty()) {
+    json.emplace(o.json_path, plots ? &*plots : nullptr, o.output.policy());
+  } else if (plots) {
+    json.emplace(plots->dir() / "table4.json", &*plots, o.output.policy());
+  }
   // The rigid body on Table 3's schedule always flies; --model and --schedule add their
   // variant beside it.
   const std::vector<sim::SceneDef> variant = scenes;
@@ -146,23 +161,24 @@ int Table4(const Table4Options& o) {
     PrintTouchdowns(scenes, results, "rigid, table3");
     if (other_ptr) PrintTouchdowns(scenes, *other_ptr, other_name);
   }
-  std::filesystem::path json_path = o.json_path;
-  if (json_path.empty() && !o.plots_dir.empty()) json_path = o.plots_dir + "/table4.json";
-  if (!json_path.empty()) {
-    if (!json_path.parent_path().empty())
-      std::filesystem::create_directories(json_path.parent_path());
-    io::WriteFileAtomically(json_path,
-                            MakeJson(scenes, results, other_ptr, other_name).dump(2) + "\n");
-    fmt::print("\nwrote {}\n", json_path.string());
+  if (json) {
+    base::WriteWholeFile(json->path(),
+                         MakeJson(scenes, results, other_ptr, other_name).dump(2) + "\n");
   }
-  if (!o.plots_dir.empty()) {
+  if (plots) {
     std::map<std::string, plot::RunLog> logs;
     for (std::size_t i = 0; i < scenes.size(); ++i) {
       logs.emplace(scenes[i].name, plot::RunLog::FromRows(results[i].log));
     }
-    const auto files = plot::WriteTable4Plots(o.plots_dir, json_path, logs, model.schedule);
-    fmt::print("wrote {} plot files into {} (table4_errors, table4_altitude)\n", files.size(),
+    const auto files = plot::WriteTable4Plots(plots->staging(), json->path(), logs, model.schedule);
+    plots->Commit();
+    fmt::print("\nwrote {} plot files into {} (table4_errors, table4_altitude)\n", files.size(),
                o.plots_dir);
+  }
+  if (json) {
+    json->Commit();
+    fmt::print("{}wrote {}\n", plots ? "" : "\n",
+               o.json_path.empty() ? (plots->dir() / "table4.json").string() : o.json_path);
   }
   const bool all_ok = std::all_of(results.begin(), results.end(), [](const auto& r) {
     return r.status == sim::RunStatus::kReachedStop;
@@ -184,6 +200,7 @@ void AddTable4Command(CLI::App& app, int* exit_code) {
                   "beside the report's into DIR (needs gnuplot)");
   opts->overrides.AddTo(cmd);
   opts->data.AddTo(cmd);
+  opts->output.AddTo(cmd);
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Table4(*opts); }); });
 }
 

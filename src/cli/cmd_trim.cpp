@@ -14,7 +14,6 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "io/input_error.h"
-#include "io/run_outputs.h"
 #include "tables/units.h"
 
 namespace vtol::cli {
@@ -34,6 +33,7 @@ struct TrimOptions {
   std::string alpha0_speed = "horizontal";
   std::optional<double> disk_area_ft2;
   DataOption data;
+  OutputOptions output;
 };
 
 struct Setup {
@@ -113,7 +113,7 @@ bool HasValues(const aero::AnalyticTrim& t) {
          t.status == aero::AnalyticTrimStatus::kOutsideCollectiveTravel;
 }
 
-int TrimOne(const TrimOptions& o, const Setup& s, const tables::TrimTable& table) {
+int TrimOne(const TrimOptions& o, const Setup& s, const tables::TrimTable& table, JsonFile& json) {
   const double kts = *o.kts;
   const aero::AnalyticTrim a = aero::SolveAnalyticTrim(s.constants, s.variant, kts, o.fpm);
   const aero::TableTrimInReportUnits t = aero::LookupTableTrim(table, kts, o.fpm);
@@ -150,22 +150,19 @@ int TrimOne(const TrimOptions& o, const Setup& s, const tables::TrimTable& table
   if (t.outside) fmt::print("tables: outside their grid, clamped at the edge\n");
   fmt::print("{}\n", VariantLine(o, s));
 
-  if (!o.json_path.empty()) {
-    const nlohmann::json j = {{"condition",
-                               {{"v_horizontal_kts", kts},
-                                {"climb_fpm", o.fpm},
-                                {"v_kts", a.v_fps / aero::kFpsPerKnot},
-                                {"gamma_deg", Deg(a.gamma_rad)}}},
-                              {"variant", VariantJson(o, s)},
-                              {"analytic", AnalyticJson(a)},
-                              {"tables", TablesJson(t)}};
-    io::WriteFileAtomically(o.json_path, j.dump(2) + "\n");
-    fmt::print("wrote {}\n", o.json_path);
-  }
+  json.Write({{"condition",
+               {{"v_horizontal_kts", kts},
+                {"climb_fpm", o.fpm},
+                {"v_kts", a.v_fps / aero::kFpsPerKnot},
+                {"gamma_deg", Deg(a.gamma_rad)}}},
+              {"variant", VariantJson(o, s)},
+              {"analytic", AnalyticJson(a)},
+              {"tables", TablesJson(t)}});
   return a.ok() ? kExitOk : kExitFailure;
 }
 
-int TrimTableA1(const TrimOptions& o, const Setup& s, const tables::TrimTable& table) {
+int TrimTableA1(const TrimOptions& o, const Setup& s, const tables::TrimTable& table,
+                JsonFile& json) {
   fmt::print(
       "TR-64 Table A-I: trim collective dc [in] and angle of attack alpha [deg], 13,400 lb, "
       "sea level\n(1) Boeing-Vertol, (2) the report's Appendix A, ours = Appendix A here, "
@@ -211,14 +208,9 @@ int TrimTableA1(const TrimOptions& o, const Setup& s, const tables::TrimTable& t
   }
   fmt::print("\nlargest |ours - (2)|: dc {:.2f} in, alpha {:.2f} deg\n", max_ddc, max_dalpha);
   fmt::print("{}\n", VariantLine(o, s));
-  if (!o.json_path.empty()) {
-    const nlohmann::json j = {
-        {"variant", VariantJson(o, s)},
-        {"rows", rows},
-        {"max_abs_diff_report", {{"dc_in", max_ddc}, {"alpha_deg", max_dalpha}}}};
-    io::WriteFileAtomically(o.json_path, j.dump(2) + "\n");
-    fmt::print("wrote {}\n", o.json_path);
-  }
+  json.Write({{"variant", VariantJson(o, s)},
+              {"rows", rows},
+              {"max_abs_diff_report", {{"dc_in", max_ddc}, {"alpha_deg", max_dalpha}}}});
   return all_ok ? kExitOk : kExitFailure;
 }
 
@@ -237,9 +229,10 @@ int Trim(const TrimOptions& o) {
   if (o.disk_area_ft2 && !(*o.disk_area_ft2 > 0.0)) {
     throw InputError("--disk-area must be positive");
   }
+  JsonFile json(o.json_path, o.output.policy());
   const Setup s = MakeSetup(o);
   const sim::SimModel model = sim::LoadModel(o.data.Resolve());
-  return o.table_a1 ? TrimTableA1(o, s, model.trim) : TrimOne(o, s, model.trim);
+  return o.table_a1 ? TrimTableA1(o, s, model.trim, json) : TrimOne(o, s, model.trim, json);
 }
 
 }  // namespace
@@ -284,6 +277,7 @@ void AddTrimCommand(CLI::App& app, int* exit_code) {
                   "Override S, the rotors' disk area [ft^2] (default 3670 of Table B-I; "
                   "Appendix A's printed 367 is a typo)");
   opts->data.AddTo(cmd);
+  opts->output.AddTo(cmd);
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Trim(*opts); }); });
 }
 

@@ -8,8 +8,9 @@ namespace vtol::cli {
 
 // Exit codes shared by every subcommand.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;   // the run itself failed (e.g. went non-finite)
-inline constexpr int kExitBadInput = 2;  // bad scene, table or log file; bad options
+inline constexpr int kExitFailure =
+    1;  // the run failed (non-finite), or writing failed (disk full)
+inline constexpr int kExitBadInput = 2;  // bad scene, table, log or options; a refused output path
 
 // Each Add*Command registers a subcommand; its callback stores its exit code in *exit_code.
 void AddRunCommand(CLI::App& app, int* exit_code);

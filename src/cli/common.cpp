@@ -2,6 +2,10 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+
+#include "base/checked_file.h"
+#include "base/output_errors.h"
 #include "cli/commands.h"
 #include "io/input_error.h"
 #include "io/scene_file.h"
@@ -59,10 +63,66 @@ std::filesystem::path DataOption::Resolve() const {
   return dir.empty() ? sim::DefaultDataDir() : std::filesystem::path(dir);
 }
 
+void OutputOptions::AddTo(CLI::App* cmd) {
+  cmd->add_flag("--force", force,
+                "Write into a directory vtolsim did not write, replacing files of the same "
+                "name there (never deletes anything vtolsim did not write)");
+}
+
+FileTarget::FileTarget(const std::filesystem::path& file, base::OutputSet* set,
+                       base::OutputPolicy policy) {
+  namespace fs = std::filesystem;
+  if (set) {
+    std::error_code error;
+    const fs::path inside = fs::weakly_canonical(fs::absolute(file), error)
+                                .lexically_relative(fs::weakly_canonical(fs::absolute(set->dir())));
+    if (!error && !inside.empty() && *inside.begin() != ".." && inside != ".") {
+      path_ = set->Stage(inside.generic_string());
+      return;
+    }
+  }
+  own_.emplace(file, policy);
+  path_ = own_->temp_path();
+}
+
+void FileTarget::Commit() {
+  if (own_) own_->Commit();
+}
+
+JsonFile::JsonFile(const std::string& path, base::OutputPolicy policy) : path_(path) {
+  if (!path_.empty()) out_.emplace(path_, policy);
+}
+
+void JsonFile::Write(const nlohmann::json& j) {
+  if (!out_) return;
+  base::WriteWholeFile(out_->temp_path(), j.dump(2) + "\n");
+  out_->Commit();
+  fmt::print("wrote {}\n", path_);
+}
+
+std::filesystem::path DefaultOutputDir(const std::string& prefix, const sim::SceneDef& scene,
+                                       const std::filesystem::path& scene_file) {
+  const std::string& n = scene.name;
+  const bool control = std::any_of(
+      n.begin(), n.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+  if (n.empty() || n.size() > 200 || n.front() == '.' || n.front() == '-' ||
+      n.find('/') != std::string::npos || control) {
+    throw InputError(scene_file, 0,
+                     "name = \"" + n + "\" cannot name the default output directory " + prefix +
+                         "<name>: a name is a label, used as a directory only when it is one "
+                         "safe path component (no '/', not empty, not starting with '.' or "
+                         "'-'); give --out DIR, or another name");
+  }
+  return prefix + n;
+}
+
 int Guarded(const std::function<int()>& body) {
   try {
     return body();
   } catch (const InputError& e) {
+    fmt::print(stderr, "vtolsim: error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const base::OutputRefused& e) {
     fmt::print(stderr, "vtolsim: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -3,9 +3,11 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
+#include "base/output_set.h"
 #include "sim/model.h"
 #include "sim/scene.h"
 
@@ -31,8 +33,47 @@ struct DataOption {
   std::filesystem::path Resolve() const;
 };
 
-// Runs `body`, mapping InputError to exit code 2 and other exceptions to 1, with the
-// message on stderr.
+// --force, on every command that writes (base/output_set.h: replace a same-named file
+// vtolsim did not write; never deletes one).
+struct OutputOptions {
+  bool force = false;
+  void AddTo(CLI::App* cmd);
+  base::OutputPolicy policy() const { return {force}; }
+};
+
+// A file output (--json FILE, --video FILE): part of `set` when it lies inside the set's
+// directory (so it appears and is replaced with the set), else an output of its own. Both
+// are checked on construction, before any work.
+class FileTarget {
+ public:
+  FileTarget(const std::filesystem::path& file, base::OutputSet* set, base::OutputPolicy policy);
+  const std::filesystem::path& path() const { return path_; }  // write here
+  void Commit();  // a file of its own; a file in the set is committed with the set
+
+ private:
+  std::optional<base::FileOutput> own_;
+  std::filesystem::path path_;
+};
+
+// --json FILE of a command that writes nothing else: checked when the command starts,
+// written and put in place by Write.
+class JsonFile {
+ public:
+  JsonFile(const std::string& path, base::OutputPolicy policy);  // empty path: no file
+  void Write(const nlohmann::json& j);  // prints "wrote FILE"; nothing without a path
+
+ private:
+  std::string path_;
+  std::optional<base::FileOutput> out_;
+};
+
+// `prefix` + the scene's name ("runs/" + name), when the name is one safe path component;
+// else InputError naming the scene file (a name is a label: "..", "", "a/b" are refused).
+std::filesystem::path DefaultOutputDir(const std::string& prefix, const sim::SceneDef& scene,
+                                       const std::filesystem::path& scene_file);
+
+// Runs `body`, mapping InputError and base::OutputRefused to exit code 2 and other
+// exceptions to 1, with the message on stderr.
 int Guarded(const std::function<int()>& body);
 
 }  // namespace vtol::cli

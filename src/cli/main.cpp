@@ -1,9 +1,14 @@
 // vtolsim: automatic longitudinal guidance for a VTOL aircraft (TR-64), on the command line.
 #include <CLI/CLI.hpp>
 
+#include "base/manifest.h"
+#include "base/temporaries.h"
 #include "cli/commands.h"
 
 int main(int argc, char** argv) {
+  // Before any thread starts: SIGINT and SIGTERM remove temporaries before the process ends.
+  vtol::base::InstallSignalCleanup();
+  vtol::base::SetInvocation(argc, argv);
   CLI::App app{
       "vtolsim: the TR-64 guided approach of the YHC-1A tandem-rotor helicopter, simulated"};
   app.require_subcommand(1);

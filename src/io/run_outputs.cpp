@@ -1,22 +1,16 @@
 #include "io/run_outputs.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <fstream>
 #include <sstream>
-#include <system_error>
 
+#include "base/checked_file.h"
 #include "io/scene_file.h"
 
 namespace vtol::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path TemporarySibling(const fs::path& target) {
-  return target.parent_path() / fmt::format(".{}.tmp-{}", target.filename().string(), getpid());
-}
 
 nlohmann::json ErrorsJson(const sim::TerminalErrors& e) {
   return {{"dh_m", e.dh_m}, {"dvx_mps", e.dvx_mps}, {"dvz_mps", e.dvz_mps}};
@@ -101,47 +95,13 @@ nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& r) 
   return j;
 }
 
-void WriteFileAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = TemporarySibling(path);
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error("cannot write " + path.string());
-    }
-  }
-  fs::rename(tmp, path);
-}
-
-void WriteDirectoryAtomically(const fs::path& dir,
-                              const std::function<void(const fs::path& tmp)>& fill) {
-  if (!dir.parent_path().empty()) fs::create_directories(dir.parent_path());
-  const fs::path tmp = TemporarySibling(dir);
-  std::error_code ignored;
-  fs::remove_all(tmp, ignored);
-  try {
-    fs::create_directory(tmp);
-    fill(tmp);
-    fs::remove_all(dir);
-    fs::rename(tmp, dir);
-  } catch (...) {
-    fs::remove_all(tmp, ignored);
-    throw;
-  }
-}
-
-void WriteRunDirectory(const fs::path& dir, const sim::SceneDef& scene,
-                       const sim::RunResult& result, int log_every) {
-  WriteDirectoryAtomically(dir, [&](const fs::path& tmp) {
-    std::ofstream log(tmp / "log.csv", std::ios::binary);
-    WriteLogCsv(log, result.log, log_every);
-    std::ofstream summary(tmp / "summary.json", std::ios::binary);
-    summary << MakeSummary(scene, result).dump(2) << '\n';
-    if (!log || !summary) throw std::runtime_error("cannot write into " + tmp.string());
-  });
+void WriteRunFiles(const fs::path& dir, const sim::SceneDef& scene, const sim::RunResult& result,
+                   int log_every) {
+  fs::create_directories(dir);
+  std::ostringstream log;
+  WriteLogCsv(log, result.log, log_every);
+  base::WriteWholeFile(dir / "log.csv", log.str());
+  base::WriteWholeFile(dir / "summary.json", MakeSummary(scene, result).dump(2) + "\n");
 }
 
 }  // namespace vtol::io

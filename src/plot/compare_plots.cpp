@@ -123,6 +123,7 @@ std::vector<Figure> CompareFigures(const RunLog& csv, const std::string& scene,
 }
 
 std::vector<std::filesystem::path> WriteComparePlots(const std::filesystem::path& dir,
+                                                     const std::filesystem::path& out_dir,
                                                      const guidance::GuidanceSchedule& schedule,
                                                      const PlotOptions& options) {
   const RunLog csv = RunLog::Read(dir / "compare.csv");
@@ -134,7 +135,7 @@ std::vector<std::filesystem::path> WriteComparePlots(const std::filesystem::path
       throw InputError(dir / "compare.json", 0, std::string("not valid JSON: ") + e.what());
     }
   }
-  return WriteFigures(dir, CompareFigures(csv, scene, schedule), options);
+  return WriteFigures(out_dir, CompareFigures(csv, scene, schedule), options);
 }
 
 }  // namespace vtol::plot

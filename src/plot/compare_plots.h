@@ -23,8 +23,9 @@ std::vector<Figure> CompareFigures(const RunLog& compare_csv, const std::string&
                                    const guidance::GuidanceSchedule& schedule);
 
 // Reads dir/compare.csv (and the scene's name from dir/compare.json, when there) and
-// writes dir/compare.png and .svg; returns the files written.
+// writes out_dir/compare.png and .svg; returns the files written.
 std::vector<std::filesystem::path> WriteComparePlots(const std::filesystem::path& dir,
+                                                     const std::filesystem::path& out_dir,
                                                      const guidance::GuidanceSchedule& schedule,
                                                      const PlotOptions& options = {});
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "base/temporaries.h"
 #include "io/input_error.h"
 
 extern char** environ;
@@ -39,9 +40,13 @@ ProgramResult RunProgram(const std::vector<std::string>& args) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  posix_spawnattr_t attributes;
+  base::InitChildSpawnAttributes(&attributes);
   pid_t pid = 0;
-  const int spawn_error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int spawn_error = posix_spawnp(&pid, argv[0], &actions, &attributes, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
+  if (spawn_error == 0) base::RegisterChild(pid);
   close(fds[1]);
   if (spawn_error != 0) {
     close(fds[0]);
@@ -62,6 +67,7 @@ ProgramResult RunProgram(const std::vector<std::string>& args) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  base::UnregisterChild(pid);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }

@@ -154,6 +154,7 @@ std::vector<Figure> RunFigures(const RunLog& log, const RunInfo& info,
 }
 
 std::vector<std::filesystem::path> WriteRunPlots(const std::filesystem::path& run_dir,
+                                                 const std::filesystem::path& out_dir,
                                                  const guidance::GuidanceSchedule& schedule,
                                                  const PlotOptions& options) {
   const RunLog log = RunLog::Read(run_dir / "log.csv");
@@ -163,7 +164,7 @@ std::vector<std::filesystem::path> WriteRunPlots(const std::filesystem::path& ru
   } else {
     info.scene = run_dir.filename().string();
   }
-  return WriteFigures(run_dir, RunFigures(log, info, schedule), options);
+  return WriteFigures(out_dir, RunFigures(log, info, schedule), options);
 }
 
 }  // namespace vtol::plot

@@ -39,10 +39,11 @@ RunInfo ReadRunInfo(const std::filesystem::path& summary_json);
 std::vector<Figure> RunFigures(const RunLog& log, const RunInfo& info,
                                const guidance::GuidanceSchedule& schedule);
 
-// Reads run_dir/log.csv and run_dir/summary.json and writes the figures into run_dir;
-// returns the files written. Throws InputError on a bad log or a missing gnuplot, and
-// writes nothing then.
+// Reads run_dir/log.csv and run_dir/summary.json and writes the figures into out_dir (the
+// run directory's staging directory, see write_figures.h); returns the files written.
+// Throws InputError on a bad log or a missing gnuplot, and writes nothing then.
 std::vector<std::filesystem::path> WriteRunPlots(const std::filesystem::path& run_dir,
+                                                 const std::filesystem::path& out_dir,
                                                  const guidance::GuidanceSchedule& schedule,
                                                  const PlotOptions& options = {});
 

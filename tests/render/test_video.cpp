@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "base/output_set.h"
 #include "render/synthetic_log.h"
 #include "render/video.h"
 #include "test_util.h"
@@ -44,10 +45,15 @@ VideoOptions SmallVideo(const std::filesystem::path& out) {
   return options;
 }
 
-std::string ErrorOf(const FlightLog& log, const VideoOptions& options) {
+// Renders as a caller must, through an output (base/output_set.h) that puts the video in
+// place only when it is complete; returns the error's message.
+std::string ErrorOf(const FlightLog& log, VideoOptions options) {
   try {
+    base::FileOutput out(options.video_path);
+    options.video_path = out.temp_path();
     RenderVideo(log, options);
-  } catch (const Error& e) {
+    out.Commit();
+  } catch (const std::exception& e) {
     return e.what();
   }
   return "";

@@ -1,0 +1,54 @@
+#include "base/checked_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "base/output_errors.h"
+
+namespace vtol::base {
+namespace {
+
+[[noreturn]] void Fail(const std::string& what, const std::filesystem::path& path, int error) {
+  throw OutputFailed("cannot " + what + " '" + path.string() + "': " + SystemMessage(error));
+}
+
+}  // namespace
+
+std::string SystemMessage(int error) {
+  return std::strerror(error);
+}
+
+void WriteWholeFile(const std::filesystem::path& path, std::string_view bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) Fail("create", path, errno);
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : ENOSPC;  // a zero-byte write means no room
+      ::close(fd);
+      Fail("write", path, error);
+    }
+    bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
+  if (::fsync(fd) != 0) {
+    const int error = errno;
+    ::close(fd);
+    Fail("write", path, error);
+  }
+  if (::close(fd) != 0) Fail("write", path, errno);
+}
+
+void SyncFile(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) Fail("open", path, errno);
+  const int result = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  if (result != 0) Fail("write", path, error);
+}
+
+}  // namespace vtol::base

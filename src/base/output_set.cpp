@@ -1,0 +1,428 @@
+#include "base/output_set.h"
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <iostream>
+#include <system_error>
+
+#include "base/checked_file.h"
+#include "base/output_errors.h"
+#include "base/protected_paths.h"
+#include "base/temporaries.h"
+
+namespace vtol::base {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void Refuse(const std::string& message) {
+  throw OutputRefused(message);
+}
+[[noreturn]] void Fail(const std::string& what, const fs::path& path, int error) {
+  throw OutputFailed("cannot " + what + " " + Quoted(path) + ": " + SystemMessage(error));
+}
+
+fs::path Resolved(const fs::path& p) {
+  std::error_code error;
+  fs::path r = fs::weakly_canonical(fs::absolute(p, error), error);
+  if (error) r = fs::absolute(p).lexically_normal();
+  if (!r.has_filename() && r != r.root_path()) r = r.parent_path();  // "a/b/" -> "a/b"
+  return r;
+}
+
+void CheckWritable(const fs::path& dir, const fs::path& as_given) {
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    Refuse("cannot write into " + Quoted(as_given) + ": " + SystemMessage(errno));
+  }
+}
+
+// A relative path inside the set: no "..", not absolute, not the manifest.
+std::string CheckedRelative(const std::string& relative) {
+  const fs::path p = fs::path(relative).lexically_normal();
+  if (relative.empty() || p.is_absolute() || p.empty() || *p.begin() == ".." ||
+      p.filename() == kManifestName) {
+    throw std::logic_error("not a path inside an output set: '" + relative + "'");
+  }
+  return p.generic_string();
+}
+
+// Holds an exclusive flock on a directory, retried until the path still names the locked
+// directory (another vtolsim may have swapped it meanwhile).
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const fs::path& dir) {
+    for (;;) {
+      fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+      if (fd_ < 0) Fail("open", dir, errno);
+      while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+      }
+      struct stat locked {
+      }, now{};
+      if (::fstat(fd_, &locked) == 0 && ::stat(dir.c_str(), &now) == 0 &&
+          locked.st_ino == now.st_ino && locked.st_dev == now.st_dev) {
+        return;
+      }
+      ::close(fd_);
+    }
+  }
+  ~DirectoryLock() { ::close(fd_); }
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// Every regular file below `root`, relative and '/'-separated; anything else (a symlink, a
+// FIFO) is returned in `others`.
+// A temporary (another vtolsim's, at work) is not entered and counts as such an entry.
+std::vector<std::string> FilesBelow(const fs::path& root, std::vector<std::string>* others) {
+  std::vector<std::string> files;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+       ++it) {
+    const fs::file_status s = it->symlink_status();
+    const std::string rel = it->path().lexically_relative(root).generic_string();
+    if (TemporaryOwner(it->path().filename().string())) {
+      it.disable_recursion_pending();
+      others->push_back(rel);
+    } else if (fs::is_regular_file(s)) {
+      files.push_back(rel);
+    } else if (!fs::is_directory(s)) {
+      others->push_back(rel);
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Nothing in `dir` but vtolsim's temporaries.
+bool HoldsOnlyTemporaries(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (!TemporaryOwner(e.path().filename().string())) return false;
+  }
+  return true;
+}
+
+// Removes the empty directories from `from` up to (not including) `stop`.
+void PruneEmptyParents(fs::path from, const fs::path& stop) {
+  while (from != stop && from.string().size() > stop.string().size()) {
+    if (::rmdir(from.c_str()) != 0) return;
+    from = from.parent_path();
+  }
+}
+
+void MakeParents(const fs::path& file, const fs::path& root) {
+  std::error_code error;
+  fs::create_directories(file.parent_path(), error);
+  if (error) Fail("create a directory in", root, error.value());
+}
+
+}  // namespace
+
+OutputSet::OutputSet(fs::path dir, std::string name, Placement placement, OutputPolicy policy)
+    : dir_(dir.empty() ? fs::path(".") : std::move(dir)),
+      target_(Resolved(dir_)),
+      name_(std::move(name)),
+      placement_(placement),
+      policy_(policy) {
+  std::error_code error;
+  if (placement_ == Placement::kOwnDirectory) {
+    if (const auto why = WhyProtected(target_)) {
+      Refuse("refusing to write into " + Quoted(dir_) + " as an output directory: " + *why +
+             ". vtolsim replaces what it wrote in an output directory, so it never uses '/', "
+             "your home directory, or the current directory or one above it; give a new "
+             "directory, e.g. --out runs/NAME");
+    }
+  }
+  const fs::file_status status = fs::status(target_, error);
+  target_existed_ = fs::exists(status);
+  if (target_existed_ && !fs::is_directory(status)) {
+    Refuse(Quoted(dir_) +
+           " exists and is not a directory; give a directory that is new, empty "
+           "or written by vtolsim");
+  }
+  std::optional<Manifest> manifest;
+  if (target_existed_) {
+    CheckWritable(target_, dir_);
+    RemoveStaleTemporaries(target_);
+    manifest = ReadManifest(target_);
+    if (placement_ == Placement::kOwnDirectory && !manifest && !HoldsOnlyTemporaries(target_) &&
+        !policy_.force) {
+      Refuse(Quoted(dir_) + " is not empty and holds no " + kManifestName +
+             ", so vtolsim did not write it and will not write into it. Give a new or empty "
+             "directory, or add --force to write vtolsim's files into it anyway (--force "
+             "replaces files of the same name and never deletes anything vtolsim did not "
+             "write)");
+    }
+  } else {
+    // The nearest directory that exists must be writable; the ones below it are made now
+    // and removed again if this set is never committed.
+    fs::path existing = target_.parent_path();
+    while (!fs::exists(existing, error) && existing != existing.root_path()) {
+      existing = existing.parent_path();
+    }
+    if (!fs::is_directory(existing, error)) {
+      Refuse("cannot write into " + Quoted(dir_) + ": " + Quoted(existing) + " is not a directory");
+    }
+    CheckWritable(existing, existing);
+    std::vector<fs::path> missing;
+    const fs::path last = placement_ == Placement::kOwnDirectory ? target_.parent_path() : target_;
+    for (fs::path p = last; p != existing; p = p.parent_path()) missing.push_back(p);
+    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+      if (::mkdir(it->c_str(), 0777) != 0)
+        Refuse("cannot create " + Quoted(*it) + ": " + SystemMessage(errno));
+      created_dirs_.push_back(*it);
+      RegisterCreatedDirectory(*it);
+    }
+  }
+  // Staging beside the target lets a new directory appear, or one of only our files be
+  // swapped, in one rename; that needs the same file system and the directory's owner.
+  struct stat target_stat {
+  }, parent_stat{};
+  const fs::path parent = target_.parent_path();
+  staging_is_sibling_ =
+      placement_ == Placement::kOwnDirectory &&
+      (!target_existed_ ||
+       (::stat(target_.c_str(), &target_stat) == 0 && ::stat(parent.c_str(), &parent_stat) == 0 &&
+        target_stat.st_dev == parent_stat.st_dev && target_stat.st_uid == ::geteuid() &&
+        ::access(parent.c_str(), W_OK | X_OK) == 0));
+  if (staging_is_sibling_) {
+    RemoveStaleTemporaries(parent);
+    staging_ = parent / TemporaryName(target_.filename().string());
+  } else {
+    staging_ = target_ / TemporaryName("");
+  }
+  if (::mkdir(staging_.c_str(), 0777) != 0) {
+    Refuse("cannot write into " + Quoted(dir_) + ": " + SystemMessage(errno));
+  }
+  RegisterTemporary(staging_);
+}
+
+OutputSet::~OutputSet() {
+  if (committed_) return;
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+  Unregister(staging_);
+  for (auto it = created_dirs_.rbegin(); it != created_dirs_.rend(); ++it) {
+    ::rmdir(it->c_str());
+    Unregister(*it);
+  }
+}
+
+void OutputSet::CheckTarget(const std::string& relative,
+                            const std::optional<Manifest>& manifest) const {
+  // Each directory on the way must be a directory (or not exist yet).
+  fs::path at = target_;
+  const fs::path rel(relative);
+  for (auto part = rel.begin(); part != rel.end(); ++part) {
+    at /= *part;
+    std::error_code error;
+    const fs::file_status s = fs::symlink_status(at, error);
+    if (!fs::exists(s)) return;
+    const bool last = std::next(part) == rel.end();
+    if (!last) {
+      if (!fs::is_directory(s)) Refuse(Quoted(at) + " is in the way: it is not a directory");
+      continue;
+    }
+    if (fs::is_directory(s)) Refuse(Quoted(at) + " is a directory; vtolsim writes a file there");
+    if (!fs::is_regular_file(s)) {
+      Refuse(Quoted(at) +
+             " is not a regular file (a symbolic link?); vtolsim will not replace "
+             "it: remove it or write elsewhere");
+    }
+    if (manifest && manifest->OwnsUnmodified(target_, relative)) return;
+    if (policy_.force) return;
+    const bool listed = manifest && manifest->OwnerOf(relative);
+    Refuse(Quoted(at) +
+           (listed ? " was changed since vtolsim wrote it"
+                   : " exists and was not written by vtolsim") +
+           ". Write elsewhere, move it away, or add --force to replace it");
+  }
+}
+
+fs::path OutputSet::Stage(const std::string& relative) {
+  const std::string rel = CheckedRelative(relative);
+  std::optional<Manifest> manifest;
+  if (fs::exists(target_)) manifest = ReadManifest(target_);
+  CheckTarget(rel, manifest);
+  const fs::path staged = staging_ / rel;
+  MakeParents(staged, dir_);
+  return staged;
+}
+
+std::vector<std::string> OutputSet::StagedFiles() const {
+  std::vector<std::string> others;
+  const std::vector<std::string> files = FilesBelow(staging_, &others);
+  if (!others.empty()) throw std::logic_error("not a regular file in an output: " + others[0]);
+  for (const std::string& f : files) SyncFile(staging_ / f);
+  return files;
+}
+
+Manifest OutputSet::Updated(const std::optional<Manifest>& old,
+                            const std::vector<std::string>& files, const fs::path& now_in) const {
+  Manifest m = old.value_or(Manifest{});
+  OutputRecord& record = m.outputs[name_];
+  record = {Invocation(), Version(), UtcNow(), {}};
+  for (const std::string& f : files) record.files[f] = *RecordOf(now_in / f);
+  // A file now in this output leaves the one that had it; files gone from disk are dropped.
+  for (auto it = m.outputs.begin(); it != m.outputs.end();) {
+    if (it->first != name_) {
+      auto& other = it->second.files;
+      for (auto f = other.begin(); f != other.end();) {
+        const bool moved = record.files.count(f->first) > 0;
+        f = moved || !RecordOf(target_ / f->first) ? other.erase(f) : std::next(f);
+      }
+    }
+    it = it->second.files.empty() ? m.outputs.erase(it) : std::next(it);
+  }
+  return m;
+}
+
+std::vector<fs::path> OutputSet::Commit() {
+  const auto hold = HoldOffSignalCleanup();
+  const std::vector<std::string> files = StagedFiles();
+  if (!(staging_is_sibling_ && !fs::exists(target_) && CommitNewDirectory(files))) {
+    const DirectoryLock lock(target_);
+    const std::optional<Manifest> old = ReadManifest(target_);
+    if (placement_ == Placement::kOwnDirectory && !old && !policy_.force &&
+        !HoldsOnlyTemporaries(target_)) {
+      // The directory was filled by someone else while this set was being written.
+      Refuse(Quoted(dir_) + " is no longer empty and holds no " + kManifestName +
+             "; nothing was written. Give a new directory, or --force");
+    }
+    for (const std::string& f : files) CheckTarget(f, old);
+    if (!(staging_is_sibling_ && CommitBySwap(old, files))) CommitFileByFile(old, files);
+  }
+  committed_ = true;
+  Unregister(staging_);
+  for (const fs::path& d : created_dirs_) Unregister(d);
+  std::vector<fs::path> finals;
+  for (const std::string& f : files) finals.push_back(dir_ / f);
+  return finals;
+}
+
+// A new directory: the staging directory, manifest and all, renamed into place. False when
+// the target appeared meanwhile (then the caller merges file by file).
+bool OutputSet::CommitNewDirectory(const std::vector<std::string>& files) {
+  WriteWholeFile(staging_ / kManifestName, ManifestText(Updated(std::nullopt, files, staging_)));
+  if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE) == 0) {
+    return true;
+  }
+  if (errno == EINVAL && !fs::exists(target_) && ::rename(staging_.c_str(), target_.c_str()) == 0) {
+    return true;  // a file system without RENAME_NOREPLACE
+  }
+  if (errno != EEXIST && errno != ENOTEMPTY && errno != EINVAL) Fail("create", dir_, errno);
+  fs::remove(staging_ / kManifestName);
+  return false;
+}
+
+// A directory holding only vtolsim's files: the new set, hard links to the other outputs'
+// files and the new manifest are assembled beside it and swapped in with one rename, then
+// the old tree (only files the old manifest lists) is removed. False when the directory
+// holds anything else or the file system cannot do it; nothing has changed then.
+bool OutputSet::CommitBySwap(const std::optional<Manifest>& old,
+                             const std::vector<std::string>& files) {
+  std::vector<std::string> others;
+  const std::vector<std::string> present = FilesBelow(target_, &others);
+  const Manifest known = old.value_or(Manifest{});
+  for (const std::string& f : present) {
+    if (f != kManifestName && !known.OwnsUnmodified(target_, f)) return false;
+  }
+  if (!others.empty()) return false;
+  std::vector<fs::path> links;
+  const auto undo = [&] {
+    for (const fs::path& l : links) fs::remove(l);
+    fs::remove(staging_ / kManifestName);
+    return false;
+  };
+  for (const std::string& f : present) {
+    const std::string* owner = known.OwnerOf(f);
+    if (f == kManifestName || std::binary_search(files.begin(), files.end(), f) ||
+        (owner && *owner == name_)) {
+      continue;  // replaced, or a stale file of this output
+    }
+    const fs::path link = staging_ / f;
+    std::error_code error;
+    fs::create_directories(link.parent_path(), error);
+    if (::link((target_ / f).c_str(), link.c_str()) != 0) return undo();
+    links.push_back(link);
+  }
+  WriteWholeFile(staging_ / kManifestName, ManifestText(Updated(old, files, staging_)));
+  struct stat s {};
+  if (::stat(target_.c_str(), &s) == 0) ::chmod(staging_.c_str(), s.st_mode & 07777);
+  if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+    return undo();
+  }
+  // staging_ now holds the old tree: remove what the old manifest lists, then the empty
+  // directories. Anything else was put there during the swap and is moved back.
+  for (const std::string& f : present) {
+    if (::unlink((staging_ / f).c_str()) == 0)
+      PruneEmptyParents((staging_ / f).parent_path(), staging_);
+  }
+  std::error_code error;
+  for (const auto& e : fs::directory_iterator(staging_, error)) {
+    const fs::path back = target_ / e.path().filename();
+    if (!fs::exists(fs::symlink_status(back))) ::rename(e.path().c_str(), back.c_str());
+  }
+  if (::rmdir(staging_.c_str()) != 0) {
+    std::cerr << "vtolsim: warning: " << Quoted(staging_)
+              << " holds files that appeared while vtolsim replaced " << Quoted(dir_)
+              << "; left there\n";
+  }
+  return true;
+}
+
+// Each file renamed into place (atomic per file), then this output's stale files removed,
+// then the manifest.
+void OutputSet::CommitFileByFile(const std::optional<Manifest>& old,
+                                 const std::vector<std::string>& files) {
+  for (const std::string& f : files) {
+    const fs::path final_path = target_ / f;
+    MakeParents(final_path, dir_);
+    if (::rename((staging_ / f).c_str(), final_path.c_str()) != 0) Fail("write", final_path, errno);
+  }
+  if (old && old->outputs.count(name_)) {
+    for (const auto& [f, record] : old->outputs.at(name_).files) {
+      if (std::binary_search(files.begin(), files.end(), f)) continue;
+      if (old->OwnsUnmodified(target_, f) && ::unlink((target_ / f).c_str()) == 0) {
+        PruneEmptyParents((target_ / f).parent_path(), target_);
+      }
+    }
+  }
+  // Renamed files keep the size and mtime they were recorded with.
+  const fs::path manifest = staging_ / kManifestName;
+  WriteWholeFile(manifest, ManifestText(Updated(old, files, target_)));
+  if (::rename(manifest.c_str(), (target_ / kManifestName).c_str()) != 0) {
+    Fail("write", target_ / kManifestName, errno);
+  }
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);  // only empty directories are left in it
+}
+
+FileOutput::FileOutput(const fs::path& file, OutputPolicy policy)
+    : set_(
+          [&] {
+            if (!file.has_filename() || file.filename() == "." || file.filename() == "..") {
+              Refuse(Quoted(file) + " is not a file name");
+            }
+            std::error_code error;
+            if (fs::is_directory(fs::symlink_status(file, error))) {
+              Refuse(Quoted(file) + " is a directory; give a file name, e.g. " +
+                     Quoted(file / "out.json"));
+            }
+            return file.parent_path();
+          }(),
+          file.filename().string(), Placement::kIntoDirectory, policy),
+      temp_(set_.Stage(file.filename().string())) {}
+
+fs::path FileOutput::Commit() {
+  return set_.Commit().front();
+}
+
+}  // namespace vtol::base
