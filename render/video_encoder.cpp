@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -57,13 +58,12 @@ VideoEncoder::VideoEncoder(const EncoderOptions& options, const std::filesystem:
   // ffmpeg's stderr goes to a file read only on failure, never able to block ffmpeg the way
   // an unread pipe could. It is unlinked at once (no name left behind, even after a
   // SIGKILL) and lives beside the output, never in the system's temporary directory.
-  const std::filesystem::path dir =
-      output.has_parent_path() ? output.parent_path() : std::filesystem::path(".");
-  std::string log_template = (dir / ".ffmpeg-XXXXXX").string();
+  output_dir_ = output.has_parent_path() ? output.parent_path() : std::filesystem::path(".");
+  std::string log_template = (output_dir_ / ".ffmpeg-XXXXXX").string();
   log_fd_ = ::mkostemp(log_template.data(), O_CLOEXEC);
   if (log_fd_ < 0) {
-    throw base::OutputFailed("cannot create a file for ffmpeg's messages in '" + dir.string() +
-                             "': " + std::strerror(errno));
+    throw base::OutputFailed("cannot create a file for ffmpeg's messages in '" +
+                             output_dir_.string() + "': " + std::strerror(errno));
   }
   ::unlink(log_template.c_str());
 
@@ -135,7 +135,14 @@ std::string VideoEncoder::FfmpegMessage() const {
   }
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   if (text.size() > 2000) text = "..." + text.substr(text.size() - 2000);
-  return text.empty() ? std::string("(no message)") : text;
+  if (!text.empty()) return text;
+  // On a full disk ffmpeg cannot write its message either (the log is beside the output).
+  struct statvfs fs {};
+  if (::fstatvfs(log_fd_, &fs) == 0 && fs.f_bavail * fs.f_frsize < (1u << 20)) {
+    return fmt::format("(no message; the file system of '{}' has {} KiB free)",
+                       output_dir_.string(), fs.f_bavail * fs.f_frsize / 1024);
+  }
+  return "(no message)";
 }
 
 void VideoEncoder::Write(const Image& frame, int64_t index) {

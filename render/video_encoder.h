@@ -48,8 +48,9 @@ class VideoEncoder : public FrameSink {
   EncoderOptions options_;
   int socket_fd_ = -1;
   pid_t pid_ = -1;
-  int log_fd_ = -1;             // ffmpeg's stderr, an unlinked file
-  std::vector<uint8_t> ycbcr_;  // the frame being sent, converted
+  int log_fd_ = -1;                   // ffmpeg's stderr, an unlinked file
+  std::filesystem::path output_dir_;  // where the video is written
+  std::vector<uint8_t> ycbcr_;        // the frame being sent, converted
 };
 
 }  // namespace vtol::render

@@ -160,6 +160,8 @@ OutputSet::OutputSet(fs::path dir, std::string name, Placement placement, Output
              "replaces files of the same name and never deletes anything vtolsim did not "
              "write)");
     }
+  } else if (placement_ == Placement::kIntoDirectory) {
+    Refuse("cannot write into " + Quoted(dir_) + ": no such directory");
   } else {
     // The nearest directory that exists must be writable; the ones below it are made now
     // and removed again if this set is never committed.
@@ -172,8 +174,9 @@ OutputSet::OutputSet(fs::path dir, std::string name, Placement placement, Output
     }
     CheckWritable(existing, existing);
     std::vector<fs::path> missing;
-    const fs::path last = placement_ == Placement::kOwnDirectory ? target_.parent_path() : target_;
-    for (fs::path p = last; p != existing; p = p.parent_path()) missing.push_back(p);
+    for (fs::path p = target_.parent_path(); p != existing; p = p.parent_path()) {
+      missing.push_back(p);
+    }
     for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
       if (::mkdir(it->c_str(), 0777) != 0)
         Refuse("cannot create " + Quoted(*it) + ": " + SystemMessage(errno));

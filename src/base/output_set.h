@@ -32,7 +32,8 @@ enum class Placement {
   // `--out DIR`: the directory is vtolsim's. It must be new, empty, or hold a manifest; it
   // may not be '/', the home directory, or the current directory or one above it.
   kOwnDirectory,
-  // `--json FILE`, `plot RUN_DIR`: files put into a directory that may hold anything else.
+  // `--json FILE`, `plot RUN_DIR`: files put into an existing directory that may hold
+  // anything else.
   kIntoDirectory,
 };
 
@@ -42,8 +43,8 @@ struct OutputPolicy {
 
 class OutputSet {
  public:
-  // Checks the directory (and creates missing parents, removed again if uncommitted).
-  // Throws OutputRefused.
+  // Checks the directory (and, for an own directory, creates missing parents, removed again
+  // if uncommitted). Throws OutputRefused.
   OutputSet(std::filesystem::path dir, std::string name, Placement placement,
             OutputPolicy policy = {});
   ~OutputSet();

@@ -1,0 +1,220 @@
+// The one output mechanism (base/output_set.h): what it replaces, what it refuses, what it
+// leaves behind. The commands' use of it is tested in test_cli_outputs.cpp.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include "base/checked_file.h"
+#include "base/manifest.h"
+#include "base/output_errors.h"
+#include "base/output_set.h"
+#include "base/temporaries.h"
+#include "helpers.h"
+
+namespace vtol::test {
+namespace {
+
+namespace fs = std::filesystem;
+using base::Placement;
+
+ino_t Inode(const fs::path& p) {
+  struct stat s {};
+  ::stat(p.c_str(), &s);
+  return s.st_ino;
+}
+
+// Everything in `dir`, names only, sorted.
+std::vector<std::string> Entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+void WriteSet(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files,
+              const std::string& name = "run", base::OutputPolicy policy = {}) {
+  base::OutputSet out(dir, name, Placement::kOwnDirectory, policy);
+  for (const auto& [file, text] : files) base::WriteWholeFile(out.Stage(file), text);
+  out.Commit();
+}
+
+TEST(OutputSet, NewDirectoryAppearsWholeWithAManifest) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "a/b/run";  // parents are made
+  WriteSet(dir, {{"log.csv", "1\n"}, {"sub/summary.json", "{}\n"}});
+  EXPECT_EQ(Entries(dir), (std::vector<std::string>{".vtolsim-manifest.json", "log.csv", "sub"}));
+  const auto m = base::ReadManifest(dir);
+  ASSERT_TRUE(m);
+  const base::OutputRecord& r = m->outputs.at("run");
+  EXPECT_EQ(r.files.size(), 2u);
+  EXPECT_EQ(r.files.at("log.csv").bytes, 2u);
+  EXPECT_TRUE(m->OwnsUnmodified(dir, "sub/summary.json"));
+  EXPECT_EQ(r.version, base::Version());
+  EXPECT_EQ(Entries(tmp.path() / "a/b"), (std::vector<std::string>{"run"}));  // no temporary
+}
+
+TEST(OutputSet, RerunOfOnlyOurFilesSwapsTheWholeDirectory) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "run";
+  WriteSet(dir, {{"log.csv", "old\n"}, {"stale.png", "x"}});
+  WriteSet(dir, {{"summary.json", "{}"}}, "plot");  // another output, kept
+  const ino_t before = Inode(dir);
+  WriteSet(dir, {{"log.csv", "new\n"}});
+  EXPECT_NE(Inode(dir), before);  // one rename: a reader saw the old set or the new one
+  EXPECT_EQ(ReadFile(dir / "log.csv"), "new\n");
+  EXPECT_FALSE(fs::exists(dir / "stale.png"));  // the old set's file, gone with it
+  EXPECT_EQ(ReadFile(dir / "summary.json"), "{}");
+  EXPECT_EQ(Entries(tmp.path()), (std::vector<std::string>{"run"}));
+  EXPECT_TRUE(base::ReadManifest(dir)->OwnsUnmodified(dir, "summary.json"));
+}
+
+TEST(OutputSet, AForeignFileSurvivesAndItsDirectoryIsKept) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "run";
+  WriteSet(dir, {{"log.csv", "old\n"}, {"stale.png", "x"}});
+  WriteFile(dir / "notes.txt", "mine");
+  fs::create_directory(dir / "analysis");
+  WriteFile(dir / "analysis/fit.py", "print()");
+  const ino_t before = Inode(dir);
+  WriteSet(dir, {{"log.csv", "new\n"}});
+  EXPECT_EQ(Inode(dir), before);  // file by file
+  EXPECT_EQ(ReadFile(dir / "notes.txt"), "mine");
+  EXPECT_EQ(ReadFile(dir / "analysis/fit.py"), "print()");
+  EXPECT_EQ(ReadFile(dir / "log.csv"), "new\n");
+  EXPECT_FALSE(fs::exists(dir / "stale.png"));
+  EXPECT_EQ(Entries(dir), (std::vector<std::string>{".vtolsim-manifest.json", "analysis", "log.csv",
+                                                    "notes.txt"}));
+}
+
+TEST(OutputSet, NonEmptyForeignDirectoryIsRefusedUnlessForced) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "mine";
+  fs::create_directory(dir);
+  WriteFile(dir / "precious.txt", "keep");
+  WriteFile(dir / "log.csv", "theirs");
+  try {
+    WriteSet(dir, {{"log.csv", "ours"}});
+    FAIL() << "not refused";
+  } catch (const base::OutputRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("--force"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(Entries(dir), (std::vector<std::string>{"log.csv", "precious.txt"}));
+  // --force replaces a same-named file, and deletes nothing.
+  WriteSet(dir, {{"log.csv", "ours"}}, "run", {.force = true});
+  EXPECT_EQ(ReadFile(dir / "log.csv"), "ours");
+  EXPECT_EQ(ReadFile(dir / "precious.txt"), "keep");
+}
+
+TEST(OutputSet, AnEmptyDirectoryIsUsed) {
+  TempDir tmp;
+  WriteSet(tmp.path() / "empty", {});
+  fs::create_directory(tmp.path() / "empty2");
+  WriteSet(tmp.path() / "empty2", {{"a", "1"}});
+  EXPECT_EQ(ReadFile(tmp.path() / "empty2/a"), "1");
+}
+
+TEST(OutputSet, AFileChangedSinceItWasWrittenIsTheUsers) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "run";
+  WriteSet(dir, {{"log.csv", "ours\n"}, {"old.png", "x"}});
+  WriteFile(dir / "log.csv", "edited by hand\n");
+  EXPECT_THROW(WriteSet(dir, {{"log.csv", "new\n"}}), base::OutputRefused);
+  EXPECT_EQ(ReadFile(dir / "log.csv"), "edited by hand\n");
+  EXPECT_TRUE(fs::exists(dir / "old.png"));
+  // An edited stale file is not deleted either.
+  WriteFile(dir / "old.png", "edited");
+  WriteSet(dir, {{"log.csv", "new\n"}}, "run", {.force = true});
+  EXPECT_EQ(ReadFile(dir / "old.png"), "edited");
+}
+
+TEST(OutputSet, ProtectedDirectoriesAreRefusedEvenWithForce) {
+  TempDir tmp;
+  const fs::path cwd = fs::current_path();
+  fs::create_directories(tmp.path() / "work/deeper");
+  fs::current_path(tmp.path() / "work/deeper");
+  const char* old_home = std::getenv("HOME");
+  const std::string saved_home = old_home ? old_home : "";
+  ::setenv("HOME", (tmp.path() / "home").c_str(), 1);
+  fs::create_directory(tmp.path() / "home");
+  for (const fs::path& p : {fs::path("."), fs::path(".."), fs::path(""), tmp.path() / "home",
+                            tmp.path() / "home/", fs::path("/"), tmp.path() / "work/../work"}) {
+    EXPECT_THROW(base::OutputSet(p, "run", Placement::kOwnDirectory, {.force = true}),
+                 base::OutputRefused)
+        << p;
+  }
+  EXPECT_NO_THROW(base::OutputSet("sibling", "run", Placement::kOwnDirectory));
+  fs::current_path(cwd);
+  ::setenv("HOME", saved_home.c_str(), 1);
+  EXPECT_TRUE(fs::is_empty(tmp.path() / "home"));
+  EXPECT_FALSE(fs::exists(tmp.path() / "work/deeper/sibling"));  // never committed
+}
+
+TEST(OutputSet, AFileInTheWayOfADirectoryIsRefused) {
+  TempDir tmp;
+  WriteFile(tmp.path() / "file", "x");
+  EXPECT_THROW(WriteSet(tmp.path() / "file", {}), base::OutputRefused);
+  EXPECT_EQ(ReadFile(tmp.path() / "file"), "x");
+  WriteSet(tmp.path() / "run", {{"a", "1"}});
+  fs::create_directory(tmp.path() / "run/log.csv");  // a directory where a file goes
+  EXPECT_THROW(WriteSet(tmp.path() / "run", {{"log.csv", "1"}}), base::OutputRefused);
+}
+
+TEST(OutputSet, UncommittedLeavesNothingNotEvenTheParentsItMade) {
+  TempDir tmp;
+  {
+    base::OutputSet out(tmp.path() / "x/y/run", "run", Placement::kOwnDirectory);
+    base::WriteWholeFile(out.Stage("log.csv"), "1");
+  }
+  EXPECT_TRUE(fs::is_empty(tmp.path()));
+}
+
+TEST(FileOutput, ReplacesItsOwnFileAndRefusesAForeignOne) {
+  TempDir tmp;
+  const fs::path json = tmp.path() / "t4.json";
+  for (const char* text : {"1", "2"}) {
+    base::FileOutput out(json);
+    base::WriteWholeFile(out.temp_path(), text);
+    out.Commit();
+  }
+  EXPECT_EQ(ReadFile(json), "2");
+  WriteFile(tmp.path() / "theirs.json", "keep");
+  EXPECT_THROW(base::FileOutput(tmp.path() / "theirs.json"), base::OutputRefused);
+  EXPECT_THROW(base::FileOutput(tmp.path()), base::OutputRefused);  // a directory
+  EXPECT_THROW(base::FileOutput(tmp.path() / "no/such/dir.json"), base::OutputRefused);
+  EXPECT_EQ(ReadFile(tmp.path() / "theirs.json"), "keep");
+  EXPECT_EQ(Entries(tmp.path()),
+            (std::vector<std::string>{".vtolsim-manifest.json", "t4.json", "theirs.json"}));
+}
+
+TEST(Temporaries, OnlyThoseOfDeadProcessesAreRemoved) {
+  TempDir tmp;
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);  // a PID that is no longer alive
+  const std::string dead = ".run.vtolsim-tmp-" + std::to_string(child);
+  const std::string alive = ".run.vtolsim-tmp-" + std::to_string(getppid());
+  for (const std::string& n :
+       {dead, alive, std::string(".run.tmp-1"), std::string("vtolsim-tmp-1")}) {
+    fs::create_directory(tmp.path() / n);
+  }
+  base::RemoveStaleTemporaries(tmp.path());
+  EXPECT_EQ(Entries(tmp.path()), (std::vector<std::string>{alive, ".run.tmp-1", "vtolsim-tmp-1"}));
+  EXPECT_EQ(base::TemporaryOwner(".vtolsim-tmp-42"), 42);
+  EXPECT_EQ(base::TemporaryOwner(".a.b.vtolsim-tmp-42"), 42);
+  EXPECT_FALSE(base::TemporaryOwner(".avtolsim-tmp-42"));
+  EXPECT_FALSE(base::TemporaryOwner(".a.vtolsim-tmp-4x"));
+}
+
+TEST(Manifest, AnUnreadableManifestIsRefusedNotIgnored) {
+  TempDir tmp;
+  WriteSet(tmp.path() / "run", {{"a", "1"}});
+  WriteFile(tmp.path() / "run" / base::kManifestName, "{ not json");
+  EXPECT_THROW(WriteSet(tmp.path() / "run", {{"a", "2"}}), base::OutputRefused);
+  EXPECT_EQ(ReadFile(tmp.path() / "run/a"), "1");
+}
+
+}  // namespace
+}  // namespace vtol::test
