@@ -201,7 +201,7 @@ TEST(Temporaries, OnlyThoseOfDeadProcessesAreRemoved) {
     fs::create_directory(tmp.path() / n);
   }
   base::RemoveStaleTemporaries(tmp.path());
-  EXPECT_EQ(Entries(tmp.path()), (std::vector<std::string>{alive, ".run.tmp-1", "vtolsim-tmp-1"}));
+  EXPECT_EQ(Entries(tmp.path()), (std::vector<std::string>{".run.tmp-1", alive, "vtolsim-tmp-1"}));
   EXPECT_EQ(base::TemporaryOwner(".vtolsim-tmp-42"), 42);
   EXPECT_EQ(base::TemporaryOwner(".a.b.vtolsim-tmp-42"), 42);
   EXPECT_FALSE(base::TemporaryOwner(".avtolsim-tmp-42"));
