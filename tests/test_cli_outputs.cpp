@@ -89,7 +89,7 @@ TEST(CliOutputs, ProtectedForeignAndFilePathsAreRefusedAndChangeNothing) {
     // Even with --force, a protected directory stays refused.
     EXPECT_EQ(RunIn(work, With(command, ".") + " --force", tmp.path() / "home").exit_code, 2);
   }
-  EXPECT_EQ(Tree(tmp.path()), before);
+  EXPECT_TRUE(Tree(tmp.path()) == before);
 }
 
 TEST(CliOutputs, ForceWritesIntoAForeignDirectoryAndDeletesNothing) {
@@ -117,7 +117,7 @@ TEST(CliOutputs, FileOutputsRefuseAForeignFileOrADirectoryAndReplaceTheirOwn) {
       EXPECT_EQ(r.exit_code, 2) << command << " " << file << "\n" << r.output;
     }
   }
-  EXPECT_EQ(Tree(tmp.path()), before);
+  EXPECT_TRUE(Tree(tmp.path()) == before);
   for (int i = 0; i < 2; ++i) {  // written, then replaced
     const auto r = RunIn(tmp.path(), "gains --json g.json");
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -178,7 +178,7 @@ TEST(CliOutputs, SignalsMidRunLeaveThePreviousOutputsAndNoTemporaries) {
     ASSERT_TRUE(WIFSIGNALED(status)) << sig;
     EXPECT_EQ(WTERMSIG(status), sig);
     if (sig != SIGKILL) {
-      EXPECT_EQ(Tree(tmp.path()), before) << "signal " << sig;
+      EXPECT_TRUE(Tree(tmp.path()) == before) << "signal " << sig;
     } else {
       EXPECT_TRUE(fs::exists(staging));  // nobody could clean up: the next run here does
       EXPECT_EQ(RunIn(tmp.path(), "run " + Scene("run10-nominal.toml") + kQuickRun + " --out r")
@@ -205,7 +205,7 @@ TEST(CliOutputs, AFullFileSystemIsExitOneWithThePreviousOutputsIntact) {
         "compare " + Scene("run10-nominal.toml") + " --no-plots --out r"}) {
     const auto r = RunIn(fs_root, command);
     EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
-    EXPECT_EQ(Tree(fs_root), before) << command;
+    EXPECT_TRUE(Tree(fs_root) == before) << command;
   }
   const auto r = RunIn(fs_root, "run " + Scene("run10-nominal.toml") + " --no-plots --out r");
   EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
@@ -229,7 +229,7 @@ TEST(CliOutputs, AReadOnlyFileSystemIsRefusedWithExitTwoAndChangesNothing) {
     EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
     EXPECT_NE(r.output.find("Read-only file system"), std::string::npos) << r.output;
   }
-  EXPECT_EQ(Tree(root), before);
+  EXPECT_TRUE(Tree(root) == before);
 }
 
 }  // namespace

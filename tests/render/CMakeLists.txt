@@ -7,11 +7,13 @@ add_executable(render_tests
   test_frame.cpp
   test_frame_times.cpp
   test_overlay_parts.cpp
+  test_render_outputs.cpp
   test_video.cpp
   test_ycbcr.cpp
 )
 target_link_libraries(render_tests PRIVATE vtol_render GTest::gtest_main fmt::fmt)
 target_compile_options(render_tests PRIVATE ${VTOL_WARNINGS})
+target_include_directories(render_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")  # process_helpers.h
 target_compile_definitions(render_tests PRIVATE
   VTOLSIM_EXE="$<TARGET_FILE:vtolsim>"
   MAKE_ASSETS_EXE="$<TARGET_FILE:make_assets>"

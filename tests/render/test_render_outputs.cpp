@@ -1,0 +1,99 @@
+// `vtolsim render` and its outputs (docs/OUTPUTS.md): a video or a frames directory that
+// vtolsim did not write is refused, its own are replaced, and a signal or a full disk
+// mid-render leaves the previous outputs and no temporaries.
+#include <gtest/gtest.h>
+
+#include "process_helpers.h"
+#include "render/synthetic_log.h"
+#include "test_util.h"
+
+namespace vtol::render {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ScratchDir;
+using testing_support::Tree;
+
+int Vtolsim(const fs::path& dir, const std::string& args) {
+  const std::string command =
+      "cd '" + dir.string() + "' && " + VTOLSIM_EXE + " " + args + " >/dev/null 2>&1 </dev/null";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const std::string kSmall = " --width 64 --height 36 -q --start-x -1000 --end-x -990";
+
+class RenderOutputs : public ::testing::Test {
+ protected:
+  void SetUp() override { WriteFlightLogCsv(MakeSyntheticApproach(-600.0, 0.1), dir_ / "log.csv"); }
+  ScratchDir dir_;
+};
+
+TEST_F(RenderOutputs, ForeignOutputsAreRefusedAndItsOwnReplaced) {
+  testing::WriteText(dir_ / "theirs.mp4", "not ours");
+  fs::create_directories(dir_ / "frames-theirs");
+  testing::WriteText(dir_ / "frames-theirs/frame_000000.png", "theirs");
+  const auto before = Tree(dir_.path());
+  for (const char* args : {"--video theirs.mp4", "--video .", "--frames frames-theirs",
+                           "--frames .", "--frames log.csv", "--frames /"}) {
+    EXPECT_EQ(Vtolsim(dir_.path(), "render log.csv " + std::string(args) + kSmall), 2) << args;
+  }
+  EXPECT_TRUE(Tree(dir_.path()) == before);
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(Vtolsim(dir_.path(), "render log.csv --video v.mp4 --frames f" + kSmall), 0);
+  }
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "v.mp4"));
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "f/frame_000000.png"));
+  EXPECT_TRUE(testing_support::Temporaries(dir_.path()).empty());
+  // --force writes frames into a foreign directory and deletes nothing there.
+  testing::WriteText(dir_ / "frames-theirs/notes.txt", "keep");
+  ASSERT_EQ(Vtolsim(dir_.path(), "render log.csv --frames frames-theirs --force" + kSmall), 0);
+  EXPECT_EQ(Tree(dir_ / "frames-theirs").at("notes.txt"), "keep");
+}
+
+TEST_F(RenderOutputs, SignalsMidRenderLeaveThePreviousOutputsAndNoTemporaries) {
+  ASSERT_EQ(Vtolsim(dir_.path(), "render log.csv --video v.mp4 --frames f" + kSmall), 0);
+  const auto before = Tree(dir_.path());
+  for (int sig : {SIGINT, SIGTERM, SIGKILL}) {
+    // The whole synthetic approach at 60 frames/s: seconds of work.
+    const pid_t pid =
+        testing_support::Start(VTOLSIM_EXE,
+                               {"render", "log.csv", "--video", "v.mp4", "--frames", "f", "--width",
+                                "64", "--height", "36", "--fps", "60", "-q"},
+                               dir_.path());
+    ASSERT_GT(pid, 0);
+    const fs::path frames = dir_ / (".f.vtolsim-tmp-" + std::to_string(pid));
+    ASSERT_TRUE(
+        testing_support::WaitFor([&] { return fs::exists(frames / "frame_000010.png"); }, 20))
+        << "signal " << sig;
+    ::kill(pid, sig);
+    const int status = testing_support::Wait(pid);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    EXPECT_EQ(WTERMSIG(status), sig);
+    if (sig != SIGKILL) {
+      EXPECT_TRUE(Tree(dir_.path()) == before) << "signal " << sig;
+    } else {
+      EXPECT_FALSE(testing_support::Temporaries(dir_.path()).empty());
+      EXPECT_TRUE(Tree(dir_.path()).at("v.mp4") == before.at("v.mp4"));
+      ASSERT_EQ(Vtolsim(dir_.path(), "render log.csv --video v.mp4 --frames f" + kSmall), 0);
+    }
+    EXPECT_TRUE(testing_support::Temporaries(dir_.path()).empty()) << "signal " << sig;
+  }
+}
+
+TEST_F(RenderOutputs, AFullDiskIsExitOneAndLeavesNothingPartial) {
+  testing_support::ScopedTmpfs small(dir_ / "small", "300k");
+  if (!small.mounted()) GTEST_SKIP() << small.why();
+  const fs::path root = dir_ / "small";
+  ASSERT_EQ(Vtolsim(root, "render ../log.csv --frames f" + kSmall), 0);
+  const auto before = Tree(root);
+  for (const char* args :
+       {"--frames f --width 640 --height 360", "--frames g --width 640 --height 360",
+        "--video v.mp4 --width 1280 --height 720 --crf 0"}) {
+    EXPECT_EQ(Vtolsim(root, "render ../log.csv -q --fps 60 " + std::string(args)), 1) << args;
+    EXPECT_TRUE(Tree(root) == before) << args;
+  }
+}
+
+}  // namespace
+}  // namespace vtol::render
