@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "base/temporaries.h"
 #include "render/frame_farm.h"
 #include "render/frame_times.h"
 #include "render/frame_writer.h"
@@ -88,7 +89,7 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
     sinks.push_back(encoder.get());
   }
   if (!options.frames_dir.empty()) {
-    std::filesystem::create_directories(options.frames_dir);
+    base::MakeDirectories(options.frames_dir);
     pngs = std::make_unique<PngSequence>(options.frames_dir);
     sinks.push_back(pngs.get());
   }

@@ -117,11 +117,24 @@ VideoEncoder::~VideoEncoder() {
   if (socket_fd_ >= 0) ::close(socket_fd_);
   if (pid_ > 0) {
     ::kill(pid_, SIGTERM);
-    int status = 0;
-    ::waitpid(pid_, &status, 0);
-    base::UnregisterChild(pid_);
+    Reap();
   }
   if (log_fd_ >= 0) ::close(log_fd_);
+}
+
+int VideoEncoder::Reap() {
+  // Unregistered once it has exited but before it is reaped, so that a signal's cleanup
+  // never signals a PID that has been reused.
+  siginfo_t exited{};
+  while (::waitid(P_PID, static_cast<id_t>(pid_), &exited, WEXITED | WNOWAIT) < 0 &&
+         errno == EINTR) {
+  }
+  base::UnregisterChild(pid_);
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  return status;
 }
 
 std::string VideoEncoder::FfmpegMessage() const {
@@ -169,11 +182,7 @@ void VideoEncoder::Finish() {
   if (pid_ <= 0) return;
   ::close(socket_fd_);  // end of stream: ffmpeg flushes and writes the MP4 index
   socket_fd_ = -1;
-  int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-  }
-  base::UnregisterChild(pid_);
-  pid_ = -1;
+  const int status = Reap();
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw base::OutputFailed("ffmpeg failed: " + FfmpegMessage());
   }

@@ -44,6 +44,7 @@ class VideoEncoder : public FrameSink {
 
  private:
   std::string FfmpegMessage() const;  // the tail of ffmpeg's stderr log
+  int Reap();                         // waits for ffmpeg to end; its wait status
 
   EncoderOptions options_;
   int socket_fd_ = -1;

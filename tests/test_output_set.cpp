@@ -189,19 +189,24 @@ TEST(FileOutput, ReplacesItsOwnFileAndRefusesAForeignOne) {
             (std::vector<std::string>{".vtolsim-manifest.json", "t4.json", "theirs.json"}));
 }
 
-TEST(Temporaries, OnlyThoseOfDeadProcessesAreRemoved) {
+TEST(Temporaries, OnlyThoseNobodyHoldsAreRemoved) {
   TempDir tmp;
-  const pid_t child = fork();
-  if (child == 0) _exit(0);
-  waitpid(child, nullptr, 0);  // a PID that is no longer alive
-  const std::string dead = ".run.vtolsim-tmp-" + std::to_string(child);
-  const std::string alive = ".run.vtolsim-tmp-" + std::to_string(getppid());
-  for (const std::string& n :
-       {dead, alive, std::string(".run.tmp-1"), std::string("vtolsim-tmp-1")}) {
+  // One held by a live writer (this process: its lock, not its PID, keeps it), one left by a
+  // killed one (nobody holds its lock), and names that are not vtolsim's temporaries.
+  const fs::path held = tmp.path() / base::TemporaryName("run");
+  const int lock = base::CreateLockedTemporary(held);
+  const std::string left = ".run.vtolsim-tmp-1";  // PID 1 is alive: the PID is not the test
+  for (const std::string& n : {left, std::string(".run.tmp-1"), std::string("vtolsim-tmp-1")}) {
     fs::create_directory(tmp.path() / n);
   }
   base::RemoveStaleTemporaries(tmp.path());
-  EXPECT_EQ(Entries(tmp.path()), (std::vector<std::string>{".run.tmp-1", alive, "vtolsim-tmp-1"}));
+  std::vector<std::string> expected = {".run.tmp-1", held.filename().string(), "vtolsim-tmp-1"};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(Entries(tmp.path()), expected);
+  ::close(lock);
+  base::Unregister(held);
+  base::RemoveStaleTemporaries(tmp.path());
+  EXPECT_FALSE(fs::exists(held));
   EXPECT_EQ(base::TemporaryOwner(".vtolsim-tmp-42"), 42);
   EXPECT_EQ(base::TemporaryOwner(".a.b.vtolsim-tmp-42"), 42);
   EXPECT_FALSE(base::TemporaryOwner(".avtolsim-tmp-42"));

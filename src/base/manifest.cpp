@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <fstream>
@@ -77,6 +78,7 @@ std::optional<Manifest> ReadManifest(const fs::path& dir) {
       r.version = o.value("version", "");
       r.written_utc = o.value("written_utc", "");
       for (const auto& [file, f] : o.at("files").items()) {
+        if (!IsOutputPath(file)) throw refuse("lists '" + file + "', not a file in it");
         r.files[file] = {f.at("bytes").get<std::uintmax_t>(), f.at("mtime_ns").get<int64_t>()};
       }
     }
@@ -98,6 +100,16 @@ std::string ManifestText(const Manifest& m) {
                      {"files", files}};
   }
   return nlohmann::json{{"vtolsim_manifest", kFormat}, {"outputs", outputs}}.dump(2) + "\n";
+}
+
+bool IsOutputPath(const std::string& relative) {
+  const fs::path p(relative);
+  if (relative.empty() || relative == "." || p.is_absolute() ||
+      p.lexically_normal().generic_string() != relative || p.filename() == kManifestName ||
+      relative.back() == '/') {
+    return false;
+  }
+  return std::none_of(p.begin(), p.end(), [](const fs::path& part) { return part == ".."; });
 }
 
 std::optional<FileRecord> RecordOf(const fs::path& file) {

@@ -46,6 +46,10 @@ struct Manifest {
 std::optional<Manifest> ReadManifest(const std::filesystem::path& dir);
 std::string ManifestText(const Manifest& manifest);
 
+// A path an output may list: relative, normalized, '/'-separated, no "..", not the
+// manifest itself.
+bool IsOutputPath(const std::string& relative);
+
 // The file's size and mtime; nullopt when it is not a regular file (or absent).
 std::optional<FileRecord> RecordOf(const std::filesystem::path& file);
 

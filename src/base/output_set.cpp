@@ -44,12 +44,12 @@ void CheckWritable(const fs::path& dir, const fs::path& as_given) {
 
 // A relative path inside the set: no "..", not absolute, not the manifest.
 std::string CheckedRelative(const std::string& relative) {
-  const fs::path p = fs::path(relative).lexically_normal();
-  if (relative.empty() || p.is_absolute() || p.empty() || *p.begin() == ".." ||
-      p.filename() == kManifestName) {
-    throw std::logic_error("not a path inside an output set: '" + relative + "'");
+  if (!IsOutputPath(relative)) {
+    Refuse("'" + relative + "' cannot be an output file: " +
+           (fs::path(relative).filename() == kManifestName ? "it is vtolsim's manifest"
+                                                           : "not a plain relative path"));
   }
-  return p.generic_string();
+  return relative;
 }
 
 // Holds an exclusive flock on a directory, retried until the path still names the locked
@@ -79,26 +79,32 @@ class DirectoryLock {
   int fd_ = -1;
 };
 
-// Every regular file below `root`, relative and '/'-separated; anything else (a symlink, a
-// FIFO) is returned in `others`.
-// A temporary (another vtolsim's, at work) is not entered and counts as such an entry.
-std::vector<std::string> FilesBelow(const fs::path& root, std::vector<std::string>* others) {
-  std::vector<std::string> files;
+// What is below a directory: regular files and directories, relative and '/'-separated,
+// sorted; anything else (a symlink, a FIFO, another vtolsim's temporary, which is not
+// entered) in `others`.
+struct Listing {
+  std::vector<std::string> files, dirs, others;
+};
+
+Listing ListBelow(const fs::path& root) {
+  Listing l;
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
        ++it) {
     const fs::file_status s = it->symlink_status();
     const std::string rel = it->path().lexically_relative(root).generic_string();
     if (TemporaryOwner(it->path().filename().string())) {
       it.disable_recursion_pending();
-      others->push_back(rel);
+      l.others.push_back(rel);
     } else if (fs::is_regular_file(s)) {
-      files.push_back(rel);
-    } else if (!fs::is_directory(s)) {
-      others->push_back(rel);
+      l.files.push_back(rel);
+    } else if (fs::is_directory(s)) {
+      l.dirs.push_back(rel);
+    } else {
+      l.others.push_back(rel);
     }
   }
-  std::sort(files.begin(), files.end());
-  return files;
+  std::sort(l.files.begin(), l.files.end());
+  return l;
 }
 
 // Nothing in `dir` but vtolsim's temporaries.
@@ -117,10 +123,16 @@ void PruneEmptyParents(fs::path from, const fs::path& stop) {
   }
 }
 
-void MakeParents(const fs::path& file, const fs::path& root) {
-  std::error_code error;
-  fs::create_directories(file.parent_path(), error);
-  if (error) Fail("create a directory in", root, error.value());
+void MakeParents(const fs::path& file, const fs::path& as_given) {
+  try {
+    MakeDirectories(file.parent_path());
+  } catch (const fs::filesystem_error& e) {
+    Fail("create a directory in", as_given, e.code().value());
+  }
+}
+
+bool Contains(const std::vector<std::string>& sorted, const std::string& s) {
+  return std::binary_search(sorted.begin(), sorted.end(), s);
 }
 
 }  // namespace
@@ -144,14 +156,13 @@ OutputSet::OutputSet(fs::path dir, std::string name, Placement placement, Output
   target_existed_ = fs::exists(status);
   if (target_existed_ && !fs::is_directory(status)) {
     Refuse(Quoted(dir_) +
-           " exists and is not a directory; give a directory that is new, empty "
-           "or written by vtolsim");
+           " exists and is not a directory; give a directory that is new, empty or written by "
+           "vtolsim");
   }
-  std::optional<Manifest> manifest;
   if (target_existed_) {
     CheckWritable(target_, dir_);
     RemoveStaleTemporaries(target_);
-    manifest = ReadManifest(target_);
+    const std::optional<Manifest> manifest = ReadManifest(target_);
     if (placement_ == Placement::kOwnDirectory && !manifest && !HoldsOnlyTemporaries(target_) &&
         !policy_.force) {
       Refuse(Quoted(dir_) + " is not empty and holds no " + kManifestName +
@@ -178,10 +189,11 @@ OutputSet::OutputSet(fs::path dir, std::string name, Placement placement, Output
       missing.push_back(p);
     }
     for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-      if (::mkdir(it->c_str(), 0777) != 0)
-        Refuse("cannot create " + Quoted(*it) + ": " + SystemMessage(errno));
-      created_dirs_.push_back(*it);
       RegisterCreatedDirectory(*it);
+      created_dirs_.push_back(*it);
+      if (::mkdir(it->c_str(), 0777) != 0) {
+        Refuse("cannot create " + Quoted(*it) + ": " + SystemMessage(errno));
+      }
     }
   }
   // Staging beside the target lets a new directory appear, or one of only our files be
@@ -201,21 +213,23 @@ OutputSet::OutputSet(fs::path dir, std::string name, Placement placement, Output
   } else {
     staging_ = target_ / TemporaryName("");
   }
-  if (::mkdir(staging_.c_str(), 0777) != 0) {
-    Refuse("cannot write into " + Quoted(dir_) + ": " + SystemMessage(errno));
+  try {
+    staging_lock_ = CreateLockedTemporary(staging_);
+  } catch (const std::system_error& e) {
+    Refuse("cannot write into " + Quoted(dir_) + ": " + e.code().message() +
+           (e.code().value() == EEXIST ? " (this process writes there twice at once)" : ""));
   }
-  RegisterTemporary(staging_);
 }
 
 OutputSet::~OutputSet() {
-  if (committed_) return;
-  std::error_code ignored;
-  fs::remove_all(staging_, ignored);
-  Unregister(staging_);
-  for (auto it = created_dirs_.rbegin(); it != created_dirs_.rend(); ++it) {
-    ::rmdir(it->c_str());
-    Unregister(*it);
+  if (!committed_) {
+    std::error_code ignored;
+    fs::remove_all(staging_, ignored);
+    for (auto it = created_dirs_.rbegin(); it != created_dirs_.rend(); ++it) ::rmdir(it->c_str());
   }
+  if (staging_lock_ >= 0) ::close(staging_lock_);
+  Unregister(staging_);
+  for (const fs::path& d : created_dirs_) Unregister(d);
 }
 
 void OutputSet::CheckTarget(const std::string& relative,
@@ -236,9 +250,11 @@ void OutputSet::CheckTarget(const std::string& relative,
     if (fs::is_directory(s)) Refuse(Quoted(at) + " is a directory; vtolsim writes a file there");
     if (!fs::is_regular_file(s)) {
       Refuse(Quoted(at) +
-             " is not a regular file (a symbolic link?); vtolsim will not replace "
-             "it: remove it or write elsewhere");
+             " is not a regular file (a symbolic link?); vtolsim will not replace it: remove it "
+             "or write elsewhere");
     }
+    // A file of another vtolsim output here may be replaced too: `plot RUN_DIR` redraws
+    // the plots `run` drew.
     if (manifest && manifest->OwnsUnmodified(target_, relative)) return;
     if (policy_.force) return;
     const bool listed = manifest && manifest->OwnerOf(relative);
@@ -251,28 +267,37 @@ void OutputSet::CheckTarget(const std::string& relative,
 
 fs::path OutputSet::Stage(const std::string& relative) {
   const std::string rel = CheckedRelative(relative);
-  std::optional<Manifest> manifest;
-  if (fs::exists(target_)) manifest = ReadManifest(target_);
-  CheckTarget(rel, manifest);
+  CheckTarget(rel, fs::exists(target_) ? ReadManifest(target_) : std::nullopt);
   const fs::path staged = staging_ / rel;
   MakeParents(staged, dir_);
   return staged;
 }
 
+void OutputSet::CheckStaged() const {
+  const std::optional<Manifest> manifest =
+      fs::exists(target_) ? ReadManifest(target_) : std::nullopt;
+  for (const std::string& f : ListBelow(staging_).files) CheckTarget(f, manifest);
+}
+
 std::vector<std::string> OutputSet::StagedFiles() const {
-  std::vector<std::string> others;
-  const std::vector<std::string> files = FilesBelow(staging_, &others);
-  if (!others.empty()) throw std::logic_error("not a regular file in an output: " + others[0]);
-  for (const std::string& f : files) SyncFile(staging_ / f);
-  return files;
+  const Listing staged = ListBelow(staging_);
+  if (!staged.others.empty()) {
+    throw std::logic_error("not a regular file in an output: " + staged.others[0]);
+  }
+  for (const std::string& f : staged.files) SyncFile(staging_ / f);
+  return staged.files;
 }
 
 Manifest OutputSet::Updated(const std::optional<Manifest>& old,
-                            const std::vector<std::string>& files, const fs::path& now_in) const {
+                            const std::vector<std::string>& files) const {
   Manifest m = old.value_or(Manifest{});
   OutputRecord& record = m.outputs[name_];
   record = {Invocation(), Version(), UtcNow(), {}};
-  for (const std::string& f : files) record.files[f] = *RecordOf(now_in / f);
+  for (const std::string& f : files) {
+    const std::optional<FileRecord> r = RecordOf(staging_ / f);
+    if (!r) Fail("read", staging_ / f, ENOENT);
+    record.files[f] = *r;  // a rename keeps the size and mtime
+  }
   // A file now in this output leaves the one that had it; files gone from disk are dropped.
   for (auto it = m.outputs.begin(); it != m.outputs.end();) {
     if (it->first != name_) {
@@ -300,11 +325,9 @@ std::vector<fs::path> OutputSet::Commit() {
              "; nothing was written. Give a new directory, or --force");
     }
     for (const std::string& f : files) CheckTarget(f, old);
-    if (!(staging_is_sibling_ && CommitBySwap(old, files))) CommitFileByFile(old, files);
+    if (!(staging_is_sibling_ && old && CommitBySwap(*old, files))) CommitFileByFile(old, files);
   }
   committed_ = true;
-  Unregister(staging_);
-  for (const fs::path& d : created_dirs_) Unregister(d);
   std::vector<fs::path> finals;
   for (const std::string& f : files) finals.push_back(dir_ / f);
   return finals;
@@ -313,7 +336,7 @@ std::vector<fs::path> OutputSet::Commit() {
 // A new directory: the staging directory, manifest and all, renamed into place. False when
 // the target appeared meanwhile (then the caller merges file by file).
 bool OutputSet::CommitNewDirectory(const std::vector<std::string>& files) {
-  WriteWholeFile(staging_ / kManifestName, ManifestText(Updated(std::nullopt, files, staging_)));
+  WriteWholeFile(staging_ / kManifestName, ManifestText(Updated(std::nullopt, files)));
   if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE) == 0) {
     return true;
   }
@@ -325,87 +348,128 @@ bool OutputSet::CommitNewDirectory(const std::vector<std::string>& files) {
   return false;
 }
 
-// A directory holding only vtolsim's files: the new set, hard links to the other outputs'
-// files and the new manifest are assembled beside it and swapped in with one rename, then
-// the old tree (only files the old manifest lists) is removed. False when the directory
-// holds anything else or the file system cannot do it; nothing has changed then.
-bool OutputSet::CommitBySwap(const std::optional<Manifest>& old,
-                             const std::vector<std::string>& files) {
-  std::vector<std::string> others;
-  const std::vector<std::string> present = FilesBelow(target_, &others);
-  const Manifest known = old.value_or(Manifest{});
-  for (const std::string& f : present) {
-    if (f != kManifestName && !known.OwnsUnmodified(target_, f)) return false;
+// A directory holding only vtolsim's files (each listed, unchanged, and no directory that
+// holds none of them): the new set, hard links to the other outputs' files and the new
+// manifest are assembled beside it and swapped in with one rename; then the old tree's
+// listed files are removed. False when the directory holds anything else or the file system
+// cannot do it; nothing has changed then.
+bool OutputSet::CommitBySwap(const Manifest& old, const std::vector<std::string>& files) {
+  const Listing present = ListBelow(target_);
+  if (!present.others.empty()) return false;
+  for (const std::string& f : present.files) {
+    if (f != kManifestName && !old.OwnsUnmodified(target_, f)) return false;
   }
-  if (!others.empty()) return false;
+  for (const std::string& d : present.dirs) {
+    const std::string prefix = d + "/";
+    if (std::none_of(present.files.begin(), present.files.end(),
+                     [&](const std::string& f) { return f.starts_with(prefix); })) {
+      return false;  // an empty directory: not vtolsim's to move
+    }
+  }
   std::vector<fs::path> links;
   const auto undo = [&] {
     for (const fs::path& l : links) fs::remove(l);
     fs::remove(staging_ / kManifestName);
     return false;
   };
-  for (const std::string& f : present) {
-    const std::string* owner = known.OwnerOf(f);
-    if (f == kManifestName || std::binary_search(files.begin(), files.end(), f) ||
-        (owner && *owner == name_)) {
+  for (const std::string& f : present.files) {
+    const std::string* owner = old.OwnerOf(f);
+    if (f == kManifestName || Contains(files, f) || (owner && *owner == name_)) {
       continue;  // replaced, or a stale file of this output
     }
     const fs::path link = staging_ / f;
-    std::error_code error;
-    fs::create_directories(link.parent_path(), error);
+    MakeParents(link, dir_);
     if (::link((target_ / f).c_str(), link.c_str()) != 0) return undo();
     links.push_back(link);
   }
-  WriteWholeFile(staging_ / kManifestName, ManifestText(Updated(old, files, staging_)));
+  WriteWholeFile(staging_ / kManifestName, ManifestText(Updated(old, files)));
   struct stat s {};
   if (::stat(target_.c_str(), &s) == 0) ::chmod(staging_.c_str(), s.st_mode & 07777);
   if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
     return undo();
   }
-  // staging_ now holds the old tree: remove what the old manifest lists, then the empty
-  // directories. Anything else was put there during the swap and is moved back.
-  for (const std::string& f : present) {
-    if (::unlink((staging_ / f).c_str()) == 0)
+  // staging_ now holds the old tree: remove the files the old manifest lists (and were
+  // checked above), then the directories they leave empty.
+  for (const std::string& f : present.files) {
+    if (::unlink((staging_ / f).c_str()) == 0) {
       PruneEmptyParents((staging_ / f).parent_path(), staging_);
-  }
-  std::error_code error;
-  for (const auto& e : fs::directory_iterator(staging_, error)) {
-    const fs::path back = target_ / e.path().filename();
-    if (!fs::exists(fs::symlink_status(back))) ::rename(e.path().c_str(), back.c_str());
+    }
   }
   if (::rmdir(staging_.c_str()) != 0) {
-    std::cerr << "vtolsim: warning: " << Quoted(staging_)
-              << " holds files that appeared while vtolsim replaced " << Quoted(dir_)
-              << "; left there\n";
+    // Something was put into the old directory during the swap. It is not ours: it gets a
+    // visible name beside the output (a temporary's name would be removed as stale).
+    const fs::path kept = target_.parent_path() / (target_.filename().string() + ".vtolsim-kept-" +
+                                                   std::to_string(::getpid()));
+    if (::rename(staging_.c_str(), kept.c_str()) == 0) {
+      std::cerr << "vtolsim: warning: files were put into " << Quoted(dir_)
+                << " while vtolsim replaced it; they are in " << Quoted(kept) << "\n";
+    }
   }
   return true;
 }
 
-// Each file renamed into place (atomic per file), then this output's stale files removed,
-// then the manifest.
+// Each file renamed into place (atomic per file; if one fails, those already renamed are
+// put back from hard links kept of the old files), then the manifest, then this output's
+// stale files removed.
 void OutputSet::CommitFileByFile(const std::optional<Manifest>& old,
                                  const std::vector<std::string>& files) {
+  const Manifest updated = Updated(old, files);  // read from staging, before any rename
+  const fs::path backup = staging_ / TemporaryName("old");
+  struct Moved {
+    fs::path final_path, old_link;  // old_link: a hard link to the file it replaced, or empty
+    bool replaced = false;
+  };
+  std::vector<Moved> done;
+  const auto roll_back = [&] {
+    for (auto it = done.rbegin(); it != done.rend(); ++it) {
+      if (!it->replaced) {
+        ::unlink(it->final_path.c_str());  // it was new: remove ours
+      } else if (!it->old_link.empty()) {
+        ::rename(it->old_link.c_str(), it->final_path.c_str());
+      }  // else the old file could not be linked and is lost to the new one
+    }
+  };
   for (const std::string& f : files) {
-    const fs::path final_path = target_ / f;
-    MakeParents(final_path, dir_);
-    if (::rename((staging_ / f).c_str(), final_path.c_str()) != 0) Fail("write", final_path, errno);
+    Moved m{target_ / f, {}, fs::exists(fs::symlink_status(target_ / f))};
+    try {
+      if (m.replaced) {
+        m.old_link = backup / f;
+        MakeParents(m.old_link, dir_);
+        if (::link(m.final_path.c_str(), m.old_link.c_str()) != 0) m.old_link.clear();
+      }
+      MakeParents(m.final_path, dir_);
+    } catch (...) {
+      roll_back();
+      throw;
+    }
+    if (::rename((staging_ / f).c_str(), m.final_path.c_str()) != 0) {
+      const int error = errno;
+      roll_back();
+      Fail("write", m.final_path, error);
+    }
+    done.push_back(m);
+  }
+  const fs::path manifest = staging_ / kManifestName;
+  try {
+    WriteWholeFile(manifest, ManifestText(updated));
+  } catch (...) {
+    roll_back();
+    throw;
+  }
+  if (::rename(manifest.c_str(), (target_ / kManifestName).c_str()) != 0) {
+    const int error = errno;
+    roll_back();
+    Fail("write", target_ / kManifestName, error);
   }
   if (old && old->outputs.count(name_)) {
     for (const auto& [f, record] : old->outputs.at(name_).files) {
-      if (std::binary_search(files.begin(), files.end(), f)) continue;
-      if (old->OwnsUnmodified(target_, f) && ::unlink((target_ / f).c_str()) == 0) {
+      if (Contains(files, f) || !old->OwnsUnmodified(target_, f)) continue;
+      if (::unlink((target_ / f).c_str()) == 0)
         PruneEmptyParents((target_ / f).parent_path(), target_);
-      }
     }
   }
-  // Renamed files keep the size and mtime they were recorded with.
-  const fs::path manifest = staging_ / kManifestName;
-  WriteWholeFile(manifest, ManifestText(Updated(old, files, target_)));
-  if (::rename(manifest.c_str(), (target_ / kManifestName).c_str()) != 0) {
-    Fail("write", target_ / kManifestName, errno);
-  }
   std::error_code ignored;
-  fs::remove_all(staging_, ignored);  // only empty directories are left in it
+  fs::remove_all(staging_, ignored);  // empty directories and the backup links
 }
 
 FileOutput::FileOutput(const fs::path& file, OutputPolicy policy)

@@ -57,6 +57,11 @@ class OutputSet {
   const std::filesystem::path& staging() const { return staging_; }
   const std::filesystem::path& dir() const { return dir_; }
 
+  // Checks again every file written into staging() so far against what is now at its
+  // target (for a command with two outputs, before it commits the first). Throws
+  // OutputRefused.
+  void CheckStaged() const;
+
   // Moves every file under staging() into place and records them in the manifest; returns
   // their final paths. Throws OutputRefused (a conflict found now) or OutputFailed, with
   // nothing changed.
@@ -65,12 +70,11 @@ class OutputSet {
  private:
   void CheckTarget(const std::string& relative, const std::optional<Manifest>& manifest) const;
   std::vector<std::string> StagedFiles() const;
-  // `old` with this output's record replaced by `files`, whose sizes and mtimes are read
-  // where they are now.
-  Manifest Updated(const std::optional<Manifest>& old, const std::vector<std::string>& files,
-                   const std::filesystem::path& now_in) const;
+  // `old` with this output's record replaced by `files` (their sizes and mtimes read in
+  // staging, which a rename keeps).
+  Manifest Updated(const std::optional<Manifest>& old, const std::vector<std::string>& files) const;
   bool CommitNewDirectory(const std::vector<std::string>& files);
-  bool CommitBySwap(const std::optional<Manifest>& old, const std::vector<std::string>& files);
+  bool CommitBySwap(const Manifest& old, const std::vector<std::string>& files);
   void CommitFileByFile(const std::optional<Manifest>& old, const std::vector<std::string>& files);
 
   std::filesystem::path dir_;     // as given, for messages
@@ -79,6 +83,7 @@ class OutputSet {
   Placement placement_;
   OutputPolicy policy_;
   std::filesystem::path staging_;
+  int staging_lock_ = -1;            // flock held on staging_ while this set lives (temporaries.h)
   bool staging_is_sibling_ = false;  // beside target_ (a swap is possible), else inside it
   bool target_existed_ = false;
   std::vector<std::filesystem::path> created_dirs_;
@@ -91,6 +96,7 @@ class FileOutput {
  public:
   FileOutput(const std::filesystem::path& file, OutputPolicy policy = {});
   const std::filesystem::path& temp_path() const { return temp_; }  // write here
+  void Check() const { set_.CheckStaged(); }
   std::filesystem::path Commit();
 
  private:

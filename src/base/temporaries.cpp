@@ -1,11 +1,15 @@
 #include "base/temporaries.h"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -24,22 +28,26 @@ struct Registry {
   std::vector<fs::path> trees;
   std::vector<fs::path> created_dirs;  // in creation order; removed in reverse
   std::vector<pid_t> children;
+  sigset_t handled;  // the signals the cleanup thread waits for
 };
 
 Registry& TheRegistry() {
-  static Registry* registry = new Registry;  // never destroyed: the signal thread outlives main
+  static Registry* registry = [] {
+    auto* r = new Registry;  // never destroyed: the signal thread may outlive main()
+    sigemptyset(&r->handled);
+    return r;
+  }();
   return *registry;
 }
 
-sigset_t CleanupSignalSet() {
-  sigset_t set;
-  sigemptyset(&set);
-  for (int s : kCleanupSignals) sigaddset(&set, s);
-  return set;
-}
-
-bool ProcessAlive(pid_t pid) {
-  return ::kill(pid, 0) == 0 || errno == EPERM;
+// Removes `tree`, again while threads still at work put files into it (none can make a
+// directory there any more: MakeDirectories waits on the lock the cleanup holds).
+void RemoveTree(const fs::path& tree) {
+  std::error_code error;
+  for (int attempt = 0; attempt < 200 && fs::exists(fs::symlink_status(tree, error)); ++attempt) {
+    fs::remove_all(tree, error);
+    if (error) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 [[noreturn]] void CleanUpAndDie(int signal_number) {
@@ -47,8 +55,7 @@ bool ProcessAlive(pid_t pid) {
   r.mutex.lock();  // waits for a commit in progress; never released
   for (pid_t pid : r.children) ::kill(pid, SIGTERM);
   for (pid_t pid : r.children) ::waitpid(pid, nullptr, 0);
-  std::error_code ignored;
-  for (const fs::path& tree : r.trees) fs::remove_all(tree, ignored);
+  for (const fs::path& tree : r.trees) RemoveTree(tree);
   for (auto it = r.created_dirs.rbegin(); it != r.created_dirs.rend(); ++it) {
     ::rmdir(it->c_str());  // fails, as it should, if anything is in it
   }
@@ -88,14 +95,42 @@ std::optional<pid_t> TemporaryOwner(std::string_view file_name) {
   return pid > 0 ? std::optional<pid_t>(pid) : std::nullopt;
 }
 
+int CreateLockedTemporary(const fs::path& dir) {
+  RegisterTemporary(dir);
+  const auto fail = [&](int error) {
+    Unregister(dir);
+    throw std::system_error(error, std::generic_category());
+  };
+  if (::mkdir(dir.c_str(), 0777) != 0) fail(errno);
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0 || ::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    if (fd >= 0) ::close(fd);
+    ::rmdir(dir.c_str());
+    fail(error);
+  }
+  return fd;
+}
+
 void RemoveStaleTemporaries(const fs::path& dir) {
   std::error_code error;
-  std::vector<fs::path> stale;
+  std::vector<fs::path> candidates;
   for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error)) {
-    const std::optional<pid_t> owner = TemporaryOwner(it->path().filename().string());
-    if (owner && *owner != ::getpid() && !ProcessAlive(*owner)) stale.push_back(it->path());
+    if (TemporaryOwner(it->path().filename().string())) candidates.push_back(it->path());
   }
-  for (const fs::path& p : stale) fs::remove_all(p, error);
+  for (const fs::path& p : candidates) {
+    struct stat s {};
+    if (::lstat(p.c_str(), &s) != 0 || !S_ISDIR(s.st_mode) || s.st_uid != ::geteuid()) continue;
+    const int fd = ::open(p.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) fs::remove_all(p, error);  // nobody holds it
+    ::close(fd);
+  }
+}
+
+void MakeDirectories(const fs::path& dir) {
+  std::lock_guard lock(TheRegistry().mutex);
+  fs::create_directories(dir);
 }
 
 void RegisterTemporary(const fs::path& tree) {
@@ -130,7 +165,14 @@ std::unique_lock<std::recursive_mutex> HoldOffSignalCleanup() {
 }
 
 void InstallSignalCleanup() {
-  const sigset_t set = CleanupSignalSet();
+  sigset_t& set = TheRegistry().handled;
+  for (int s : kCleanupSignals) {
+    struct sigaction current {};
+    // An ignored signal (nohup's SIGHUP, a background job's SIGINT) is left ignored: blocked,
+    // it would be queued and taken by sigwait.
+    if (::sigaction(s, nullptr, &current) == 0 && current.sa_handler == SIG_IGN) continue;
+    sigaddset(&set, s);
+  }
   ::pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread([set] {
     int signal_number = 0;
@@ -140,13 +182,16 @@ void InstallSignalCleanup() {
   }).detach();
 }
 
+void WaitForSignalCleanup() {
+  std::lock_guard lock(TheRegistry().mutex);
+}
+
 void InitChildSpawnAttributes(posix_spawnattr_t* attributes) {
   posix_spawnattr_init(attributes);
   sigset_t none;
   sigemptyset(&none);
-  const sigset_t defaults = CleanupSignalSet();
   posix_spawnattr_setsigmask(attributes, &none);
-  posix_spawnattr_setsigdefault(attributes, &defaults);
+  posix_spawnattr_setsigdefault(attributes, &TheRegistry().handled);
   posix_spawnattr_setflags(attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
 }
 

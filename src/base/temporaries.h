@@ -8,7 +8,11 @@
 //     stops the helper programs (ffmpeg, gnuplot), removes every registered temporary and
 //     then lets the signal end the process (the shell shows 128 + the signal's number);
 //   - after a SIGKILL, by the next vtolsim that writes in the same directory
-//     (RemoveStaleTemporaries: only names of this pattern whose PID is no longer alive).
+//     (RemoveStaleTemporaries). Each temporary is a directory its process holds an flock on
+//     for as long as it lives, so "stale" means "nobody holds its lock": right across PID
+//     namespaces, PID reuse and hosts sharing a file system, where a PID says nothing.
+// Signals that were ignored when vtolsim started (nohup, a background job's SIGINT) stay
+// ignored, for vtolsim and for the programs it starts.
 #pragma once
 
 #include <spawn.h>
@@ -26,8 +30,16 @@ namespace vtol::base {
 std::string TemporaryName(std::string_view name);
 // The PID in a temporary's name; nullopt when the name is not one of ours.
 std::optional<pid_t> TemporaryOwner(std::string_view file_name);
-// Removes the temporaries in `dir` (not below it) whose process is gone.
+// Creates the temporary directory `dir` and returns a descriptor holding an exclusive
+// flock on it, for the caller to keep open while the temporary exists. Registers `dir` for
+// the signal cleanup first. Throws std::system_error.
+int CreateLockedTemporary(const std::filesystem::path& dir);
+// Removes the temporaries in `dir` (not below it) that are ours (same user) and that no
+// process holds locked.
 void RemoveStaleTemporaries(const std::filesystem::path& dir);
+// create_directories under the registry's lock: once a signal's cleanup has begun, no
+// thread can make a temporary's directories again (the call blocks until the process ends).
+void MakeDirectories(const std::filesystem::path& dir);
 
 // What the signal thread removes: a temporary tree (removed whole) or a directory that
 // vtolsim created on the way to an output (removed only if still empty).
@@ -42,12 +54,16 @@ void UnregisterChild(pid_t pid);
 // for the commit to finish rather than removing a tree half moved.
 std::unique_lock<std::recursive_mutex> HoldOffSignalCleanup();
 
-// Call first in main(), before any thread starts: blocks SIGINT, SIGTERM and SIGHUP in
-// every thread and starts the one thread that waits for them.
+// Call first in main(), before any thread starts: blocks SIGINT, SIGTERM and SIGHUP (those
+// not ignored) in every thread and starts the one thread that waits for them.
 void InstallSignalCleanup();
+// Call last in main(): returns at once, unless a signal's cleanup is under way, which then
+// ends the process by the signal (so a failing write it caused cannot exit with code 1).
+void WaitForSignalCleanup();
 
 // Spawn attributes for a helper program: the signals blocked above unblocked and at their
-// defaults, so that ffmpeg or gnuplot can be stopped. Destroy with posix_spawnattr_destroy.
+// defaults (ignored ones stay ignored), so that ffmpeg or gnuplot can be stopped. Destroy with
+// posix_spawnattr_destroy.
 void InitChildSpawnAttributes(posix_spawnattr_t* attributes);
 
 }  // namespace vtol::base

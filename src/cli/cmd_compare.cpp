@@ -80,6 +80,9 @@ int Compare(const CompareOptions& o) {
   const fs::path out_dir = o.out_dir.empty() ? DefaultOutputDir("runs/compare-", base, o.scene_path)
                                              : fs::path(o.out_dir);
   base::OutputSet out(out_dir, "compare", base::Placement::kOwnDirectory, o.output.policy());
+  for (auto m : kModels) {
+    for (const char* file : {"log.csv", "summary.json"}) out.Stage(std::string(io::ToString(m)) + "/" + file);
+  }
   std::vector<sim::SceneDef> scenes;
   for (auto m : kModels) {
     scenes.push_back(base);

@@ -1,6 +1,7 @@
 // vtolsim plot: the report's figures from our runs and from its tables, drawn by gnuplot.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -70,7 +71,11 @@ int Plot(const PlotCommandOptions& o) {
   // directory beside the log; the others into --out, an output directory of its own, as
   // one output named by what was drawn (so `plot --tables` replaces only those figures).
   std::vector<std::unique_ptr<base::OutputSet>> run_outputs;
+  std::vector<fs::path> run_dirs;  // each once
   for (const std::string& dir : o.run_dirs) {
+    const fs::path canonical = fs::weakly_canonical(dir);
+    if (std::find(run_dirs.begin(), run_dirs.end(), canonical) != run_dirs.end()) continue;
+    run_dirs.push_back(canonical);
     run_outputs.push_back(std::make_unique<base::OutputSet>(
         dir, "plot", base::Placement::kIntoDirectory, o.output.policy()));
   }
@@ -82,9 +87,9 @@ int Plot(const PlotCommandOptions& o) {
   if (!drawn.empty()) {
     figures.emplace(o.out_dir, "plot" + drawn, base::Placement::kOwnDirectory, o.output.policy());
   }
-  for (std::size_t i = 0; i < o.run_dirs.size(); ++i) {
+  for (std::size_t i = 0; i < run_outputs.size(); ++i) {
     // A `vtolsim compare` directory holds compare.csv; a run directory, log.csv.
-    const fs::path dir = o.run_dirs[i];
+    const fs::path& dir = run_outputs[i]->dir();
     const fs::path& into = run_outputs[i]->staging();
     const auto files = fs::exists(dir / "compare.csv")
                            ? plot::WriteComparePlots(dir, into, model.schedule, options)

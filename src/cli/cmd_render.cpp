@@ -54,6 +54,7 @@ int RunRender(const RenderArgs& args) {
   } catch (const render::Error& e) {
     throw InputError(e.what());
   }
+  if (video && frames) frames->CheckStaged();  // both checked before either is put in place
   if (video) video->Commit();
   if (frames) frames->Commit();
   if (!args.quiet) {

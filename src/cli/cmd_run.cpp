@@ -91,6 +91,7 @@ int Run(const RunOptions& o) {
   const fs::path out_dir =
       o.out_dir.empty() ? DefaultOutputDir("runs/", scene, o.scene_path) : fs::path(o.out_dir);
   base::OutputSet out(out_dir, "run", base::Placement::kOwnDirectory, o.output.policy());
+  for (const char* file : {"log.csv", "summary.json"}) out.Stage(file);
   std::optional<FileTarget> video;
 #ifdef VTOL_HAVE_RENDER
   if (!o.video_path.empty()) {
@@ -111,6 +112,7 @@ int Run(const RunOptions& o) {
 #ifdef VTOL_HAVE_RENDER
   if (video) RenderRunVideo(out.staging(), video->path(), o);
 #endif
+  if (video) video->Check();  // both outputs checked before either is put in place
   out.Commit();
   if (video) video->Commit();
   fmt::print("  wrote {}{}\n", out_dir.string(), video ? " and " + o.video_path : "");

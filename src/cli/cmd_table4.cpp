@@ -171,6 +171,7 @@ int Table4(const Table4Options& o) {
       logs.emplace(scenes[i].name, plot::RunLog::FromRows(results[i].log));
     }
     const auto files = plot::WriteTable4Plots(plots->staging(), json->path(), logs, model.schedule);
+    if (json) json->Check();  // both outputs checked before either is put in place
     plots->Commit();
     fmt::print("\nwrote {} plot files into {} (table4_errors, table4_altitude)\n", files.size(),
                o.plots_dir);

@@ -85,6 +85,10 @@ FileTarget::FileTarget(const std::filesystem::path& file, base::OutputSet* set,
   path_ = own_->temp_path();
 }
 
+void FileTarget::Check() const {
+  if (own_) own_->Check();
+}
+
 void FileTarget::Commit() {
   if (own_) own_->Commit();
 }

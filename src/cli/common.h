@@ -48,7 +48,8 @@ class FileTarget {
  public:
   FileTarget(const std::filesystem::path& file, base::OutputSet* set, base::OutputPolicy policy);
   const std::filesystem::path& path() const { return path_; }  // write here
-  void Commit();  // a file of its own; a file in the set is committed with the set
+  void Check() const;  // a file of its own checked again (OutputSet::CheckStaged)
+  void Commit();       // a file of its own; a file in the set is committed with the set
 
  private:
   std::optional<base::FileOutput> own_;

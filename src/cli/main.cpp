@@ -28,5 +28,8 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : vtol::cli::kExitBadInput;
   }
+  // A failure caused by a signal's cleanup (a write into a removed temporary) must not end
+  // the process with its own exit code: wait for the cleanup, which ends it by the signal.
+  vtol::base::WaitForSignalCleanup();
   return exit_code;
 }

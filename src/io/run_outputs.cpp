@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "base/checked_file.h"
+#include "base/temporaries.h"
 #include "io/scene_file.h"
 
 namespace vtol::io {
@@ -97,7 +98,7 @@ nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& r) 
 
 void WriteRunFiles(const fs::path& dir, const sim::SceneDef& scene, const sim::RunResult& result,
                    int log_every) {
-  fs::create_directories(dir);
+  base::MakeDirectories(dir);
   std::ostringstream log;
   WriteLogCsv(log, result.log, log_every);
   base::WriteWholeFile(dir / "log.csv", log.str());

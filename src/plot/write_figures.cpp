@@ -7,6 +7,7 @@
 
 #include "base/checked_file.h"
 #include "base/output_errors.h"
+#include "base/temporaries.h"
 #include "plot/gnuplot_script.h"
 
 namespace vtol::plot {
@@ -40,7 +41,7 @@ bool Complete(const fs::path& path) {
 
 std::vector<fs::path> WriteFigures(const fs::path& out_dir, const std::vector<Figure>& figures,
                                    const PlotOptions& options) {
-  fs::create_directories(out_dir);
+  base::MakeDirectories(out_dir);
   std::vector<FigureTarget> targets;
   std::vector<fs::path> files;
   for (const Figure& fig : figures) {
