@@ -190,6 +190,51 @@ TEST(CliOutputs, SignalsMidRunLeaveThePreviousOutputsAndNoTemporaries) {
   }
 }
 
+TEST(CliOutputs, AUsersDirectoryInsideACompareDirectorySurvivesReruns) {
+  TempDir tmp;
+  const std::string compare = "compare " + Scene("run10-nominal.toml") + " --no-plots --out X";
+  ASSERT_EQ(RunIn(tmp.path(), compare).exit_code, 0);
+  fs::create_directory(tmp.path() / "X/rigid/notes");
+  WriteFile(tmp.path() / "X/rigid/notes/n.txt", "mine");
+  fs::create_directory(tmp.path() / "X/rigid/empty");
+  for (int i = 0; i < 2; ++i) ASSERT_EQ(RunIn(tmp.path(), compare).exit_code, 0);
+  EXPECT_EQ(ReadFile(tmp.path() / "X/rigid/notes/n.txt"), "mine");
+  EXPECT_TRUE(fs::is_directory(tmp.path() / "X/rigid/empty"));
+  EXPECT_EQ(testing_support::Tree(tmp.path()).count(".X.vtolsim-tmp"), 0u);
+  EXPECT_TRUE(testing_support::Temporaries(tmp.path()).empty());
+}
+
+TEST(CliOutputs, OddButLegalRequestsGetClearAnswers) {
+  TempDir tmp;
+  ASSERT_EQ(
+      RunIn(tmp.path(), "run " + Scene("run10-nominal.toml") + kQuickRun + " --out r").exit_code,
+      0);
+  const auto manifest = RunIn(tmp.path(), "gains --json r/.vtolsim-manifest.json");
+  EXPECT_EQ(manifest.exit_code, 2) << manifest.output;
+  EXPECT_NE(manifest.output.find("manifest"), std::string::npos) << manifest.output;
+  const auto twice = RunIn(tmp.path(), "plot r r/ ./r");  // one directory, named three ways
+  EXPECT_EQ(twice.exit_code, 0) << twice.output;
+  EXPECT_TRUE(fs::exists(tmp.path() / "r/altitude.png"));
+}
+
+TEST(CliOutputs, AnIgnoredHangupStaysIgnored) {
+  TempDir tmp;
+  // As under nohup: SIGHUP ignored before vtolsim starts; vtolsim must fly on to the end.
+  const pid_t pid =
+      testing_support::Start("/bin/sh",
+                             {"-c", "trap '' HUP; exec " + std::string(VTOLSIM_EXE) + " run " +
+                                        Scene("run10-nominal.toml") + kSlowRun + " --out r"},
+                             tmp.path());
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(testing_support::WaitFor(
+      [&] { return !testing_support::Temporaries(tmp.path()).empty(); }, 10));
+  ::kill(pid, SIGHUP);
+  const int status = testing_support::Wait(pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_TRUE(fs::exists(tmp.path() / "r/log.csv"));
+}
+
 TEST(CliOutputs, AFullFileSystemIsExitOneWithThePreviousOutputsIntact) {
   TempDir tmp;
   testing_support::ScopedTmpfs small(tmp.path() / "small", "400k");

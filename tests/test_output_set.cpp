@@ -1,6 +1,7 @@
 // The one output mechanism (base/output_set.h): what it replaces, what it refuses, what it
 // leaves behind. The commands' use of it is tested in test_cli_outputs.cpp.
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,6 +14,7 @@
 #include "base/output_set.h"
 #include "base/temporaries.h"
 #include "helpers.h"
+#include "process_helpers.h"
 
 namespace vtol::test {
 namespace {
@@ -169,6 +171,63 @@ TEST(OutputSet, UncommittedLeavesNothingNotEvenTheParentsItMade) {
     base::WriteWholeFile(out.Stage("log.csv"), "1");
   }
   EXPECT_TRUE(fs::is_empty(tmp.path()));
+}
+
+TEST(OutputSet, AnEmptyDirectoryOfTheUsersIsNeverSwappedAway) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "run";
+  fs::create_directory(dir);  // the user's, empty: used in place
+  const ino_t users = Inode(dir);
+  WriteSet(dir, {{"sub/log.csv", "1"}});
+  EXPECT_EQ(Inode(dir), users);
+  fs::create_directory(dir / "sub/notes");  // an empty directory of the user's inside ours
+  WriteSet(dir, {{"sub/log.csv", "2"}});
+  EXPECT_EQ(Inode(dir), users);
+  EXPECT_TRUE(fs::is_directory(dir / "sub/notes"));
+  EXPECT_EQ(ReadFile(dir / "sub/log.csv"), "2");
+  EXPECT_EQ(Entries(tmp.path()), (std::vector<std::string>{"run"}));
+}
+
+TEST(Manifest, PathsOutsideItsDirectoryAreRefused) {
+  TempDir tmp;
+  WriteFile(tmp.path() / "victim.txt", "keep");
+  const fs::path dir = tmp.path() / "run";
+  WriteSet(dir, {{"a", "1"}});
+  WriteFile(dir / "foreign.txt", "x");  // forces file-by-file, where stale files are deleted
+  const auto record = *base::RecordOf(tmp.path() / "victim.txt");
+  for (const std::string& bad : {(tmp.path() / "victim.txt").string(), std::string("../victim.txt"),
+                                 std::string("./a"), std::string("a/../../victim.txt")}) {
+    base::Manifest m = *base::ReadManifest(dir);
+    m.outputs["run"].files[bad] = record;
+    WriteFile(dir / base::kManifestName, base::ManifestText(m));
+    EXPECT_THROW(WriteSet(dir, {{"a", "2"}}), base::OutputRefused) << bad;
+    m.outputs["run"].files.erase(bad);
+    WriteFile(dir / base::kManifestName, base::ManifestText(m));
+  }
+  EXPECT_EQ(ReadFile(tmp.path() / "victim.txt"), "keep");
+  EXPECT_THROW(base::FileOutput(dir / base::kManifestName), base::OutputRefused);
+}
+
+TEST(OutputSet, AFailureMidCommitPutsTheOldFilesBack) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "run";
+  WriteSet(dir, {{"a", "old a"}, {"sub/b", "old b"}});
+  WriteFile(dir / "notes.txt", "mine");  // file by file from here on
+  // A read-only mount on sub/: "a" is renamed into place, then "sub/b" fails.
+  if (::mount((dir / "sub").c_str(), (dir / "sub").c_str(), nullptr, MS_BIND, nullptr) != 0) {
+    GTEST_SKIP() << "cannot bind-mount (needs root, as CI has)";
+  }
+  ::mount(nullptr, (dir / "sub").c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr);
+  const std::string manifest = ReadFile(dir / base::kManifestName);
+  EXPECT_THROW(WriteSet(dir, {{"a", "new a"}, {"sub/b", "new b"}}), base::OutputFailed);
+  ::umount2((dir / "sub").c_str(), MNT_DETACH);
+  EXPECT_EQ(ReadFile(dir / "a"), "old a");
+  EXPECT_EQ(ReadFile(dir / "sub/b"), "old b");
+  EXPECT_EQ(ReadFile(dir / base::kManifestName), manifest);
+  EXPECT_EQ(ReadFile(dir / "notes.txt"), "mine");
+  WriteSet(dir, {{"a", "new a"}, {"sub/b", "new b"}});  // still vtolsim's: no refusal
+  EXPECT_EQ(ReadFile(dir / "sub/b"), "new b");
+  EXPECT_TRUE(testing_support::Temporaries(tmp.path()).empty());
 }
 
 TEST(FileOutput, ReplacesItsOwnFileAndRefusesAForeignOne) {

@@ -81,6 +81,27 @@ TEST_F(RenderOutputs, SignalsMidRenderLeaveThePreviousOutputsAndNoTemporaries) {
   }
 }
 
+TEST_F(RenderOutputs, SigtermWhileWritingFramesLeavesNoTemporaries) {
+  // Frames only: no ffmpeg to stop first, the writer thread is busy putting PNGs into the
+  // temporary the cleanup removes. Repeated, since the race it guards is one of timing.
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const pid_t pid = testing_support::Start(VTOLSIM_EXE,
+                                             {"render", "log.csv", "--frames", "f", "--width", "64",
+                                              "--height", "36", "--fps", "60", "-q"},
+                                             dir_.path());
+    ASSERT_GT(pid, 0);
+    const fs::path frames = dir_ / (".f.vtolsim-tmp-" + std::to_string(pid));
+    ASSERT_TRUE(testing_support::WaitFor(
+        [&] { return fs::exists(frames / ("frame_00001" + std::to_string(attempt) + ".png")); },
+        20));
+    ::kill(pid, SIGTERM);
+    const int status = testing_support::Wait(pid);
+    ASSERT_TRUE(WIFSIGNALED(status)) << attempt;
+    EXPECT_TRUE(testing_support::Temporaries(dir_.path()).empty()) << attempt;
+    EXPECT_FALSE(fs::exists(dir_ / "f")) << attempt;
+  }
+}
+
 TEST_F(RenderOutputs, AFullDiskIsExitOneAndLeavesNothingPartial) {
   testing_support::ScopedTmpfs small(dir_ / "small", "300k");
   if (!small.mounted()) GTEST_SKIP() << small.why();
