@@ -33,8 +33,8 @@ sim::SimModel ModelWithConstantCommand(double vx_mps, double vz_mps, double z_m)
   return m;
 }
 
-CommandResult RunVtolsim(const std::string& args) {
-  const std::string command = std::string(VTOLSIM_EXE) + " " + args + " 2>&1 </dev/null";
+CommandResult RunVtolsim(const std::string& args, const std::string& shell_prefix) {
+  const std::string command = shell_prefix + VTOLSIM_EXE + " " + args + " 2>&1 </dev/null";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) throw std::runtime_error("popen failed");
   CommandResult r;

@@ -22,8 +22,9 @@ struct CommandResult {
   int exit_code = -1;
   std::string output;  // stdout and stderr together
 };
-// Runs `vtolsim ARGS` through the shell, with stdin closed.
-CommandResult RunVtolsim(const std::string& args);
+// Runs `vtolsim ARGS` through the shell, with stdin closed; `shell_prefix` goes before the
+// command (e.g. "cd DIR && HOME=H ").
+CommandResult RunVtolsim(const std::string& args, const std::string& shell_prefix = "");
 
 // A fresh empty directory under the test temp dir, removed when the object dies.
 class TempDir {

@@ -4,9 +4,6 @@
 // read-only file system leaves the previous outputs and no temporaries.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
-
 #include "helpers.h"
 #include "process_helpers.h"
 
@@ -23,17 +20,9 @@ const std::string kQuickRun = " --no-plots --log-every 1000";
 
 // `vtolsim ARGS` run in `dir`, with HOME set to `home` when given.
 CommandResult RunIn(const fs::path& dir, const std::string& args, const fs::path& home = {}) {
-  std::string command = "cd '" + dir.string() + "' && ";
-  if (!home.empty()) command += "HOME='" + home.string() + "' ";
-  command += std::string(VTOLSIM_EXE) + " " + args + " 2>&1 </dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  CommandResult r;
-  std::array<char, 4096> buffer{};
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  std::string prefix = "cd '" + dir.string() + "' && ";
+  if (!home.empty()) prefix += "HOME='" + home.string() + "' ";
+  return RunVtolsim(args, prefix);
 }
 
 // The commands that take an output directory, with DIR to be replaced.
