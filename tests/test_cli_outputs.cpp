@@ -114,6 +114,22 @@ TEST(CliOutputs, FileOutputsRefuseAForeignFileOrADirectoryAndReplaceTheirOwn) {
   EXPECT_EQ(ReadFile(tmp.path() / "theirs.json"), "theirs");
 }
 
+TEST(CliOutputs, PlotIntoARunDirectoryRefusesAForeignFigure) {
+  TempDir tmp;
+  ASSERT_EQ(
+      RunIn(tmp.path(), "run " + Scene("run10-nominal.toml") + kQuickRun + " --out r").exit_code,
+      0);
+  WriteFile(tmp.path() / "r/altitude.png", "my own drawing");
+  const auto before = Tree(tmp.path());
+  const auto r = RunIn(tmp.path(), "plot r");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("altitude.png"), std::string::npos) << r.output;
+  EXPECT_TRUE(Tree(tmp.path()) == before);
+  ASSERT_EQ(RunIn(tmp.path(), "plot r --force").exit_code, 0);
+  EXPECT_NE(ReadFile(tmp.path() / "r/altitude.png"), "my own drawing");
+  EXPECT_EQ(RunIn(tmp.path(), "plot r").exit_code, 0);  // now vtolsim's: redrawn
+}
+
 TEST(CliOutputs, PathLikeSceneNamesAreRefusedWithoutAnOutDirectory) {
   TempDir tmp;
   std::string body = ReadFile(Scene("run10-nominal.toml"));

@@ -12,6 +12,11 @@ int main(int argc, char** argv) {
   CLI::App app{
       "vtolsim: the TR-64 guided approach of the YHC-1A tandem-rotor helicopter, simulated"};
   app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 success; 1 the run failed (non-finite state, time-out) or writing failed "
+      "(disk full; previous outputs intact); 2 bad input or a refused output path (nothing "
+      "written); 128+N ended by signal N. vtolsim replaces only files it wrote itself "
+      "(docs/OUTPUTS.md).");
   int exit_code = vtol::cli::kExitOk;
   vtol::cli::AddRunCommand(app, &exit_code);
   vtol::cli::AddTable4Command(app, &exit_code);
