@@ -12,7 +12,7 @@ namespace vtol::base {
 namespace {
 
 [[noreturn]] void Fail(const std::string& what, const std::filesystem::path& path, int error) {
-  throw OutputFailed("cannot " + what + " '" + path.string() + "': " + SystemMessage(error));
+  throw OutputFailed("cannot " + what + " " + Quoted(path) + ": " + SystemMessage(error));
 }
 
 }  // namespace
