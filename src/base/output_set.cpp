@@ -143,6 +143,23 @@ OutputSet::OutputSet(fs::path dir, std::string name, Placement placement, Output
       name_(std::move(name)),
       placement_(placement),
       policy_(policy) {
+  try {
+    Prepare();
+  } catch (...) {
+    RemoveCreatedDirectories();  // the destructor does not run for a throwing constructor
+    throw;
+  }
+}
+
+void OutputSet::RemoveCreatedDirectories() {
+  for (auto it = created_dirs_.rbegin(); it != created_dirs_.rend(); ++it) {
+    ::rmdir(it->c_str());  // only if still empty
+    Unregister(*it);
+  }
+  created_dirs_.clear();
+}
+
+void OutputSet::Prepare() {
   std::error_code error;
   if (placement_ == Placement::kOwnDirectory) {
     if (const auto why = WhyProtected(target_)) {
@@ -225,7 +242,7 @@ OutputSet::~OutputSet() {
   if (!committed_) {
     std::error_code ignored;
     fs::remove_all(staging_, ignored);
-    for (auto it = created_dirs_.rbegin(); it != created_dirs_.rend(); ++it) ::rmdir(it->c_str());
+    RemoveCreatedDirectories();
   }
   if (staging_lock_ >= 0) ::close(staging_lock_);
   Unregister(staging_);

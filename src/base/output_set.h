@@ -68,6 +68,8 @@ class OutputSet {
   std::vector<std::filesystem::path> Commit();
 
  private:
+  void Prepare();                   // the constructor's checks and the staging directory
+  void RemoveCreatedDirectories();  // those made by Prepare, if still empty
   void CheckTarget(const std::string& relative, const std::optional<Manifest>& manifest) const;
   std::vector<std::string> StagedFiles() const;
   // `old` with this output's record replaced by `files` (their sizes and mtimes read in
