@@ -77,6 +77,11 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
   std::unique_ptr<VideoEncoder> encoder;
   std::unique_ptr<PngSequence> pngs;
   std::vector<FrameSink*> sinks;
+  if (!options.frames_dir.empty()) {  // before ffmpeg starts: nothing to stop if this fails
+    base::MakeDirectories(options.frames_dir);
+    pngs = std::make_unique<PngSequence>(options.frames_dir);
+    sinks.push_back(pngs.get());
+  }
   if (!options.video_path.empty()) {
     EncoderOptions encoder_options;
     encoder_options.ffmpeg = *ffmpeg;
@@ -87,11 +92,6 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
     encoder_options.preset = options.preset;
     encoder = std::make_unique<VideoEncoder>(encoder_options, options.video_path);
     sinks.push_back(encoder.get());
-  }
-  if (!options.frames_dir.empty()) {
-    base::MakeDirectories(options.frames_dir);
-    pngs = std::make_unique<PngSequence>(options.frames_dir);
-    sinks.push_back(pngs.get());
   }
 
   const auto start = std::chrono::steady_clock::now();

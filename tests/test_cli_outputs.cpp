@@ -25,6 +25,11 @@ CommandResult RunIn(const fs::path& dir, const std::string& args, const fs::path
   return RunVtolsim(args, prefix);
 }
 
+// The nominal run, thinned, into `out` under `dir`; its exit code.
+int QuickRun(const fs::path& dir, const std::string& out) {
+  return RunIn(dir, "run " + Scene("run10-nominal.toml") + kQuickRun + " --out " + out).exit_code;
+}
+
 // The commands that take an output directory, with DIR to be replaced.
 std::vector<std::string> DirectoryCommands() {
   return {"run " + Scene("run10-nominal.toml") + kQuickRun + " --out DIR",
@@ -116,9 +121,7 @@ TEST(CliOutputs, FileOutputsRefuseAForeignFileOrADirectoryAndReplaceTheirOwn) {
 
 TEST(CliOutputs, PlotIntoARunDirectoryRefusesAForeignFigure) {
   TempDir tmp;
-  ASSERT_EQ(
-      RunIn(tmp.path(), "run " + Scene("run10-nominal.toml") + kQuickRun + " --out r").exit_code,
-      0);
+  ASSERT_EQ(QuickRun(tmp.path(), "r"), 0);
   WriteFile(tmp.path() / "r/altitude.png", "my own drawing");
   const auto before = Tree(tmp.path());
   const auto r = RunIn(tmp.path(), "plot r");
@@ -164,9 +167,7 @@ const std::string kSlowRun = " --dt 2e-4 --no-plots --log-every 5000";
 
 TEST(CliOutputs, SignalsMidRunLeaveThePreviousOutputsAndNoTemporaries) {
   TempDir tmp;
-  ASSERT_EQ(
-      RunIn(tmp.path(), "run " + Scene("run10-nominal.toml") + kQuickRun + " --out r").exit_code,
-      0);
+  ASSERT_EQ(QuickRun(tmp.path(), "r"), 0);
   WriteFile(tmp.path() / "r/notes.txt", "mine");
   const auto before = Tree(tmp.path());
   for (int sig : {SIGINT, SIGTERM, SIGKILL}) {
@@ -211,9 +212,7 @@ TEST(CliOutputs, AUsersDirectoryInsideACompareDirectorySurvivesReruns) {
 
 TEST(CliOutputs, OddButLegalRequestsGetClearAnswers) {
   TempDir tmp;
-  ASSERT_EQ(
-      RunIn(tmp.path(), "run " + Scene("run10-nominal.toml") + kQuickRun + " --out r").exit_code,
-      0);
+  ASSERT_EQ(QuickRun(tmp.path(), "r"), 0);
   const auto manifest = RunIn(tmp.path(), "gains --json r/.vtolsim-manifest.json");
   EXPECT_EQ(manifest.exit_code, 2) << manifest.output;
   EXPECT_NE(manifest.output.find("manifest"), std::string::npos) << manifest.output;
@@ -245,8 +244,7 @@ TEST(CliOutputs, AFullFileSystemIsExitOneWithThePreviousOutputsIntact) {
   testing_support::ScopedTmpfs small(tmp.path() / "small", "400k");
   if (!small.mounted()) GTEST_SKIP() << small.why();
   const fs::path fs_root = tmp.path() / "small";
-  ASSERT_EQ(RunIn(fs_root, "run " + Scene("run10-nominal.toml") + kQuickRun + " --out r").exit_code,
-            0);
+  ASSERT_EQ(QuickRun(fs_root, "r"), 0);
   const auto before = Tree(fs_root);
   for (const std::string& command :
        {"run " + Scene("run10-nominal.toml") + " --no-plots --out r",  // a 3.7 MB log
@@ -266,8 +264,7 @@ TEST(CliOutputs, AReadOnlyFileSystemIsRefusedWithExitTwoAndChangesNothing) {
   testing_support::ScopedTmpfs ro(tmp.path() / "ro", "4m");
   if (!ro.mounted()) GTEST_SKIP() << ro.why();
   const fs::path root = tmp.path() / "ro";
-  ASSERT_EQ(RunIn(root, "run " + Scene("run10-nominal.toml") + kQuickRun + " --out r").exit_code,
-            0);
+  ASSERT_EQ(QuickRun(root, "r"), 0);
   ASSERT_TRUE(ro.MakeReadOnly());
   const auto before = Tree(root);
   for (const std::string& command :

@@ -208,6 +208,24 @@ TEST(Manifest, PathsOutsideItsDirectoryAreRefused) {
   EXPECT_THROW(base::FileOutput(dir / base::kManifestName), base::OutputRefused);
 }
 
+TEST(Manifest, ALinkedDirectoryIsNotFollowedToDeleteAFile) {
+  TempDir tmp;
+  fs::create_directory(tmp.path() / "victim");
+  WriteFile(tmp.path() / "victim/x", "keep");
+  const fs::path dir = tmp.path() / "run";
+  WriteSet(dir, {{"sub/x", "ours"}, {"a", "1"}});
+  WriteFile(dir / "foreign.txt", "x");  // file by file, where stale files are deleted
+  // sub/ replaced by a link to victim/, whose x has the size and mtime the manifest records.
+  fs::remove_all(dir / "sub");
+  fs::create_directory_symlink(tmp.path() / "victim", dir / "sub");
+  base::Manifest m = *base::ReadManifest(dir);
+  m.outputs["run"].files["sub/x"] = *base::RecordOf(tmp.path() / "victim/x");
+  WriteFile(dir / base::kManifestName, base::ManifestText(m));
+  WriteSet(dir, {{"a", "2"}});  // sub/x is stale: to be deleted if it were ours
+  EXPECT_EQ(ReadFile(tmp.path() / "victim/x"), "keep");
+  EXPECT_TRUE(fs::is_symlink(dir / "sub"));
+}
+
 TEST(OutputSet, AFailureMidCommitPutsTheOldFilesBack) {
   TempDir tmp;
   const fs::path dir = tmp.path() / "run";

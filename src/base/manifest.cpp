@@ -1,6 +1,8 @@
 #include "base/manifest.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -45,7 +47,7 @@ const std::string* Manifest::OwnerOf(const std::string& relative) const {
 bool Manifest::OwnsUnmodified(const fs::path& dir, const std::string& relative) const {
   const std::string* owner = OwnerOf(relative);
   if (!owner) return false;
-  const std::optional<FileRecord> now = RecordOf(dir / relative);
+  const std::optional<FileRecord> now = RecordBelow(dir, relative);
   return now && *now == outputs.at(*owner).files.at(relative);
 }
 
@@ -112,11 +114,55 @@ bool IsOutputPath(const std::string& relative) {
   return std::none_of(p.begin(), p.end(), [](const fs::path& part) { return part == ".."; });
 }
 
-std::optional<FileRecord> RecordOf(const fs::path& file) {
-  struct stat s {};
-  if (::lstat(file.c_str(), &s) != 0 || !S_ISREG(s.st_mode)) return std::nullopt;
+namespace {
+
+std::optional<FileRecord> RecordOfStat(const struct stat& s) {
+  if (!S_ISREG(s.st_mode)) return std::nullopt;
   return FileRecord{static_cast<std::uintmax_t>(s.st_size),
                     static_cast<int64_t>(s.st_mtim.tv_sec) * 1000000000 + s.st_mtim.tv_nsec};
+}
+
+// A descriptor of the directory holding root/relative, each directory on the way opened
+// without following a link; -1 when one is missing or a link. Sets *name to the last part.
+int OpenParentBelow(const fs::path& root, const std::string& relative, std::string* name) {
+  int fd = ::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const fs::path rel(relative);
+  for (auto part = rel.begin(); fd >= 0 && std::next(part) != rel.end(); ++part) {
+    const int next = ::openat(fd, part->c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    ::close(fd);
+    fd = next;
+  }
+  *name = rel.filename().string();
+  return fd;
+}
+
+}  // namespace
+
+std::optional<FileRecord> RecordOf(const fs::path& file) {
+  struct stat s {};
+  if (::lstat(file.c_str(), &s) != 0) return std::nullopt;
+  return RecordOfStat(s);
+}
+
+std::optional<FileRecord> RecordBelow(const fs::path& root, const std::string& relative) {
+  std::string name;
+  const int fd = OpenParentBelow(root, relative, &name);
+  if (fd < 0) return std::nullopt;
+  struct stat s {};
+  const bool found = ::fstatat(fd, name.c_str(), &s, AT_SYMLINK_NOFOLLOW) == 0;
+  ::close(fd);
+  return found ? RecordOfStat(s) : std::nullopt;
+}
+
+bool UnlinkBelow(const fs::path& root, const std::string& relative, const FileRecord& expected) {
+  std::string name;
+  const int fd = OpenParentBelow(root, relative, &name);
+  if (fd < 0) return false;
+  struct stat s {};
+  const bool removed = ::fstatat(fd, name.c_str(), &s, AT_SYMLINK_NOFOLLOW) == 0 &&
+                       RecordOfStat(s) == expected && ::unlinkat(fd, name.c_str(), 0) == 0;
+  ::close(fd);
+  return removed;
 }
 
 void SetInvocation(int argc, const char* const* argv) {

@@ -52,6 +52,14 @@ bool IsOutputPath(const std::string& relative);
 
 // The file's size and mtime; nullopt when it is not a regular file (or absent).
 std::optional<FileRecord> RecordOf(const std::filesystem::path& file);
+// The same for root/relative, reached without following a symbolic link on the way (a
+// directory of the set replaced by a link to elsewhere makes it nullopt).
+std::optional<FileRecord> RecordBelow(const std::filesystem::path& root,
+                                      const std::string& relative);
+// Removes root/relative, reached as RecordBelow reaches it, if it is still as `expected`;
+// true when removed.
+bool UnlinkBelow(const std::filesystem::path& root, const std::string& relative,
+                 const FileRecord& expected);
 
 // The command line recorded in manifests; main() sets it once.
 void SetInvocation(int argc, const char* const* argv);

@@ -179,8 +179,8 @@ void OutputSet::Prepare() {
   if (target_existed_) {
     CheckWritable(target_, dir_);
     RemoveStaleTemporaries(target_);
-    const std::optional<Manifest> manifest = ReadManifest(target_);
-    if (placement_ == Placement::kOwnDirectory && !manifest && !HoldsOnlyTemporaries(target_) &&
+    manifest_ = ReadManifest(target_);
+    if (placement_ == Placement::kOwnDirectory && !manifest_ && !HoldsOnlyTemporaries(target_) &&
         !policy_.force) {
       Refuse(Quoted(dir_) + " is not empty and holds no " + kManifestName +
              ", so vtolsim did not write it and will not write into it. Give a new or empty "
@@ -284,7 +284,7 @@ void OutputSet::CheckTarget(const std::string& relative,
 
 fs::path OutputSet::Stage(const std::string& relative) {
   const std::string rel = CheckedRelative(relative);
-  CheckTarget(rel, fs::exists(target_) ? ReadManifest(target_) : std::nullopt);
+  CheckTarget(rel, manifest_);
   const fs::path staged = staging_ / rel;
   MakeParents(staged, dir_);
   return staged;
@@ -321,7 +321,7 @@ Manifest OutputSet::Updated(const std::optional<Manifest>& old,
       auto& other = it->second.files;
       for (auto f = other.begin(); f != other.end();) {
         const bool moved = record.files.count(f->first) > 0;
-        f = moved || !RecordOf(target_ / f->first) ? other.erase(f) : std::next(f);
+        f = moved || !RecordBelow(target_, f->first) ? other.erase(f) : std::next(f);
       }
     }
     it = it->second.files.empty() ? m.outputs.erase(it) : std::next(it);
@@ -330,10 +330,17 @@ Manifest OutputSet::Updated(const std::optional<Manifest>& old,
 }
 
 std::vector<fs::path> OutputSet::Commit() {
-  const auto hold = HoldOffSignalCleanup();
   const std::vector<std::string> files = StagedFiles();
-  if (!(staging_is_sibling_ && !fs::exists(target_) && CommitNewDirectory(files))) {
+  bool done = false;
+  if (staging_is_sibling_ && !fs::exists(target_)) {
+    const auto hold = HoldOffSignalCleanup();
+    done = CommitNewDirectory(files);
+  }
+  if (!done) {
+    // The directory's lock is waited for before signals are held off: a signal meanwhile
+    // still cleans up at once.
     const DirectoryLock lock(target_);
+    const auto hold = HoldOffSignalCleanup();
     const std::optional<Manifest> old = ReadManifest(target_);
     if (placement_ == Placement::kOwnDirectory && !old && !policy_.force &&
         !HoldsOnlyTemporaries(target_)) {
@@ -345,6 +352,8 @@ std::vector<fs::path> OutputSet::Commit() {
     if (!(staging_is_sibling_ && old && CommitBySwap(*old, files))) CommitFileByFile(old, files);
   }
   committed_ = true;
+  ::close(staging_lock_);  // after a rename it locks the output directory itself
+  staging_lock_ = -1;
   std::vector<fs::path> finals;
   for (const std::string& f : files) finals.push_back(dir_ / f);
   return finals;
@@ -415,12 +424,18 @@ bool OutputSet::CommitBySwap(const Manifest& old, const std::vector<std::string>
   if (::rmdir(staging_.c_str()) != 0) {
     // Something was put into the old directory during the swap. It is not ours: it gets a
     // visible name beside the output (a temporary's name would be removed as stale).
-    const fs::path kept = target_.parent_path() / (target_.filename().string() + ".vtolsim-kept-" +
-                                                   std::to_string(::getpid()));
-    if (::rename(staging_.c_str(), kept.c_str()) == 0) {
-      std::cerr << "vtolsim: warning: files were put into " << Quoted(dir_)
-                << " while vtolsim replaced it; they are in " << Quoted(kept) << "\n";
+    const std::string stem = target_.filename().string() + ".vtolsim-kept-";
+    for (int n = 1; n < 1000; ++n) {
+      const fs::path kept = target_.parent_path() / (stem + std::to_string(n));
+      if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, kept.c_str(), RENAME_NOREPLACE) == 0) {
+        std::cerr << "vtolsim: warning: files were put into " << Quoted(dir_)
+                  << " while vtolsim replaced it; they are in " << Quoted(kept) << "\n";
+        return true;
+      }
     }
+    std::cerr << "vtolsim: warning: files were put into " << Quoted(dir_)
+              << " while vtolsim replaced it; they are in " << Quoted(staging_)
+              << ": move them out before vtolsim writes there again\n";
   }
   return true;
 }
@@ -440,7 +455,8 @@ void OutputSet::CommitFileByFile(const std::optional<Manifest>& old,
   const auto roll_back = [&] {
     for (auto it = done.rbegin(); it != done.rend(); ++it) {
       if (!it->replaced) {
-        ::unlink(it->final_path.c_str());  // it was new: remove ours
+        ::unlink(it->final_path.c_str());  // it was new: remove ours, and directories made for it
+        PruneEmptyParents(it->final_path.parent_path(), target_);
       } else if (!it->old_link.empty()) {
         ::rename(it->old_link.c_str(), it->final_path.c_str());
       }  // else the old file could not be linked and is lost to the new one
@@ -480,9 +496,8 @@ void OutputSet::CommitFileByFile(const std::optional<Manifest>& old,
   }
   if (old && old->outputs.count(name_)) {
     for (const auto& [f, record] : old->outputs.at(name_).files) {
-      if (Contains(files, f) || !old->OwnsUnmodified(target_, f)) continue;
-      if (::unlink((target_ / f).c_str()) == 0)
-        PruneEmptyParents((target_ / f).parent_path(), target_);
+      if (Contains(files, f)) continue;
+      if (UnlinkBelow(target_, f, record)) PruneEmptyParents((target_ / f).parent_path(), target_);
     }
   }
   std::error_code ignored;

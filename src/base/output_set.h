@@ -84,6 +84,7 @@ class OutputSet {
   std::string name_;              // the output's name in the manifest
   Placement placement_;
   OutputPolicy policy_;
+  std::optional<Manifest> manifest_;  // as it was when the set was opened (for Stage)
   std::filesystem::path staging_;
   int staging_lock_ = -1;            // flock held on staging_ while this set lives (temporaries.h)
   bool staging_is_sibling_ = false;  // beside target_ (a swap is possible), else inside it

@@ -53,8 +53,20 @@ void RemoveTree(const fs::path& tree) {
 [[noreturn]] void CleanUpAndDie(int signal_number) {
   Registry& r = TheRegistry();
   r.mutex.lock();  // waits for a commit in progress; never released
+  // Helpers get a second to end on SIGTERM (ffmpeg may wait on its input), then SIGKILL:
+  // what they write is being removed anyway.
   for (pid_t pid : r.children) ::kill(pid, SIGTERM);
-  for (pid_t pid : r.children) ::waitpid(pid, nullptr, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  for (pid_t pid : r.children) {
+    while (::waitpid(pid, nullptr, WNOHANG) == 0) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        ::kill(pid, SIGKILL);
+        ::waitpid(pid, nullptr, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
   for (const fs::path& tree : r.trees) RemoveTree(tree);
   for (auto it = r.created_dirs.rbegin(); it != r.created_dirs.rend(); ++it) {
     ::rmdir(it->c_str());  // fails, as it should, if anything is in it
@@ -67,6 +79,14 @@ void RemoveTree(const fs::path& tree) {
   ::pthread_sigmask(SIG_UNBLOCK, &only, nullptr);
   ::raise(signal_number);
   ::_exit(128 + signal_number);
+}
+
+// The descriptor still names what is at `path` (no one removed or replaced it meanwhile).
+bool SameInode(int fd, const fs::path& path) {
+  struct stat held {
+  }, now{};
+  return ::fstat(fd, &held) == 0 && ::lstat(path.c_str(), &now) == 0 && held.st_ino == now.st_ino &&
+         held.st_dev == now.st_dev;
 }
 
 void Erase(std::vector<fs::path>& paths, const fs::path& path) {
@@ -97,19 +117,23 @@ std::optional<pid_t> TemporaryOwner(std::string_view file_name) {
 
 int CreateLockedTemporary(const fs::path& dir) {
   RegisterTemporary(dir);
-  const auto fail = [&](int error) {
-    Unregister(dir);
-    throw std::system_error(error, std::generic_category());
-  };
-  if (::mkdir(dir.c_str(), 0777) != 0) fail(errno);
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-  if (fd < 0 || ::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    const int error = errno;
-    if (fd >= 0) ::close(fd);
-    ::rmdir(dir.c_str());
-    fail(error);
+  // A sweeper in another process may lock (and remove) the new directory before we do; then
+  // the lock we get is on a removed directory, and we make it again.
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    if (::mkdir(dir.c_str(), 0777) != 0 && errno != ENOENT) {
+      const int error = errno;
+      Unregister(dir);
+      throw std::system_error(error, std::generic_category());
+    }
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) continue;
+    while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+    }
+    if (SameInode(fd, dir)) return fd;
+    ::close(fd);
   }
-  return fd;
+  Unregister(dir);
+  throw std::system_error(EAGAIN, std::generic_category());
 }
 
 void RemoveStaleTemporaries(const fs::path& dir) {
@@ -123,7 +147,8 @@ void RemoveStaleTemporaries(const fs::path& dir) {
     if (::lstat(p.c_str(), &s) != 0 || !S_ISDIR(s.st_mode) || s.st_uid != ::geteuid()) continue;
     const int fd = ::open(p.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     if (fd < 0) continue;
-    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) fs::remove_all(p, error);  // nobody holds it
+    // Nobody holds it, and it is still the directory we locked.
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0 && SameInode(fd, p)) fs::remove_all(p, error);
     ::close(fd);
   }
 }

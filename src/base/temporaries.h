@@ -10,7 +10,8 @@
 //   - after a SIGKILL, by the next vtolsim that writes in the same directory
 //     (RemoveStaleTemporaries). Each temporary is a directory its process holds an flock on
 //     for as long as it lives, so "stale" means "nobody holds its lock": right across PID
-//     namespaces, PID reuse and hosts sharing a file system, where a PID says nothing.
+//     namespaces and PID reuse, where a PID says nothing (on NFS an flock is seen only by
+//     the host that took it).
 // Signals that were ignored when vtolsim started (nohup, a background job's SIGINT) stay
 // ignored, for vtolsim and for the programs it starts.
 #pragma once

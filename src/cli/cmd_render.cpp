@@ -8,6 +8,8 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "io/input_error.h"
+#include "render/frame_times.h"
+#include "render/png_sequence.h"
 #include "render/video.h"
 
 namespace vtol::cli {
@@ -43,14 +45,19 @@ int RunRender(const RenderArgs& args) {
     video.emplace(args.video.video_path, args.output.policy());
     options.video_path = video->temp_path();
   }
-  if (!args.video.frames_dir.empty()) {
-    frames.emplace(args.video.frames_dir, "render --frames", base::Placement::kOwnDirectory,
-                   args.output.policy());
-    options.frames_dir = frames->staging();
-  }
   render::RenderStats stats;
   try {
-    stats = render::RenderVideo(args.log, options);
+    const render::FlightLog log = render::ReadFlightLog(args.log);
+    if (!args.video.frames_dir.empty()) {
+      frames.emplace(args.video.frames_dir, "render --frames", base::Placement::kOwnDirectory,
+                     args.output.policy());
+      options.frames_dir = frames->staging();
+      // Each frame's file checked now, not after a render of minutes.
+      const int64_t count =
+          render::ScheduleFrames(log, options.fps, options.start_x_m, options.end_x_m).frame_count;
+      for (int64_t i = 0; i < count; ++i) frames->Stage(render::PngSequence::FileName(i));
+    }
+    stats = render::RenderVideo(log, options);
   } catch (const render::Error& e) {
     throw InputError(e.what());
   }

@@ -3,6 +3,8 @@
 // mid-render leaves the previous outputs and no temporaries.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "process_helpers.h"
 #include "render/synthetic_log.h"
 #include "test_util.h"
@@ -19,6 +21,18 @@ int Vtolsim(const fs::path& dir, const std::string& args) {
       "cd '" + dir.string() + "' && " + VTOLSIM_EXE + " " + args + " >/dev/null 2>&1 </dev/null";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Its output (stdout and stderr), run in `dir`.
+std::string Output(const fs::path& dir, const std::string& args) {
+  const std::string command =
+      "cd '" + dir.string() + "' && " + VTOLSIM_EXE + " " + args + " 2>&1 </dev/null";
+  std::string text;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  char buffer[512];
+  while (pipe && std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
+  if (pipe) ::pclose(pipe);
+  return text;
 }
 
 const std::string kSmall = " --width 64 --height 36 -q --start-x -1000 --end-x -990";
@@ -44,6 +58,14 @@ TEST_F(RenderOutputs, ForeignOutputsAreRefusedAndItsOwnReplaced) {
   }
   EXPECT_TRUE(fs::is_regular_file(dir_ / "v.mp4"));
   EXPECT_TRUE(fs::is_regular_file(dir_ / "f/frame_000000.png"));
+  // A frame changed by hand is refused before anything is drawn: before the renderer even
+  // looks for its assets.
+  testing::WriteText(dir_ / "f/frame_000003.png", "edited");
+  const std::string refused =
+      Output(dir_.path(), "render log.csv --frames f --assets /nonexistent" + kSmall);
+  EXPECT_NE(refused.find("frame_000003.png"), std::string::npos) << refused;
+  EXPECT_EQ(refused.find("helicopter"), std::string::npos) << refused;
+  ASSERT_EQ(Vtolsim(dir_.path(), "render log.csv --frames f --force" + kSmall), 0);
   EXPECT_TRUE(testing_support::Temporaries(dir_.path()).empty());
   // --force writes frames into a foreign directory and deletes nothing there.
   testing::WriteText(dir_ / "frames-theirs/notes.txt", "keep");
