@@ -11,7 +11,8 @@
 //   - a directory that holds only vtolsim's files is swapped whole for the new one
 //     (renameat2 RENAME_EXCHANGE), so a reader sees the old set or the new one;
 //   - a directory that also holds other files gets each file renamed into place (each file
-//     whole, old or new), stale files of the same output removed, and the manifest last.
+//     whole, old or new; put back from hard links if one fails), then the manifest, then
+//     the output's stale files removed.
 // Only files vtolsim wrote (base/manifest.h) are replaced or deleted; a file in the way
 // that vtolsim did not write is refused (OutputRefused) unless `force`, which lets it be
 // replaced by a file of the same name and never deletes anything. Destroyed uncommitted,
@@ -20,7 +21,6 @@
 
 #include <filesystem>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
