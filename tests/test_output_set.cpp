@@ -288,6 +288,10 @@ TEST(Temporaries, OnlyThoseNobodyHoldsAreRemoved) {
   EXPECT_EQ(base::TemporaryOwner(".a.b.vtolsim-tmp-42"), 42);
   EXPECT_FALSE(base::TemporaryOwner(".avtolsim-tmp-42"));
   EXPECT_FALSE(base::TemporaryOwner(".a.vtolsim-tmp-4x"));
+  EXPECT_EQ(base::FinalPathOf("/x/.r.vtolsim-tmp-7/sub/log.csv"), "/x/r/sub/log.csv");
+  EXPECT_EQ(base::FinalPathOf("x/r/.vtolsim-tmp-7/a.png"), "x/r/a.png");
+  EXPECT_EQ(base::FinalPathOf("x/.a.b.vtolsim-tmp-7"), "x/a.b");
+  EXPECT_EQ(base::FinalPathOf("x/plain"), "x/plain");
 }
 
 TEST(Manifest, AnUnreadableManifestIsRefusedNotIgnored) {

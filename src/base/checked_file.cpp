@@ -7,12 +7,16 @@
 #include <cstring>
 
 #include "base/output_errors.h"
+#include "base/temporaries.h"
 
 namespace vtol::base {
 namespace {
 
+// Named as the file will be once in place; the temporary vtolsim was writing is gone by the
+// time the user reads this.
 [[noreturn]] void Fail(const std::string& what, const std::filesystem::path& path, int error) {
-  throw OutputFailed("cannot " + what + " " + Quoted(path) + ": " + SystemMessage(error));
+  throw OutputFailed("cannot " + what + " " + Quoted(FinalPathOf(path)) + ": " +
+                     SystemMessage(error));
 }
 
 }  // namespace

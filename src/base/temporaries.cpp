@@ -115,6 +115,21 @@ std::optional<pid_t> TemporaryOwner(std::string_view file_name) {
   return pid > 0 ? std::optional<pid_t>(pid) : std::nullopt;
 }
 
+fs::path FinalPathOf(const fs::path& path) {
+  fs::path result;
+  std::string dot_marker(1, '.');  // appended: GCC 12 warns falsely on "." + string
+  dot_marker += kMarker;
+  for (const fs::path& part : path) {
+    const std::string name = part.string();
+    if (!TemporaryOwner(name)) {
+      result /= part;
+    } else if (const std::size_t at = name.rfind(dot_marker); at > 1) {
+      result /= name.substr(1, at - 1);  // ".NAME.vtolsim-tmp-PID" stands for NAME
+    }  // ".vtolsim-tmp-PID" inside the target stands for the target itself
+  }
+  return result;
+}
+
 int CreateLockedTemporary(const fs::path& dir) {
   RegisterTemporary(dir);
   // A sweeper in another process may lock (and remove) the new directory before we do; then

@@ -31,6 +31,9 @@ namespace vtol::base {
 std::string TemporaryName(std::string_view name);
 // The PID in a temporary's name; nullopt when the name is not one of ours.
 std::optional<pid_t> TemporaryOwner(std::string_view file_name);
+// Where a path inside a temporary will end up, for messages: ".r.vtolsim-tmp-7/log.csv"
+// -> "r/log.csv", "r/.vtolsim-tmp-7/a.png" -> "r/a.png"; other paths unchanged.
+std::filesystem::path FinalPathOf(const std::filesystem::path& path);
 // Creates the temporary directory `dir` and returns a descriptor holding an exclusive
 // flock on it, for the caller to keep open while the temporary exists. Registers `dir` for
 // the signal cleanup first. Throws std::system_error.
