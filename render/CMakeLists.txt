@@ -1,5 +1,5 @@
 # vtol_render: the offscreen renderer. It reads flight logs and never links the simulation
-# library (DESIGN.md: data flows one way); it writes through the shared base (vtol_base).
+# library (docs/ARCHITECTURE.md: data flows one way); it writes through the shared base (vtol_base).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(assimp REQUIRED)

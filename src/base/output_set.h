@@ -1,4 +1,4 @@
-// One mechanism for every file vtolsim writes (DESIGN.md: a user's files are sacred).
+// One mechanism for every file vtolsim writes (docs/OUTPUTS.md: a user's files are sacred).
 //
 //   base::OutputSet out(dir, "run", base::Placement::kOwnDirectory, {.force = false});
 //   WriteWholeFile(out.Stage("log.csv"), text);  // checked now, written to a temporary

@@ -11,7 +11,7 @@
 
 namespace vtol::io {
 
-// The log's columns, in order; names carry units (DESIGN.md: units in every name).
+// The log's columns, in order; names carry units (docs/ARCHITECTURE.md: units in every name).
 const std::vector<std::string>& LogColumns();
 
 // Every `every`-th row, plus the last; numbers printed with round-trip precision so that

@@ -1,5 +1,5 @@
 // The plant's state as the rest of the simulation sees it, in the report's frame
-// (DESIGN.md): x downrange, z positive down, V_z positive descending, theta nose-up.
+// (docs/ARCHITECTURE.md): x downrange, z positive down, V_z positive descending, theta nose-up.
 #pragma once
 
 namespace vtol::plant {
