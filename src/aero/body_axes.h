@@ -1,6 +1,6 @@
 // The report's frame (docs/ARCHITECTURE.md): x downrange, z down, theta nose-up; body x
-// forward, body z down. With theta nose-up the body x axis is (cos, -sin) and body z is (sin, cos) in
-// (x, z), which fixes the signs below.
+// forward, body z down. With theta nose-up the body x axis is (cos, -sin) and body z is (sin, cos)
+// in (x, z), which fixes the signs below.
 #pragma once
 
 #include <cmath>
