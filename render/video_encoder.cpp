@@ -123,16 +123,7 @@ VideoEncoder::~VideoEncoder() {
 }
 
 int VideoEncoder::Reap() {
-  // Unregistered once it has exited but before it is reaped, so that a signal's cleanup
-  // never signals a PID that has been reused.
-  siginfo_t exited{};
-  while (::waitid(P_PID, static_cast<id_t>(pid_), &exited, WEXITED | WNOWAIT) < 0 &&
-         errno == EINTR) {
-  }
-  base::UnregisterChild(pid_);
-  int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-  }
+  const int status = base::ReapChild(pid_);
   pid_ = -1;
   return status;
 }

@@ -239,12 +239,21 @@ TEST(CliOutputs, AnIgnoredHangupStaysIgnored) {
   EXPECT_TRUE(fs::exists(tmp.path() / "r/log.csv"));
 }
 
-TEST(CliOutputs, AFullFileSystemIsExitOneWithThePreviousOutputsIntact) {
-  TempDir tmp;
-  testing_support::ScopedTmpfs small(tmp.path() / "small", "400k");
-  if (!small.mounted()) GTEST_SKIP() << small.why();
-  const fs::path fs_root = tmp.path() / "small";
-  ASSERT_EQ(QuickRun(fs_root, "r"), 0);
+// A 400 KB tmpfs (too small for a full log) holding a thinned run in r/; the test is
+// skipped, saying why, where mounting is not allowed.
+class CliOutputsOnTmpfs : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!tmpfs_.mounted()) GTEST_SKIP() << tmpfs_.why();
+    ASSERT_EQ(QuickRun(root_, "r"), 0);
+  }
+  TempDir tmp_;
+  const fs::path root_ = tmp_.path() / "small";
+  testing_support::ScopedTmpfs tmpfs_{root_, "400k"};
+};
+
+TEST_F(CliOutputsOnTmpfs, AFullFileSystemIsExitOneWithThePreviousOutputsIntact) {
+  const fs::path& fs_root = root_;
   const auto before = Tree(fs_root);
   for (const std::string& command :
        {"run " + Scene("run10-nominal.toml") + " --no-plots --out r",  // a 3.7 MB log
@@ -253,19 +262,14 @@ TEST(CliOutputs, AFullFileSystemIsExitOneWithThePreviousOutputsIntact) {
         "compare " + Scene("run10-nominal.toml") + " --no-plots --out r"}) {
     const auto r = RunIn(fs_root, command);
     EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
     EXPECT_TRUE(Tree(fs_root) == before) << command;
   }
-  const auto r = RunIn(fs_root, "run " + Scene("run10-nominal.toml") + " --no-plots --out r");
-  EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
 }
 
-TEST(CliOutputs, AReadOnlyFileSystemIsRefusedWithExitTwoAndChangesNothing) {
-  TempDir tmp;
-  testing_support::ScopedTmpfs ro(tmp.path() / "ro", "4m");
-  if (!ro.mounted()) GTEST_SKIP() << ro.why();
-  const fs::path root = tmp.path() / "ro";
-  ASSERT_EQ(QuickRun(root, "r"), 0);
-  ASSERT_TRUE(ro.MakeReadOnly());
+TEST_F(CliOutputsOnTmpfs, AReadOnlyFileSystemIsRefusedWithExitTwoAndChangesNothing) {
+  const fs::path& root = root_;
+  ASSERT_TRUE(tmpfs_.MakeReadOnly());
   const auto before = Tree(root);
   for (const std::string& command :
        {"run " + Scene("run10-nominal.toml") + kQuickRun + " --out r",

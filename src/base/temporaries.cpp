@@ -89,6 +89,11 @@ bool SameInode(int fd, const fs::path& path) {
          held.st_dev == now.st_dev;
 }
 
+void RegisterTemporary(const fs::path& tree) {
+  std::lock_guard lock(TheRegistry().mutex);
+  TheRegistry().trees.push_back(tree);
+}
+
 void Erase(std::vector<fs::path>& paths, const fs::path& path) {
   paths.erase(std::remove(paths.begin(), paths.end(), path), paths.end());
 }
@@ -173,11 +178,6 @@ void MakeDirectories(const fs::path& dir) {
   fs::create_directories(dir);
 }
 
-void RegisterTemporary(const fs::path& tree) {
-  std::lock_guard lock(TheRegistry().mutex);
-  TheRegistry().trees.push_back(tree);
-}
-
 void RegisterCreatedDirectory(const fs::path& dir) {
   std::lock_guard lock(TheRegistry().mutex);
   TheRegistry().created_dirs.push_back(dir);
@@ -194,10 +194,20 @@ void RegisterChild(pid_t pid) {
   TheRegistry().children.push_back(pid);
 }
 
-void UnregisterChild(pid_t pid) {
-  std::lock_guard lock(TheRegistry().mutex);
-  auto& c = TheRegistry().children;
-  c.erase(std::remove(c.begin(), c.end(), pid), c.end());
+int ReapChild(pid_t pid) {
+  siginfo_t exited{};
+  while (::waitid(P_PID, static_cast<id_t>(pid), &exited, WEXITED | WNOWAIT) < 0 &&
+         errno == EINTR) {
+  }
+  {
+    std::lock_guard lock(TheRegistry().mutex);
+    auto& c = TheRegistry().children;
+    c.erase(std::remove(c.begin(), c.end(), pid), c.end());
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
 }
 
 std::unique_lock<std::recursive_mutex> HoldOffSignalCleanup() {

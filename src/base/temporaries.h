@@ -45,14 +45,16 @@ void RemoveStaleTemporaries(const std::filesystem::path& dir);
 // thread can make a temporary's directories again (the call blocks until the process ends).
 void MakeDirectories(const std::filesystem::path& dir);
 
-// What the signal thread removes: a temporary tree (removed whole) or a directory that
-// vtolsim created on the way to an output (removed only if still empty).
-void RegisterTemporary(const std::filesystem::path& tree);
+// What the signal thread removes besides the temporaries: a directory that vtolsim created
+// on the way to an output (removed only if still empty).
 void RegisterCreatedDirectory(const std::filesystem::path& dir);
 void Unregister(const std::filesystem::path& path);
 // Helper processes, stopped (SIGTERM) before the temporaries they write into are removed.
 void RegisterChild(pid_t pid);
-void UnregisterChild(pid_t pid);
+// Waits for a registered child to end and reaps it; its wait status. It is unregistered
+// after it has exited but before it is reaped, so that a signal's cleanup never signals a
+// PID that has been reused.
+int ReapChild(pid_t pid);
 
 // Held across a commit (the renames that put outputs in place), so that a signal waits
 // for the commit to finish rather than removing a tree half moved.

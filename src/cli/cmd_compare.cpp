@@ -81,7 +81,8 @@ int Compare(const CompareOptions& o) {
                                              : fs::path(o.out_dir);
   base::OutputSet out(out_dir, "compare", base::Placement::kOwnDirectory, o.output.policy());
   for (auto m : kModels) {
-    for (const char* file : {"log.csv", "summary.json"}) out.Stage(std::string(io::ToString(m)) + "/" + file);
+    for (const char* file : {"log.csv", "summary.json"})
+      out.Stage(std::string(io::ToString(m)) + "/" + file);
   }
   std::vector<sim::SceneDef> scenes;
   for (auto m : kModels) {

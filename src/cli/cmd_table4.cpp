@@ -132,12 +132,11 @@ int Table4(const Table4Options& o) {
     plot::CheckGnuplot({});
     plots.emplace(o.plots_dir, "table4 --plots", base::Placement::kOwnDirectory, o.output.policy());
   }
+  const std::filesystem::path json_path = o.json_path.empty() && plots
+                                              ? plots->dir() / "table4.json"
+                                              : std::filesystem::path(o.json_path);
   std::optional<FileTarget> json;
-  if (!o.json_path.empty()) {
-    json.emplace(o.json_path, plots ? &*plots : nullptr, o.output.policy());
-  } else if (plots) {
-    json.emplace(plots->dir() / "table4.json", &*plots, o.output.policy());
-  }
+  if (!json_path.empty()) json.emplace(json_path, plots ? &*plots : nullptr, o.output.policy());
   // The rigid body on Table 3's schedule always flies; --model and --schedule add their
   // variant beside it.
   const std::vector<sim::SceneDef> variant = scenes;
@@ -178,8 +177,7 @@ int Table4(const Table4Options& o) {
   }
   if (json) {
     json->Commit();
-    fmt::print("{}wrote {}\n", plots ? "" : "\n",
-               o.json_path.empty() ? (plots->dir() / "table4.json").string() : o.json_path);
+    fmt::print("{}wrote {}\n", plots ? "" : "\n", json_path.string());
   }
   const bool all_ok = std::all_of(results.begin(), results.end(), [](const auto& r) {
     return r.status == sim::RunStatus::kReachedStop;

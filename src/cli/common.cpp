@@ -94,12 +94,12 @@ void FileTarget::Commit() {
 }
 
 JsonFile::JsonFile(const std::string& path, base::OutputPolicy policy) : path_(path) {
-  if (!path_.empty()) out_.emplace(path_, policy);
+  if (!path_.empty()) out_.emplace(path_, nullptr, policy);
 }
 
 void JsonFile::Write(const nlohmann::json& j) {
   if (!out_) return;
-  base::WriteWholeFile(out_->temp_path(), j.dump(2) + "\n");
+  base::WriteWholeFile(out_->path(), j.dump(2) + "\n");
   out_->Commit();
   fmt::print("wrote {}\n", path_);
 }

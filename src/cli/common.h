@@ -65,7 +65,7 @@ class JsonFile {
 
  private:
   std::string path_;
-  std::optional<base::FileOutput> out_;
+  std::optional<FileTarget> out_;
 };
 
 // `prefix` + the scene's name ("runs/" + name), when the name is one safe path component;

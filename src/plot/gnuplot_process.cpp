@@ -64,15 +64,7 @@ ProgramResult RunProgram(const std::vector<std::string>& args) {
     }
   }
   close(fds[0]);
-  // Unregistered once it has exited but before it is reaped, so that a signal's cleanup
-  // never signals a PID that has been reused.
-  siginfo_t exited{};
-  while (waitid(P_PID, static_cast<id_t>(pid), &exited, WEXITED | WNOWAIT) < 0 && errno == EINTR) {
-  }
-  base::UnregisterChild(pid);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  const int status = base::ReapChild(pid);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
