@@ -2,7 +2,6 @@
 
 #include <stb_image_write.h>
 
-#include <string_view>
 
 #include "base/checked_file.h"
 
