@@ -2,7 +2,6 @@
 
 #include <stb_image_write.h>
 
-
 #include "base/checked_file.h"
 
 namespace vtol::render {
