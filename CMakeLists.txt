@@ -22,8 +22,19 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
-# The directory holding tables/ and scenes/, compiled in as the default data root.
-set(VTOL_DATA_DIR "${CMAKE_SOURCE_DIR}" CACHE PATH "Directory containing tables/ and scenes/")
+include(GNUInstallDirs)
+# Every program of the build goes to build/bin, beside build/share (below).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+# The shipped data: tables/, scenes/, assets/. The programs find it at ../share/vtolsim from
+# their bin/ (base/data_dir.h). The build tree is laid out the same way: its share/vtolsim
+# links to the source root, which holds those three folders; nothing about where the sources
+# are is compiled in.
+set(VTOL_DATA_FOLDERS tables scenes assets)
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/share")
+if(NOT EXISTS "${CMAKE_BINARY_DIR}/share/vtolsim")
+  file(CREATE_LINK "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/share/vtolsim" SYMBOLIC)
+endif()
 
 add_subdirectory(src)
 option(VTOL_BUILD_RENDER "Build the OSMesa renderer (render/) and vtolsim render" ON)
@@ -31,6 +42,7 @@ if(VTOL_BUILD_RENDER AND EXISTS "${CMAKE_SOURCE_DIR}/render/CMakeLists.txt")
   add_subdirectory(render)
 endif()
 add_subdirectory(src/cli)
+include(cmake/install.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,14 +1,13 @@
-# vtol_render: the offscreen renderer. It reads flight logs and never links the simulation
-# library (docs/ARCHITECTURE.md: data flows one way); it writes through the shared base (vtol_base).
+# vtolsim::render: the offscreen renderer. It reads flight logs and never links the flight
+# core (docs/ARCHITECTURE.md: data flows one way); it writes through the shared base.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(assimp REQUIRED)
 
-set(VTOL_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets" CACHE PATH "Directory holding the render assets")
 set(VTOL_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
     "TrueType font for the overlay text")
 
-add_library(vtol_render STATIC
+add_library(vtolsim_render STATIC
   camera.cpp
   edge_smoothing.cpp
   flight_log.cpp
@@ -37,15 +36,16 @@ add_library(vtol_render STATIC
   video_encoder.cpp
   ycbcr.cpp
 )
-target_include_directories(vtol_render PUBLIC "${CMAKE_SOURCE_DIR}")
+add_library(vtolsim::render ALIAS vtolsim_render)
+target_include_directories(vtolsim_render PUBLIC "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>")
 # Third-party headers are SYSTEM so that our warning flags apply to our code only.
-target_include_directories(vtol_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
-target_link_libraries(vtol_render
-  PUBLIC vtol_base Eigen3::Eigen Threads::Threads
+target_include_directories(vtolsim_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
+target_link_libraries(vtolsim_render
+  PUBLIC vtolsim_base Eigen3::Eigen Threads::Threads
   PRIVATE PkgConfig::OSMESA PkgConfig::STB assimp::assimp fmt::fmt)
-target_compile_options(vtol_render PRIVATE ${VTOL_WARNINGS})
-target_compile_definitions(vtol_render PRIVATE
-  VTOL_DEFAULT_ASSET_DIR="${VTOL_ASSET_DIR}" VTOL_DEFAULT_FONT_FILE="${VTOL_FONT_FILE}")
+target_compile_options(vtolsim_render PRIVATE ${VTOL_WARNINGS})
+target_compile_definitions(vtolsim_render PRIVATE
+  VTOL_DEFAULT_FONT_FILE="${VTOL_FONT_FILE}")
 
 # The asset generator: writes assets/helicopter.glb and assets/airfield.glb (committed).
 add_subdirectory(assetgen)

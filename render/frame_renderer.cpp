@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "base/data_dir.h"
 #include "render/asset_model.h"
 #include "render/edge_smoothing.h"
 #include "render/error.h"
@@ -92,7 +93,7 @@ ModelData LoadAsset(const std::filesystem::path& dir, const char* name) {
 }  // namespace
 
 std::filesystem::path DefaultAssetDir() {
-  return VTOL_DEFAULT_ASSET_DIR;
+  return base::ShippedDataDir() / "assets";
 }
 std::filesystem::path DefaultFontFile() {
   return VTOL_DEFAULT_FONT_FILE;

@@ -7,7 +7,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
-vtolsim="$root/build/src/cli/vtolsim"
+vtolsim="$root/build/bin/vtolsim"
 out="$root/out"
 mkdir -p "$out"
 "$vtolsim" table4 --json "$out/table4.json" --plots "$out/table4"

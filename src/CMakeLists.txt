@@ -1,12 +1,44 @@
-# The shared base (src/base/), then the simulation library: every .cpp under src/ except the
-# base and the command line (src/cli/).
+# The layers below the command line, one static library each (docs/ARCHITECTURE.md, "Layers").
+# Each links only what it needs, and the exported package (cmake/vtolsimConfig.cmake.in)
+# offers them under the same vtolsim:: names.
 add_subdirectory(base)
-file(GLOB_RECURSE VTOL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-list(FILTER VTOL_SOURCES EXCLUDE REGEX "/(cli|base)/")
-add_library(vtol STATIC ${VTOL_SOURCES})
-target_include_directories(vtol PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(vtol
-  PUBLIC vtol_base Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE PkgConfig::ODE tomlplusplus::tomlplusplus fmt::fmt OpenSSL::Crypto)
-target_compile_options(vtol PRIVATE ${VTOL_WARNINGS})
-target_compile_definitions(vtol PRIVATE VTOL_DEFAULT_DATA_DIR="${VTOL_DATA_DIR}")
+
+# The sources of the folders that make up one layer.
+function(vtol_layer_sources out)
+  set(sources)
+  foreach(folder IN LISTS ARGN)
+    file(GLOB folder_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
+    list(APPEND sources ${folder_sources})
+  endforeach()
+  set(${out} ${sources} PARENT_SCOPE)
+endfunction()
+
+# vtolsim::core, the flight core: tables, aerodynamics, FCS, guidance, plant, simulation.
+# It links ODE and the base only (fmt is compiled in, header-only).
+vtol_layer_sources(CORE_SOURCES tables aero fcs guidance plant sim)
+add_library(vtolsim_core STATIC ${CORE_SOURCES})
+add_library(vtolsim::core ALIAS vtolsim_core)
+target_link_libraries(vtolsim_core
+  PUBLIC vtolsim_base
+  PRIVATE PkgConfig::ODE fmt::fmt-header-only)
+
+# vtolsim::io: scene files, run outputs and their provenance.
+vtol_layer_sources(IO_SOURCES io)
+add_library(vtolsim_io STATIC ${IO_SOURCES})
+add_library(vtolsim::io ALIAS vtolsim_io)
+target_link_libraries(vtolsim_io
+  PUBLIC vtolsim_core nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus fmt::fmt OpenSSL::Crypto)
+
+# vtolsim::plot: the figures, written by gnuplot.
+vtol_layer_sources(PLOT_SOURCES plot)
+add_library(vtolsim_plot STATIC ${PLOT_SOURCES})
+add_library(vtolsim::plot ALIAS vtolsim_plot)
+target_link_libraries(vtolsim_plot
+  PUBLIC vtolsim_io
+  PRIVATE fmt::fmt)
+
+foreach(layer IN ITEMS core io plot)
+  target_compile_options(vtolsim_${layer} PRIVATE ${VTOL_WARNINGS})
+  set_target_properties(vtolsim_${layer} PROPERTIES EXPORT_NAME ${layer} POSITION_INDEPENDENT_CODE ON)
+endforeach()

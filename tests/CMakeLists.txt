@@ -4,13 +4,13 @@ include(GoogleTest)
 # Every test_*.cpp here is part of the one test binary.
 file(GLOB VTOL_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 add_executable(vtol_tests helpers.cpp ${VTOL_TEST_SOURCES})
-target_link_libraries(vtol_tests PRIVATE vtol GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(vtol_tests PRIVATE vtolsim::plot GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(vtol_tests PRIVATE ${VTOL_WARNINGS})
 target_compile_definitions(vtol_tests PRIVATE
-  VTOL_TEST_DATA_DIR="${VTOL_DATA_DIR}" VTOLSIM_EXE="$<TARGET_FILE:vtolsim>")
+  VTOL_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}" VTOLSIM_EXE="$<TARGET_FILE:vtolsim>")
 gtest_discover_tests(vtol_tests DISCOVERY_TIMEOUT 60)
 
-if(TARGET vtol_render AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt")
+if(TARGET vtolsim_render AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt")
   add_subdirectory(render)
 endif()
 
@@ -28,3 +28,10 @@ set_tests_properties(SceneRangeSweep PROPERTIES TIMEOUT 1200 LABELS sweep)
 # No layer includes one above it (docs/ARCHITECTURE.md, "Layers").
 add_test(NAME LayersIncludeOnlyBelow
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.sh" "${CMAKE_SOURCE_DIR}")
+
+# The installed package: an example program built against it, and the installed tools
+# finding their data in the prefix (tests/scripts/check_installed_package.sh).
+add_test(NAME InstalledPackageBuildsTheExample
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_installed_package.sh"
+          "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+set_tests_properties(InstalledPackageBuildsTheExample PROPERTIES TIMEOUT 600)

@@ -1,6 +1,6 @@
 # make_assets: writes the helicopter and airfield models (binary glTF) that the renderer
 # loads with assimp. Run it after editing the generator and commit its output:
-#   build-render/render/assetgen/make_assets assets/
+#   build/bin/make_assets assets/
 add_executable(make_assets
   main.cpp
   mesh_builder.cpp

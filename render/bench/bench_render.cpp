@@ -1,5 +1,5 @@
 // Renderer benchmarks (Google Benchmark), never run as tests:
-//   build-render/render/bench/bench_render [--benchmark_filter=...]
+//   build/bin/bench_render [--benchmark_filter=...]
 // BM_RenderFrame: one 1280x720 frame per iteration (render, read back, FXAA with one
 // sample), by camera (chase, side, tower, cockpit) and samples. BM_RenderAndEncode: the end-to-end
 // rate of RenderVideo (render, writer thread, ffmpeg H.264) over 4 s of the synthetic approach.

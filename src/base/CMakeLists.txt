@@ -1,7 +1,9 @@
-# vtol_base: what every layer shares, the simulation and the renderer alike. For now the one
-# way outputs are written (output_set.h); it links nothing but the standard library.
-add_library(vtol_base STATIC
+# vtolsim::base: what every layer shares, the simulation and the renderer alike: the input
+# error, units, how every output is written and replaced, the version, where the data is.
+# It links nothing but the standard library.
+add_library(vtolsim_base STATIC
   checked_file.cpp
+  data_dir.cpp
   executables.cpp
   manifest.cpp
   output_set.cpp
@@ -9,10 +11,17 @@ add_library(vtol_base STATIC
   temporaries.cpp
   version.cpp
 )
-target_include_directories(vtol_base PUBLIC "${CMAKE_SOURCE_DIR}/src")
-target_link_libraries(vtol_base PUBLIC Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(vtol_base PRIVATE ${VTOL_WARNINGS})
-target_compile_definitions(vtol_base PRIVATE VTOL_VERSION="${PROJECT_VERSION}")
+add_library(vtolsim::base ALIAS vtolsim_base)
+# Headers are included as "base/x.h", "sim/x.h": from src/ here, from include/vtolsim once
+# installed (include/ too, so that <vtolsim/sim/x.h> is the spelling for other projects).
+target_include_directories(vtolsim_base PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vtolsim>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_link_libraries(vtolsim_base PUBLIC Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(vtolsim_base PRIVATE ${VTOL_WARNINGS})
+target_compile_definitions(vtolsim_base PRIVATE VTOL_VERSION="${PROJECT_VERSION}")
+set_target_properties(vtolsim_base PROPERTIES EXPORT_NAME base POSITION_INDEPENDENT_CODE ON)
 
 # The git commit, refreshed at every build (cmake/git_commit.cmake).
 set(VTOL_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
@@ -21,5 +30,5 @@ add_custom_target(vtol_git_commit
           -P "${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake"
   BYPRODUCTS "${VTOL_GENERATED_DIR}/git_commit.inc"
   COMMENT "Reading the git commit")
-add_dependencies(vtol_base vtol_git_commit)
-target_include_directories(vtol_base PRIVATE "${VTOL_GENERATED_DIR}")
+add_dependencies(vtolsim_base vtol_git_commit)
+target_include_directories(vtolsim_base PRIVATE "$<BUILD_INTERFACE:${VTOL_GENERATED_DIR}>")

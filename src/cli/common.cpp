@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "base/checked_file.h"
+#include "base/data_dir.h"
 #include "base/input_error.h"
 #include "base/output_errors.h"
 #include "base/temporaries.h"
@@ -65,11 +66,11 @@ void SceneOverrides::ApplyTo(sim::SceneDef& scene) const {
 void DataOption::AddTo(CLI::App* cmd) {
   cmd->add_option("--data", dir,
                   "Directory holding tables/ and scenes/ (default: $VTOLSIM_DATA, else the "
-                  "source tree)");
+                  "data installed with vtolsim, share/vtolsim beside its bin/)");
 }
 
 std::filesystem::path DataOption::Resolve() const {
-  return dir.empty() ? sim::DefaultDataDir() : std::filesystem::path(dir);
+  return dir.empty() ? base::DefaultDataDir() : std::filesystem::path(dir);
 }
 
 void OutputOptions::AddTo(CLI::App* cmd) {

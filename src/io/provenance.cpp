@@ -5,6 +5,7 @@
 #include <fstream>
 #include <memory>
 
+#include "base/data_dir.h"
 #include "base/input_error.h"
 #include "base/manifest.h"
 #include "base/version.h"
@@ -44,7 +45,10 @@ Provenance MakeProvenance(const sim::SimModel& model, const fs::path& data_dir,
   p.version = base::Version();
   p.commit = base::GitCommit();
   p.command = base::Invocation();
-  p.data_dir = fs::absolute(data_dir).lexically_normal();
+  // Where the bytes are: the build tree's share/vtolsim links to the sources.
+  std::error_code error;
+  p.data_dir = fs::weakly_canonical(fs::absolute(data_dir), error);
+  if (error) p.data_dir = fs::absolute(data_dir).lexically_normal();
   std::string schedule_sha;
   for (const fs::path& file : model.files) {
     const std::string name = file.lexically_relative(data_dir).generic_string();
@@ -63,8 +67,7 @@ Provenance MakeProvenance(const sim::SimModel& model, const fs::path& data_dir,
   // The stored schedule is the report's Table 3 when it is the file this vtolsim was built
   // with (not merely the default directory's, which $VTOLSIM_DATA can move).
   p.schedule = "stored";
-  std::error_code error;
-  const fs::path shipped = sim::ShippedDataDir() / p.schedule_file;
+  const fs::path shipped = base::ShippedDataDir() / p.schedule_file;
   const bool is_table3 = fs::exists(shipped, error) && Sha256Hex(shipped) == schedule_sha;
   const fs::path dir = p.data_dir.has_filename() ? p.data_dir : p.data_dir.parent_path();
   p.schedule_label =

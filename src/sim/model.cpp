@@ -1,7 +1,5 @@
 #include "sim/model.h"
 
-#include <cstdlib>
-
 #include "base/units.h"
 
 namespace vtol::sim {
@@ -32,15 +30,6 @@ SimModel LoadModel(const std::filesystem::path& data_dir) {
                                   units::kGravity_mps2);
   m.limits = {m.vehicle.de_min_cm, m.vehicle.de_max_cm, m.vehicle.dc_min_cm, m.vehicle.dc_max_cm};
   return m;
-}
-
-std::filesystem::path DefaultDataDir() {
-  if (const char* env = std::getenv("VTOLSIM_DATA"); env && *env) return env;
-  return ShippedDataDir();
-}
-
-std::filesystem::path ShippedDataDir() {
-  return VTOL_DEFAULT_DATA_DIR;
 }
 
 }  // namespace vtol::sim

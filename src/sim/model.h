@@ -33,9 +33,4 @@ struct SimModel {
 // Loads tables/ under data_dir; throws InputError naming the first defective file.
 SimModel LoadModel(const std::filesystem::path& data_dir);
 
-// Where the tables are found: $VTOLSIM_DATA if set, else ShippedDataDir().
-std::filesystem::path DefaultDataDir();
-// The tables this vtolsim was built with: the source tree's (compiled in).
-std::filesystem::path ShippedDataDir();
-
 }  // namespace vtol::sim

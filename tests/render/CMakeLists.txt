@@ -11,12 +11,12 @@ add_executable(render_tests
   test_video.cpp
   test_ycbcr.cpp
 )
-target_link_libraries(render_tests PRIVATE vtol_render GTest::gtest_main fmt::fmt)
+target_link_libraries(render_tests PRIVATE vtolsim::render GTest::gtest_main fmt::fmt)
 target_compile_options(render_tests PRIVATE ${VTOL_WARNINGS})
 target_include_directories(render_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")  # process_helpers.h
 target_compile_definitions(render_tests PRIVATE
   VTOLSIM_EXE="$<TARGET_FILE:vtolsim>"
   MAKE_ASSETS_EXE="$<TARGET_FILE:make_assets>"
-  VTOL_ASSET_DIR_FOR_TESTS="${VTOL_ASSET_DIR}")
+  VTOL_ASSET_DIR_FOR_TESTS="${CMAKE_SOURCE_DIR}/assets")
 add_dependencies(render_tests vtolsim make_assets)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

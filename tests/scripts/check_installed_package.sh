@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs the build into a temporary prefix, builds examples/ against the installed package
+# (find_package(vtolsim), linking vtolsim::core alone) and runs it; then runs the installed
+# vtolsim, which must find its tables in the prefix and nothing of the source tree.
+# Usage: check_installed_package.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$1 build=$2
+work=$(mktemp -d "${TMPDIR:-/tmp}/vtolsim-install.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+
+cmake --install "$build" --prefix "$prefix" >/dev/null
+cmake -S "$src/examples" -B "$work/example" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$work/example" >/dev/null
+out=$("$work/example/fly_high_start")
+echo "example: $out"
+[[ $out == reached-stop* ]] || { echo "the example did not reach start-flare" >&2; exit 1; }
+
+# The example links the flight core and the base, nothing of io, plot or the renderer.
+nm -C "$work/example/fly_high_start" | grep -q 'vtol::sim::RunScene' || {
+  echo "the example's symbols are not readable" >&2; exit 1; }
+if nm -C "$work/example/fly_high_start" | grep -qE 'vtol::(io|plot|render)::'; then
+  echo "the example linked more than vtolsim::core" >&2
+  exit 1
+fi
+
+# The installed tool runs from the prefix with the source tree out of sight: its data is
+# $prefix/share/vtolsim. Moving the prefix moves the data with it.
+mv "$prefix" "$work/moved"
+cd "$work"
+env -u VTOLSIM_DATA "$work/moved/bin/vtolsim" run "$work/moved/share/vtolsim/scenes/run11-high50.toml" \
+  --no-plots --out "$work/run" >/dev/null
+grep -q "\"data_dir\": \"$work/moved/share/vtolsim\"" "$work/run/summary.json" || {
+  echo "the installed vtolsim did not read the installed tables:" >&2
+  grep data_dir "$work/run/summary.json" >&2
+  exit 1
+}
+if strings "$work/moved/bin/vtolsim" | grep -qF "$src"; then
+  echo "the installed vtolsim has the source path $src compiled in" >&2
+  exit 1
+fi
+echo "installed package: example built and run, installed vtolsim reads $work/moved/share/vtolsim"
