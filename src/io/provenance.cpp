@@ -1,5 +1,6 @@
 #include "io/provenance.h"
 
+#include <openssl/crypto.h>
 #include <openssl/evp.h>
 
 #include <fstream>
@@ -15,6 +16,10 @@ namespace vtol::io {
 namespace fs = std::filesystem;
 
 std::string Sha256Hex(const fs::path& file) {
+  // The built-in SHA-256 is all we use: skip reading the system's openssl.cnf (about 2 ms
+  // of every run's start).
+  static const bool initialised = OPENSSL_init_crypto(OPENSSL_INIT_NO_LOAD_CONFIG, nullptr) == 1;
+  if (!initialised) throw std::runtime_error("OpenSSL could not be initialised");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, 0, "cannot read it to take its SHA-256");
   const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(),

@@ -39,5 +39,24 @@ for layer in base tables aero fcs guidance plant sim io plot cli; do
 done
 # The renderer's own sources (its asset generator and benchmark are programs of their own).
 check "$root/render" render
+
+# Each library includes only the third-party headers of what it links (src/CMakeLists.txt):
+# the flight core ODE and fmt (compiled in), never a file format, a plot or a renderer.
+foreign() {  # LAYER PATTERN: third-party includes the layer must not have
+  local layer=$1 pattern=$2 folder=$root/src/$1
+  [ "$layer" = render ] && folder=$root/render
+  if grep -rHE "^#include <($pattern)" "$folder" --include='*.h' --include='*.cpp'; then
+    echo "the $layer layer includes a library it does not link (above)"
+    status=1
+  fi
+}
+# (The base reads its manifests with nlohmann's header-only JSON.)
+foreign base "toml|openssl|CLI|GL|assimp|Eigen|stb|ode|fmt"
+for layer in tables aero fcs guidance plant sim; do
+  foreign "$layer" "toml|nlohmann|openssl|CLI|GL|assimp|Eigen|stb"
+done
+for layer in tables aero fcs guidance; do foreign "$layer" "ode"; done
+for layer in io plot; do foreign "$layer" "ode|CLI|GL|assimp"; done
+foreign render "ode|toml|openssl|CLI"
 [ "$status" = 0 ] && echo "no layer includes one above it"
 exit "$status"
