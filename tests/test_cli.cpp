@@ -174,7 +174,8 @@ TEST(CliBadInput, ANominalThatAdmitsNoPathNamesItsKey) {
 }
 TEST(CliBadInput, ARunThatWouldLogTooManyRowsIsRefusedBeforeItStarts) {
   ExpectRejected("[sim]\nmax_time_s = 3600\ndt_s = 0.0001\n",
-                 "bad.toml:3: 'sim.max_time_s' / 'sim.dt_s' = 3.6e+07 steps, more than the");
+                 "bad.toml:3: 'sim.dt_s, sim.max_time_s': max_time_s / dt_s = 3.6e+07 steps, "
+                 "more than the");
 }
 TEST(CliBadInput, NegativeMassFactor) {
   ExpectRejected("[initial]\nmass_factor = -1.0\n", "mass_factor");

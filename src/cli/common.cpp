@@ -11,6 +11,7 @@
 #include "base/temporaries.h"
 #include "cli/commands.h"
 #include "io/scene_file.h"
+#include "io/scene_schema.h"
 
 namespace vtol::cli {
 
@@ -43,15 +44,7 @@ void SceneOverrides::ApplyTo(sim::SceneDef& scene) const {
   if (!trim_velocity.empty()) scene.aero.trim_velocity = io::ParseTrimVelocity(trim_velocity);
   if (!model.empty()) scene.sim.model = io::ParsePlantModel(model);
   if (lag_s) scene.sim.lag_time_constant_s = *lag_s;
-  if (dt_s) {
-    scene.sim.dt_s = *dt_s;
-    if (const double steps = scene.sim.max_time_s / *dt_s; steps > sim::kMaxLogRows) {
-      throw InputError(fmt::format(
-          "--dt {} with the scene's max_time_s = {} s makes {:.3g} steps, more than the {:.0f} "
-          "a run may log: raise --dt or lower max_time_s",
-          *dt_s, scene.sim.max_time_s, steps, sim::kMaxLogRows));
-    }
-  }
+  if (dt_s) scene.sim.dt_s = *dt_s;
   using Guidance = sim::SceneDef::Guidance;
   if (!schedule.empty()) {
     scene.guidance.schedule =
@@ -61,6 +54,9 @@ void SceneOverrides::ApplyTo(sim::SceneDef& scene) const {
     scene.sim.stop = stop == "touchdown" ? sim::SceneDef::Sim::Stop::kTouchdown
                                          : sim::SceneDef::Sim::Stop::kStartFlare;
   }
+  // The scene file was valid; with the overrides it must still be (e.g. --dt against its
+  // max_time_s).
+  io::ValidateScene(scene, scene.name + " with the command-line overrides");
 }
 
 void DataOption::AddTo(CLI::App* cmd) {

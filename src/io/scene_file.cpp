@@ -6,34 +6,15 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "base/input_error.h"
-#include "guidance/nominal_trajectory.h"
+#include "io/scene_schema.h"
 
 namespace vtol::io {
 namespace {
-
-// A closed or open interval a value must lie in, with the text the error shows.
-struct Range {
-  double lo, hi;
-  bool lo_open, hi_open;
-  bool Contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-  std::string Text() const {
-    std::ostringstream s;
-    s << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
-    return s.str();
-  }
-};
-constexpr Range Closed(double lo, double hi) {
-  return {lo, hi, false, false};
-}
-constexpr Range OpenClosed(double lo, double hi) {
-  return {lo, hi, true, false};
-}
 
 int LineOf(const toml::node& n) {
   return static_cast<int>(n.source().begin.line);
@@ -66,7 +47,7 @@ class TableReader {
   }
 
   std::optional<double> OptionalNumber(const std::string& key,
-                                       const Range& range = Closed(-1e9, 1e9)) {
+                                       const Range& range = {-1e9, 1e9, false, false}) {
     if (!table_.contains(key)) {
       Describe(key, std::nullopt, range);
       used_.insert(key);
@@ -152,100 +133,88 @@ class TableReader {
   toml::table empty_;
 };
 
+// The numeric keys of `section` (scene_schema.h), read into `d`; a key the file does not
+// set keeps SceneDef's default.
+void ReadNumbers(TableReader& table, std::string_view section, sim::SceneDef& d) {
+  for (const SceneNumber& k : SceneNumbers()) {
+    if (k.section != section) continue;
+    if (k.value) {
+      double& v = *k.value(d);
+      v = table.Number(std::string(k.key), v, k.range);
+    } else {
+      *k.optional(d) = table.OptionalNumber(std::string(k.key), k.range);
+    }
+  }
+}
+
 sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& file,
                         std::vector<SceneKey>* keys = nullptr) {
-  sim::SceneDef d;
+  sim::SceneDef d;  // the defaults (sim/scene.h)
   TableReader top(root, file, "", keys);
   d.name = top.String("name", file.stem().string());
-  d.description = top.String("description", "");
-  d.report_run = top.Integer("run", 0, 0, 999);
+  d.description = top.String("description", d.description);
+  d.report_run = top.Integer("run", d.report_run, 0, 999);
 
   TableReader initial(top.Table("initial"), file, "initial.", keys);
-  d.initial.altitude_offset_m = initial.Number("altitude_offset_m", 0, Closed(-240, 1000));
-  d.initial.vx_offset_mps = initial.Number("vx_offset_mps", 0, Closed(-20, 40));
-  d.initial.vz_offset_mps = initial.Number("vz_offset_mps", 0, Closed(-20, 20));
-  d.initial.mass_factor = initial.Number("mass_factor", 1, Closed(0.5, 1.5));
+  ReadNumbers(initial, "initial", d);
   initial.RejectUnknownKeys();
 
   TableReader wind(top.Table("wind"), file, "wind.", keys);
-  d.wind.wx_mps = wind.Number("wx_mps", 0, Closed(-40, 40));
-  d.wind.wz_mps = wind.Number("wz_mps", 0, Closed(-20, 20));
-  d.wind.wx_shear_per_s = wind.Number("wx_shear_per_s", 0, Closed(-0.1, 0.1));
+  ReadNumbers(wind, "wind", d);
   wind.RejectUnknownKeys();
 
   TableReader aero(top.Table("aero"), file, "aero.", keys);
-  d.aero.trim_velocity =
-      ParseTrimVelocity(aero.Choice("trim_velocity", "inertial", {"inertial", "air"}));
-  d.aero.trim_force_mass =
-      aero.Choice("trim_force_mass", "reference", {"reference", "current"}) == "current"
-          ? aero::TrimForceMass::kCurrent
-          : aero::TrimForceMass::kReference;
+  d.aero.trim_velocity = ParseTrimVelocity(
+      aero.Choice("trim_velocity", ToString(d.aero.trim_velocity), {"inertial", "air"}));
+  d.aero.trim_force_mass = aero.Choice("trim_force_mass", ToString(d.aero.trim_force_mass),
+                                       {"reference", "current"}) == "current"
+                               ? aero::TrimForceMass::kCurrent
+                               : aero::TrimForceMass::kReference;
   aero.RejectUnknownKeys();
 
   TableReader guid(top.Table("guidance"), file, "guidance.", keys);
-  d.guidance.schedule = guid.Choice("schedule", "table3", {"table3", "synthesized"}) == "table3"
-                            ? sim::SceneDef::Guidance::Schedule::kTable3
-                            : sim::SceneDef::Guidance::Schedule::kSynthesized;
-  d.guidance.dz_f_m = guid.OptionalNumber("dz_f_m", OpenClosed(0, 1e3));
-  d.guidance.dz_0_m = guid.OptionalNumber("dz_0_m", OpenClosed(0, 1e12));
-  d.guidance.dvxc_0_mps = guid.OptionalNumber("dvxc_0_mps", OpenClosed(0, 100));
-  d.guidance.dvzc_0_mps = guid.OptionalNumber("dvzc_0_mps", OpenClosed(0, 100));
-  auto& tx = d.guidance.terminal_x;
-  auto& tz = d.guidance.terminal_z;
-  tx.dp_0_m = guid.Number("terminal_dx_0_m", tx.dp_0_m, Closed(0.3, 1e4));
-  tx.du_0_mps = guid.Number("terminal_dvx_0_mps", tx.du_0_mps, Closed(0.02, 2));
-  tx.dp_f_m = guid.Number("terminal_dx_f_m", tx.dp_f_m, Closed(0, 1e4));
-  tz.dp_0_m = guid.Number("terminal_dz_0_m", tz.dp_0_m, Closed(0.3, 1e4));
-  tz.du_0_mps = guid.Number("terminal_dvz_0_mps", tz.du_0_mps, Closed(0.02, 2));
-  tz.dp_f_m = guid.Number("terminal_dz_f_m", tz.dp_f_m, Closed(0, 1e4));
-  auto& cl = d.guidance.command_limits;
-  cl.vxc_min_mps = guid.Number("vxc_min_mps", cl.vxc_min_mps, Closed(-40, 0));
-  cl.vxc_max_mps = guid.Number("vxc_max_mps", cl.vxc_max_mps, Closed(5, 80));
-  cl.vzc_min_mps = guid.Number("vzc_min_mps", cl.vzc_min_mps, Closed(-40, 0));
-  cl.vzc_max_mps = guid.Number("vzc_max_mps", cl.vzc_max_mps, Closed(0.5, 40));
+  d.guidance.schedule =
+      guid.Choice("schedule", ToString(d.guidance.schedule), {"table3", "synthesized"}) == "table3"
+          ? sim::SceneDef::Guidance::Schedule::kTable3
+          : sim::SceneDef::Guidance::Schedule::kSynthesized;
+  ReadNumbers(guid, "guidance", d);
   guid.RejectUnknownKeys();
 
   TableReader nom(top.Table("nominal"), file, "nominal.", keys);
-  auto& n = d.nominal;
-  n.hold_s = nom.Number("hold_s", n.hold_s, Closed(0, 60));
-  n.hover_s = nom.Number("hover_s", n.hover_s, Closed(0, 600));
-  n.descent_vz_mps = nom.Number("descent_vz_mps", n.descent_vz_mps, Closed(0.05, 1.2));
-  n.flare_end_h_m = nom.Number("flare_end_h_m", n.flare_end_h_m, OpenClosed(1, 29));
+  ReadNumbers(nom, "nominal", d);
   nom.RejectUnknownKeys();
-  try {
-    guidance::NominalTrajectory check(n);
-  } catch (const InputError& e) {
-    // The values are each in range but admit no path: name the keys this file set.
-    std::string set;
-    int line = 0;
-    for (const char* key : {"hold_s", "hover_s", "descent_vz_mps", "flare_end_h_m"}) {
-      if (const int l = nom.LineOfKey(key)) {
-        set += fmt::format("{}nominal.{}", set.empty() ? "" : ", ", key);
-        line = line ? line : l;
-      }
-    }
-    throw InputError(file, line,
-                     fmt::format("'{}': {}", set.empty() ? "[nominal]" : set, e.what()));
-  }
 
   TableReader simt(top.Table("sim"), file, "sim.", keys);
-  d.sim.stop = simt.Choice("stop", "start-flare", {"start-flare", "touchdown"}) == "touchdown"
-                   ? sim::SceneDef::Sim::Stop::kTouchdown
-                   : sim::SceneDef::Sim::Stop::kStartFlare;
-  d.sim.model =
-      ParsePlantModel(simt.Choice("model", "rigid", {"rigid", "point-mass", "point-mass-lag"}));
-  d.sim.lag_time_constant_s = simt.Number("lag_time_constant_s", 1.0, OpenClosed(0, 10));
-  d.sim.dt_s = simt.Number("dt_s", 0.01, OpenClosed(0, 0.1));
-  d.sim.stop_x_m = simt.Number("stop_x_m", -600, Closed(-3400, -600));
-  d.sim.max_time_s = simt.Number("max_time_s", 600, OpenClosed(0, 3600));
+  d.sim.stop =
+      simt.Choice("stop", ToString(d.sim.stop), {"start-flare", "touchdown"}) == "touchdown"
+          ? sim::SceneDef::Sim::Stop::kTouchdown
+          : sim::SceneDef::Sim::Stop::kStartFlare;
+  d.sim.model = ParsePlantModel(
+      simt.Choice("model", ToString(d.sim.model), {"rigid", "point-mass", "point-mass-lag"}));
+  ReadNumbers(simt, "sim", d);
   simt.RejectUnknownKeys();
-  const double rows = d.sim.max_time_s / d.sim.dt_s;
-  if (rows > sim::kMaxLogRows) {
-    throw InputError(
-        file, simt.LineOfKey("dt_s") ? simt.LineOfKey("dt_s") : simt.LineOfKey("max_time_s"),
-        fmt::format("'sim.max_time_s' / 'sim.dt_s' = {:.3g} steps, more than the {:.0f} "
-                    "a run may log: raise dt_s or lower max_time_s",
-                    rows, sim::kMaxLogRows));
+
+  // Each value is in its range; together they may still not be flyable. Name the keys at
+  // fault that this file set, at the first one's line.
+  if (const auto problem = FindConsistencyProblem(d)) {
+    const std::map<std::string, const TableReader*> readers = {{"initial", &initial},
+                                                               {"wind", &wind},
+                                                               {"guidance", &guid},
+                                                               {"nominal", &nom},
+                                                               {"sim", &simt}};
+    std::string set;
+    int line = 0;
+    for (const std::string& key : problem->keys) {
+      const auto dot = key.find('.');
+      const int l = readers.at(key.substr(0, dot))->LineOfKey(key.substr(dot + 1));
+      if (!l) continue;
+      set += (set.empty() ? "" : ", ") + key;
+      line = line ? line : l;
+    }
+    if (set.empty()) {
+      for (const std::string& key : problem->keys) set += (set.empty() ? "" : ", ") + key;
+    }
+    throw InputError(file, line, fmt::format("'{}': {}", set, problem->reason));
   }
 
   TableReader expect(top.Table("expect"), file, "expect.", keys);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/scene_file.h"
+#include "io/scene_schema.h"
 
 namespace vtol::io {
 
@@ -43,56 +44,41 @@ class TomlSection {
   std::string header_, lines_;
 };
 
+// The numeric keys of `section`, in the order of scene_schema.h.
+TomlSection Numbers(TomlSection section, std::string_view name, const sim::SceneDef& d) {
+  for (const SceneNumber& k : SceneNumbers()) {
+    if (k.section == name) section.Add(std::string(k.key), *k.Get(d));
+  }
+  return section;
+}
+
 }  // namespace
 
-std::string FormatResolvedScene(const sim::SceneDef& d, const guidance::SynthesisWeights& weights) {
-  const auto& g = d.guidance;
-  const auto& cl = g.command_limits;
+std::string FormatResolvedScene(const sim::SceneDef& scene,
+                                const guidance::SynthesisWeights& weights) {
+  // Table 2's weights where the scene does not override them: every key gets a value.
+  sim::SceneDef d = scene;
+  auto& g = d.guidance;
+  g.dz_f_m = g.dz_f_m.value_or(weights.dz_f_m);
+  g.dz_0_m = g.dz_0_m.value_or(weights.dz_0_m);
+  g.dvxc_0_mps = g.dvxc_0_mps.value_or(weights.dvxc_0_mps);
+  g.dvzc_0_mps = g.dvzc_0_mps.value_or(weights.dvzc_0_mps);
   std::vector<TomlSection> sections;
   sections.push_back(TomlSection("")
                          .Add("name", d.name)
                          .Add("description", d.description)
                          .Add("run", d.report_run));
-  sections.push_back(TomlSection("initial")
-                         .Add("altitude_offset_m", d.initial.altitude_offset_m)
-                         .Add("vx_offset_mps", d.initial.vx_offset_mps)
-                         .Add("vz_offset_mps", d.initial.vz_offset_mps)
-                         .Add("mass_factor", d.initial.mass_factor));
-  sections.push_back(TomlSection("wind")
-                         .Add("wx_mps", d.wind.wx_mps)
-                         .Add("wz_mps", d.wind.wz_mps)
-                         .Add("wx_shear_per_s", d.wind.wx_shear_per_s));
+  sections.push_back(Numbers(TomlSection("initial"), "initial", d));
+  sections.push_back(Numbers(TomlSection("wind"), "wind", d));
   sections.push_back(TomlSection("aero")
                          .Add("trim_velocity", ToString(d.aero.trim_velocity))
                          .Add("trim_force_mass", ToString(d.aero.trim_force_mass)));
-  sections.push_back(TomlSection("guidance")
-                         .Add("schedule", ToString(g.schedule))
-                         .Add("dz_f_m", g.dz_f_m.value_or(weights.dz_f_m))
-                         .Add("dz_0_m", g.dz_0_m.value_or(weights.dz_0_m))
-                         .Add("dvxc_0_mps", g.dvxc_0_mps.value_or(weights.dvxc_0_mps))
-                         .Add("dvzc_0_mps", g.dvzc_0_mps.value_or(weights.dvzc_0_mps))
-                         .Add("terminal_dx_0_m", g.terminal_x.dp_0_m)
-                         .Add("terminal_dvx_0_mps", g.terminal_x.du_0_mps)
-                         .Add("terminal_dx_f_m", g.terminal_x.dp_f_m)
-                         .Add("terminal_dz_0_m", g.terminal_z.dp_0_m)
-                         .Add("terminal_dvz_0_mps", g.terminal_z.du_0_mps)
-                         .Add("terminal_dz_f_m", g.terminal_z.dp_f_m)
-                         .Add("vxc_min_mps", cl.vxc_min_mps)
-                         .Add("vxc_max_mps", cl.vxc_max_mps)
-                         .Add("vzc_min_mps", cl.vzc_min_mps)
-                         .Add("vzc_max_mps", cl.vzc_max_mps));
-  sections.push_back(TomlSection("nominal")
-                         .Add("hold_s", d.nominal.hold_s)
-                         .Add("hover_s", d.nominal.hover_s)
-                         .Add("descent_vz_mps", d.nominal.descent_vz_mps)
-                         .Add("flare_end_h_m", d.nominal.flare_end_h_m));
-  sections.push_back(TomlSection("sim")
-                         .Add("stop", ToString(d.sim.stop))
-                         .Add("model", ToString(d.sim.model))
-                         .Add("lag_time_constant_s", d.sim.lag_time_constant_s)
-                         .Add("dt_s", d.sim.dt_s)
-                         .Add("stop_x_m", d.sim.stop_x_m)
-                         .Add("max_time_s", d.sim.max_time_s));
+  sections.push_back(
+      Numbers(TomlSection("guidance").Add("schedule", ToString(g.schedule)), "guidance", d));
+  sections.push_back(Numbers(TomlSection("nominal"), "nominal", d));
+  sections.push_back(Numbers(
+      TomlSection("sim").Add("stop", ToString(d.sim.stop)).Add("model", ToString(d.sim.model)),
+      "sim", d));
   if (d.expect) {
     sections.push_back(TomlSection("expect")
                            .Add("dh_m", d.expect->dh_m)

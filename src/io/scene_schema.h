@@ -1,0 +1,56 @@
+// The numeric keys of a scene, once: each key's place in sim::SceneDef and the interval it
+// must lie in. The TOML reader (scene_file.cpp), the resolved-scene writer
+// (scene_writer.cpp), `vtolsim scene-keys` and ValidateScene all read this one list; the
+// defaults are sim::SceneDef's own (sim/scene.h).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/scene.h"
+
+namespace vtol::io {
+
+// A closed or open interval a value must lie in.
+struct Range {
+  double lo = 0, hi = 0;
+  bool lo_open = false, hi_open = false;
+  bool Contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string Text() const;  // "[0.5, 1.5]", "(0, 0.1]"
+};
+
+struct SceneNumber {
+  std::string_view section;  // "initial", "wind", "guidance", "nominal", "sim"
+  std::string_view key;      // "mass_factor"
+  Range range;
+  // The value in a scene: exactly one of the two is set. Optional keys (the overrides of
+  // Table 2's weights) have no default of their own.
+  double* (*value)(sim::SceneDef&) = nullptr;
+  std::optional<double>* (*optional)(sim::SceneDef&) = nullptr;
+
+  std::string Name() const;  // "initial.mass_factor"
+  std::optional<double> Get(const sim::SceneDef& scene) const;
+};
+
+// Every real-valued key of the scene sections, in file order ([expect] is not a setting).
+const std::vector<SceneNumber>& SceneNumbers();
+
+// What makes a scene unflyable beyond one key's range: a nominal that admits no path, or
+// more steps than a run may log. `keys` are the keys at fault; the message is
+// "'<keys>': <reason>".
+struct SceneProblem {
+  std::vector<std::string> keys;
+  std::string reason;
+};
+std::optional<SceneProblem> FindConsistencyProblem(const sim::SceneDef& scene);
+
+// The whole check of a scene, however it was made (a file, a command line, a program):
+// every numeric key finite and in its range, then FindConsistencyProblem. Throws InputError
+// naming `origin` and the keys.
+void ValidateScene(const sim::SceneDef& scene, const std::string& origin);
+
+}  // namespace vtol::io
