@@ -70,17 +70,17 @@ struct AirframeRun {
 AirframeRun FlyFrozen(const Vec4& start, const FrozenControls& c, double seconds) {
   const auto& m = Model();
   const double mass = m.aero_constants.reference_mass_kg;
-  plant::RigidBodyPlant body(mass, m.vehicle.iyy_kgm2, m.aero_constants.gravity_mps2,
-                             {0, -250, start[0], start[1], start[2], start[3]});
+  plant::RigidBodyPlant body(m.vehicle.iyy_kgm2, m.aero_constants.gravity_mps2);
+  plant::PlantState state = body.Start({0, -250, start[0], start[1], start[2], start[3]});
   AirframeRun run;
   const int steps = static_cast<int>(std::lround(seconds / kDt));
   for (int i = 0; i <= steps; ++i) {
-    const plant::Kinematics k = body.State();
+    const plant::Kinematics k = plant::RigidBodyKinematics(state.body);
     run.states.push_back({k.vx_mps, k.vz_mps, k.theta_rad, k.q_radps});
     const aero::EarthVector v{k.vx_mps, k.vz_mps};
     const auto loads = aero::ComputeNearTrimLoads(
         m.trim, m.aero_constants, {v, v, k.theta_rad, k.q_radps, c.de_cm, c.dc_cm, mass});
-    body.Step(loads.force_N, loads.moment_Nm, kDt);
+    body.Step(loads.force_N, loads.moment_Nm, mass, kDt, state);
   }
   return run;
 }

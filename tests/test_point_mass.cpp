@@ -20,9 +20,10 @@ sim::SceneDef WithModel(const char* scene, plant::PlantModel m) {
 }
 
 TEST(PointMass, VelocityIsTheCommandEachStep) {  // eqs. (1)-(2)
-  plant::PointMassPlant p({-3500, -250, 25, 0, 0, 0}, 0.0);
-  p.Step({{}, 0, 24, 2.5, 0.1}, 0.5);
-  const auto k = p.State();
+  plant::PointMassPlant p(0.0);
+  plant::PlantState s = p.Start({-3500, -250, 25, 0, 0, 0});
+  p.Step({{}, 0, 24, 2.5, 0.1}, 0, 0.5, s);
+  const plant::Kinematics& k = s.point;
   EXPECT_EQ(k.vx_mps, 24);
   EXPECT_EQ(k.vz_mps, 2.5);
   EXPECT_DOUBLE_EQ(k.x_m, -3500 + 12);
@@ -32,12 +33,13 @@ TEST(PointMass, VelocityIsTheCommandEachStep) {  // eqs. (1)-(2)
 
 TEST(PointMass, LagReachesTheCommandExponentially) {
   const double tau = 1.5, dt = 0.01;
-  plant::PointMassPlant p({0, 0, 20, 0, 0, 0}, tau);
-  for (int i = 0; i < 300; ++i) p.Step({{}, 0, 25, 0, 0}, dt);  // 3 s of a 5 m/s step
+  plant::PointMassPlant p(tau);
+  plant::PlantState s = p.Start({0, 0, 20, 0, 0, 0});
+  for (int i = 0; i < 300; ++i) p.Step({{}, 0, 25, 0, 0}, 0, dt, s);  // 3 s of a 5 m/s step
   const double expected_v = 25 - 5 * std::exp(-3.0 / tau);
-  EXPECT_NEAR(p.State().vx_mps, expected_v, 1e-12);
+  EXPECT_NEAR(s.point.vx_mps, expected_v, 1e-12);
   // Position: the integral of 25 - 5 exp(-t/tau) over 3 s.
-  EXPECT_NEAR(p.State().x_m, 25 * 3 - 5 * tau * (1 - std::exp(-3.0 / tau)), 1e-9);
+  EXPECT_NEAR(s.point.x_m, 25 * 3 - 5 * tau * (1 - std::exp(-3.0 / tau)), 1e-9);
 }
 
 TEST(PointMass, NominalRunReachesStartFlareOnTheNominal) {

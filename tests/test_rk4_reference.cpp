@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include "helpers.h"
-#include "sim/guidance_setup.h"
 #include "sim/run.h"
 #include "sim/simulation.h"
 
@@ -17,13 +16,14 @@ namespace {
 // x, z, V_x, V_z, theta, q, the three FCS integrators, mass.
 using Y = std::array<double, 10>;
 
-Y Derivative(const sim::SimModel& model, const sim::SceneDef& scene,
-             const guidance::GuidanceModel& guidance, const Y& y) {
+// The laws at y: the simulation's own state with the RK4's values of what it integrates.
+Y Derivative(const sim::SimModel& model, const sim::SceneDef& scene, const sim::Simulation& sim,
+             const Y& y) {
   const plant::Kinematics k{y[0], y[1], y[2], y[3], y[4], y[5]};
-  sim::SimState st;
+  sim::SimState st = sim.state();
   st.fcs = {y[6], y[7], y[8]};
   st.mass_kg = y[9];
-  const sim::StepSignals s = sim::EvaluateSignals(model, scene, guidance, k, st);
+  const sim::StepSignals s = sim::EvaluateSignals(model, scene, sim.guidance(), k, st);
   const double m = y[9], th = y[4];
   const double fx = s.loads.force_N.x, fz = s.loads.force_N.z;  // body x fwd, z down
   const double g = model.aero_constants.gravity_mps2;
@@ -53,28 +53,22 @@ Worst CompareWithRk4(const sim::SceneDef& scene) {
   const sim::SimModel& model = Model();
   const sim::RunResult ode = sim::RunScene(model, scene);
   EXPECT_EQ(ode.status, sim::RunStatus::kReachedStop);
-  const guidance::GuidanceModel guidance = sim::BuildGuidance(model, scene);
-  const sim::InitialCondition ic = sim::MakeInitialCondition(model, scene, guidance);
-  Y y{ic.kin.x_m,
-      ic.kin.z_m,
-      ic.kin.vx_mps,
-      ic.kin.vz_mps,
-      ic.kin.theta_rad,
-      ic.kin.q_radps,
-      ic.state.fcs.vx_err_int_m,
-      ic.state.fcs.theta_err_int_rad_s,
-      ic.state.fcs.vzc_int_m,
-      ic.state.mass_kg};
+  const sim::Simulation start(model, scene);  // the run's initial state, not stepped
+  const plant::Kinematics k0 = start.kinematics();
+  const sim::SimState& s0 = start.state();
+  Y y{k0.x_m,           k0.z_m,     k0.vx_mps,           k0.vz_mps,
+      k0.theta_rad,     k0.q_radps, s0.fcs.vx_err_int_m, s0.fcs.theta_err_int_rad_s,
+      s0.fcs.vzc_int_m, s0.mass_kg};
   const double h = scene.sim.dt_s;
   Worst worst;
   for (const sim::LogRow& row : ode.log) {  // the ODE log is on the same time grid
     worst.altitude_m = std::max(worst.altitude_m, std::abs(-y[1] - row.h_m));
     worst.velocity_mps =
         std::max({worst.velocity_mps, std::abs(y[2] - row.vx_mps), std::abs(y[3] - row.vz_mps)});
-    const Y k1 = Derivative(model, scene, guidance, y);
-    const Y k2 = Derivative(model, scene, guidance, Add(y, k1, h / 2));
-    const Y k3 = Derivative(model, scene, guidance, Add(y, k2, h / 2));
-    const Y k4 = Derivative(model, scene, guidance, Add(y, k3, h));
+    const Y k1 = Derivative(model, scene, start, y);
+    const Y k2 = Derivative(model, scene, start, Add(y, k1, h / 2));
+    const Y k3 = Derivative(model, scene, start, Add(y, k2, h / 2));
+    const Y k4 = Derivative(model, scene, start, Add(y, k3, h));
     for (std::size_t i = 0; i < y.size(); ++i)
       y[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
   }

@@ -43,7 +43,7 @@ TEST(RigidBody, StaysInTheVerticalPlaneAndRotatesOnlyInPitch) {
   double worst = 0, pitch_rate_seen = 0;
   while (s.signals().kin.x_m < scene.sim.stop_x_m) {
     ASSERT_TRUE(s.Step());
-    const plant::PlaneResidual r = s.plant().Residual();
+    const plant::PlaneResidual r = plant::Residual(s.state().plant);
     worst = std::max({worst, std::abs(r.lateral_position_m), std::abs(r.lateral_velocity_mps),
                       std::abs(r.roll_rate_radps), std::abs(r.yaw_rate_radps)});
     pitch_rate_seen = std::max(pitch_rate_seen, std::abs(s.signals().kin.q_radps));

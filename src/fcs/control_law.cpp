@@ -26,6 +26,12 @@ FcsOutput EvaluateFcs(const FcsGains& g, const ControlLimits& limits, const FcsS
   return out;
 }
 
+FcsState AdvanceFcs(const FcsState& s, const FcsState& rate, double dt_s) {
+  return {s.vx_err_int_m + rate.vx_err_int_m * dt_s,
+          s.theta_err_int_rad_s + rate.theta_err_int_rad_s * dt_s,
+          s.vzc_int_m + rate.vzc_int_m * dt_s};
+}
+
 FcsState TrimFcsState(const FcsGains& g, const tables::TrimPoint& trim, double z_m) {
   FcsState s;
   s.vx_err_int_m = trim.theta_o_rad / (g.k_vx_rad_s_per_m * g.k_ivx_per_s);          // (33)

@@ -40,6 +40,10 @@ struct FcsOutput {
 FcsOutput EvaluateFcs(const FcsGains& gains, const ControlLimits& limits, const FcsState& state,
                       const FcsInput& in);
 
+// The integrators of eqs. (27)-(29) after a step of dt_s at the rates `rate` (explicit
+// Euler, from the rates at the step's start).
+FcsState AdvanceFcs(const FcsState& s, const FcsState& rate, double dt_s);
+
 // Eqs. (33)-(35): integrator values for which the FCS holds the trim controls of `trim`
 // when the commands equal the actual velocity, at depth z_m.
 FcsState TrimFcsState(const FcsGains& gains, const tables::TrimPoint& trim, double z_m);

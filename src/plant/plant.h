@@ -1,11 +1,13 @@
 // The interface every plant model implements, so that the same guidance flies the ODE
-// rigid body and the point-mass models of eqs. (1)-(3).
+// rigid body and the point-mass models of eqs. (1)-(3). A plant holds no state of its own
+// (at most a workspace): it advances a PlantState it is handed.
 #pragma once
 
 #include <stdexcept>
 
 #include "aero/body_axes.h"
 #include "plant/kinematics.h"
+#include "plant/plant_state.h"
 
 namespace vtol::plant {
 
@@ -24,30 +26,23 @@ struct PlantInput {
   double theta_rad = 0;  // point masses: the attitude they are shown at (trim theta_o)
 };
 
-// The runway under the plant: whether it bears on it, and how hard.
-struct GroundContact {
-  bool touching = false;
-  double load_N = 0;         // total normal force of the runway on the gear
-  double penetration_m = 0;  // deepest tyre bottom below the runway (0 if none)
-  double clearance_m = 0;    // lowest tyre bottom above the runway (0 when touching)
-};
-
 // The physics engine refused a step or an input (an ODE error or failed assertion).
 class PhysicsEngineError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
+// The kinematics of a plant state (x, z, V_x, V_z, theta, q in the report's frame).
+Kinematics KinematicsOf(PlantModel model, const PlantState& s);
+
 class Plant {
  public:
   virtual ~Plant() = default;
-  virtual Kinematics State() const = 0;
-  virtual void SetMass(double mass_kg) = 0;
-  virtual void Step(const PlantInput& in, double dt_s) = 0;
-  // Out-of-plane drift; a point mass has none.
-  virtual PlaneResidual Residual() const { return {}; }
-  // The runway contact of the last step: a point mass touches when its height reaches 0.
-  virtual GroundContact Ground() const = 0;
+  // The state at `start`, with its ground contact (none yet touching).
+  virtual PlantState Start(const Kinematics& start) const = 0;
+  // Advances `s` by one step of dt_s for a body of mass_kg (the mass enters only the
+  // rigid body's F = m a and gravity; eq. 26 changes it between steps).
+  virtual void Step(const PlantInput& in, double mass_kg, double dt_s, PlantState& s) = 0;
 };
 
 }  // namespace vtol::plant

@@ -10,16 +10,17 @@ namespace vtol::plant {
 class PointMassPlant final : public Plant {
  public:
   // lag_s = 0: the perfect autopilot of eqs. (1)-(2); lag_s > 0: dV/dt = (V_c - V) / lag_s.
-  PointMassPlant(const Kinematics& start, double lag_s);
+  explicit PointMassPlant(double lag_s) : lag_s_(lag_s) {}
 
-  Kinematics State() const override { return state_; }
-  void SetMass(double) override {}  // mass does not enter eqs. (1)-(3)
-  void Step(const PlantInput& in, double dt_s) override;
-  GroundContact Ground() const override;
+  PlantState Start(const Kinematics& start) const override;
+  // The mass does not enter eqs. (1)-(3).
+  void Step(const PlantInput& in, double mass_kg, double dt_s, PlantState& s) override;
 
  private:
-  Kinematics state_;
   double lag_s_;
 };
+
+// The runway contact of a point: it touches when its height reaches 0.
+GroundContact PointMassGround(const Kinematics& k);
 
 }  // namespace vtol::plant

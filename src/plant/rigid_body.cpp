@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <limits>
 #include <mutex>
 
 #include "plant/gear_geometry.h"
@@ -77,9 +78,33 @@ struct RigidBodyPlant::OdeObjects {
   }
 };
 
-RigidBodyPlant::RigidBodyPlant(double mass_kg, double iyy_kgm2, double gravity_mps2,
-                               const Kinematics& start, const std::optional<tables::GearData>& gear)
-    : ode_(std::make_unique<OdeObjects>()), iyy_kgm2_(iyy_kgm2), gear_(gear) {
+RigidBodyState RigidBodyStateAt(const Kinematics& start) {
+  // Report (x, z down, theta nose-up) -> ODE (X, Y up, rotation about +Z).
+  RigidBodyState s;
+  s.position_m = {start.x_m, -start.z_m, 0};
+  s.linear_velocity_mps = {start.vx_mps, -start.vz_mps, 0};
+  dQFromAxisAndAngle(s.quaternion.data(), 0, 0, 1, start.theta_rad);
+  s.angular_velocity_radps = {0, 0, start.q_radps};
+  return s;
+}
+
+Kinematics RigidBodyKinematics(const RigidBodyState& s) {
+  // What dBodySetQuaternion does with the state's quaternion, and so what the body reports.
+  dQuaternion q = {s.quaternion[0], s.quaternion[1], s.quaternion[2], s.quaternion[3]};
+  dNormalize4(q);
+  dMatrix3 r;  // 3x4, row-major; column 0 = body X
+  dRfromQ(r, q);
+  const auto& p = s.position_m;
+  const auto& v = s.linear_velocity_mps;
+  return {p[0], -p[1], v[0], -v[1], std::atan2(r[4], r[0]), s.angular_velocity_radps[2]};
+}
+
+RigidBodyPlant::RigidBodyPlant(double iyy_kgm2, double gravity_mps2,
+                               const std::optional<tables::GearData>& gear)
+    : ode_(std::make_unique<OdeObjects>()),
+      iyy_kgm2_(iyy_kgm2),
+      gear_(gear),
+      ode_mass_kg_(std::numeric_limits<double>::quiet_NaN()) {
   EnsureOdeReadyForThisThread();
   ode_->world = dWorldCreate();
   // Each world steps on its own (single-threaded) job scheduler: ODE's shared default one
@@ -93,14 +118,6 @@ RigidBodyPlant::RigidBodyPlant(double mass_kg, double iyy_kgm2, double gravity_m
   dWorldSetAngularDamping(ode_->world, 0);
   dWorldSetAutoDisableFlag(ode_->world, 0);
   ode_->body = dBodyCreate(ode_->world);
-  SetMass(mass_kg);
-  // Report (x, z down, theta nose-up) -> ODE (X, Y up, rotation about +Z).
-  dBodySetPosition(ode_->body, start.x_m, -start.z_m, 0);
-  dBodySetLinearVel(ode_->body, start.vx_mps, -start.vz_mps, 0);
-  dQuaternion q;
-  dQFromAxisAndAngle(q, 0, 0, 1, start.theta_rad);
-  dBodySetQuaternion(ode_->body, q);
-  dBodySetAngularVel(ode_->body, 0, 0, start.q_radps);
   ode_->plane = dJointCreatePlane2D(ode_->world, nullptr);
   dJointAttach(ode_->plane, ode_->body, nullptr);
   if (gear_) {
@@ -115,11 +132,21 @@ RigidBodyPlant::RigidBodyPlant(double mass_kg, double iyy_kgm2, double gravity_m
     }
     ode_->contacts = dJointGroupCreate(0);
   }
-  ground_ = MeasureGround();
 }
 
-void RigidBodyPlant::CollideWithRunway(double dt_s) {
+PlantState RigidBodyPlant::Start(const Kinematics& start) const {
+  PlantState s;
+  s.body = RigidBodyStateAt(start);
+  s.ground = MeasureGround(RigidBodyKinematics(s.body));  // no contacts yet
+  return s;
+}
+
+void RigidBodyPlant::CollideWithRunway(const Kinematics& k, double dt_s) {
   ode_->contact_count = 0;
+  // A sphere meets the plane only when its bottom is at or below it: with the lowest tyre
+  // this far above the runway dCollide is certain to find nothing, and is not asked.
+  constexpr double kCertainlyClear_m = 0.5;
+  if (LowestTyreHeight(k, *gear_) > kCertainlyClear_m) return;
   // Spring-damper normal force through ODE's soft-contact parameters (ODE manual,
   // "Soft constraint and constraint force mixing"): ERP = h k / (h k + c), CFM = 1 / (h k + c).
   const double hk = dt_s * gear_->stiffness_N_per_m;
@@ -142,10 +169,10 @@ void RigidBodyPlant::CollideWithRunway(double dt_s) {
   }
 }
 
-GroundContact RigidBodyPlant::MeasureGround() const {
+GroundContact RigidBodyPlant::MeasureGround(const Kinematics& k) const {
   GroundContact g;
   if (!gear_) return g;
-  const double lowest_m = LowestTyreHeight(State(), *gear_);
+  const double lowest_m = LowestTyreHeight(k, *gear_);
   for (int i = 0; i < ode_->contact_count; ++i) g.load_N += ode_->feedback[i].f1[1];
   g.touching = ode_->contact_count > 0;
   g.penetration_m = std::max(0.0, -lowest_m);
@@ -156,48 +183,61 @@ GroundContact RigidBodyPlant::MeasureGround() const {
 RigidBodyPlant::~RigidBodyPlant() = default;
 
 void RigidBodyPlant::SetMass(double mass_kg) {
-  dMass m;
+  // The mass changes every step (eq. 26) and only it: given the same value ODE would hold
+  // the same mass, so it is given only a new one.
+  if (mass_kg == ode_mass_kg_) return;
+  dMass m;  // zeroed by its constructor
   // Only the inertia about body Z (pitch) matters; the plane joint removes the others.
-  dMassSetParameters(&m, mass_kg, 0, 0, 0, iyy_kgm2_, iyy_kgm2_, iyy_kgm2_, 0, 0, 0);
+  if (mass_kg > 0) {
+    // What dMassSetParameters fills in, without its dMassCheck (a Cholesky factorisation
+    // that would cost a fifth of the step): a positive mass and a constant, positive
+    // diagonal inertia about the c.g. are what it checks.
+    m.mass = mass_kg;
+    m.I[0] = m.I[5] = m.I[10] = iyy_kgm2_;
+  } else {
+    dMassSetParameters(&m, mass_kg, 0, 0, 0, iyy_kgm2_, iyy_kgm2_, iyy_kgm2_, 0, 0, 0);
+  }
   dBodySetMass(ode_->body, &m);
+  ode_mass_kg_ = mass_kg;
 }
 
-Kinematics RigidBodyPlant::State() const {
-  const dReal* p = dBodyGetPosition(ode_->body);
-  const dReal* v = dBodyGetLinearVel(ode_->body);
-  const dReal* w = dBodyGetAngularVel(ode_->body);
-  const dReal* r = dBodyGetRotation(ode_->body);  // 3x4, row-major; column 0 = body X
-  return {p[0], -p[1], v[0], -v[1], std::atan2(r[4], r[0]), w[2]};
+void RigidBodyPlant::CopyIn(const RigidBodyState& s, double mass_kg) {
+  SetMass(mass_kg);
+  dBodySetPosition(ode_->body, s.position_m[0], s.position_m[1], s.position_m[2]);
+  dBodySetQuaternion(ode_->body, s.quaternion.data());  // normalises its copy
+  dBodySetLinearVel(ode_->body, s.linear_velocity_mps[0], s.linear_velocity_mps[1],
+                    s.linear_velocity_mps[2]);
+  dBodySetAngularVel(ode_->body, s.angular_velocity_radps[0], s.angular_velocity_radps[1],
+                     s.angular_velocity_radps[2]);
 }
 
-PlaneResidual RigidBodyPlant::Residual() const {
-  const dReal* p = dBodyGetPosition(ode_->body);
-  const dReal* v = dBodyGetLinearVel(ode_->body);
-  const dReal* w = dBodyGetAngularVel(ode_->body);
-  return {p[2], v[2], w[0], w[1]};
-}
-
-void RigidBodyPlant::Step(const aero::BodyVector& force_body_N, double moment_Nm, double dt_s) {
+void RigidBodyPlant::Step(const aero::BodyVector& force_body_N, double moment_Nm, double mass_kg,
+                          double dt_s, PlantState& s) {
+  CopyIn(s.body, mass_kg);
   // Body z is down in the report, body Y is up in ODE.
   dBodyAddRelForce(ode_->body, force_body_N.x, -force_body_N.z, 0);
   dBodyAddRelTorque(ode_->body, 0, 0, moment_Nm);
-  if (gear_) CollideWithRunway(dt_s);
+  if (gear_) CollideWithRunway(RigidBodyKinematics(s.body), dt_s);
   dWorldStep(ode_->world, dt_s);
 
-  // Realign as ODE's demo_plane2d does: the joint holds the plane only to the solver's
-  // tolerance, so keep the rotation a pure pitch and the motion exactly in the plane.
+  // Copy out, realigned as ODE's demo_plane2d does: the joint holds the plane only to the
+  // solver's tolerance, so keep the rotation a pure pitch and the motion exactly in the
+  // plane. The quaternion is kept as computed here; the next CopyIn normalises it again.
   const dReal* quat = dBodyGetQuaternion(ode_->body);
   const double norm = std::hypot(quat[0], quat[3]);
-  dQuaternion pitch_only = {quat[0] / norm, 0, 0, quat[3] / norm};
-  dBodySetQuaternion(ode_->body, pitch_only);
+  s.body.quaternion = {quat[0] / norm, 0, 0, quat[3] / norm};
   const dReal* w = dBodyGetAngularVel(ode_->body);
-  dBodySetAngularVel(ode_->body, 0, 0, w[2]);
+  s.body.angular_velocity_radps = {0, 0, w[2]};
   const dReal* p = dBodyGetPosition(ode_->body);
-  dBodySetPosition(ode_->body, p[0], p[1], 0);
+  s.body.position_m = {p[0], p[1], 0};
   const dReal* v = dBodyGetLinearVel(ode_->body);
-  dBodySetLinearVel(ode_->body, v[0], v[1], 0);
-  ground_ = MeasureGround();  // reads the contact forces of this step
+  s.body.linear_velocity_mps = {v[0], v[1], 0};
+  s.ground = MeasureGround(RigidBodyKinematics(s.body));  // reads the contact forces of this step
   if (gear_) dJointGroupEmpty(ode_->contacts);
+}
+
+Kinematics KinematicsOf(PlantModel model, const PlantState& s) {
+  return model == PlantModel::kRigid ? RigidBodyKinematics(s.body) : s.point;
 }
 
 }  // namespace vtol::plant

@@ -36,7 +36,7 @@ LogRow MakeRow(const Simulation& sim) {
           s.v_air_mps.x,
           s.v_air_mps.z,
           s.guidance.xn_m,
-          sim.plant().Ground().load_N,
+          state.plant.ground.load_N,
           state.touchdown ? kOnGroundPhase : sim.guidance().nominal.phases().at(phase).name};
 }
 
@@ -123,7 +123,7 @@ class TouchdownWatch {
   // the state the last step started from: the runway's force already acts during the step
   // that first touches, so the impact (the sink rate the drop tests mean) is that state's.
   bool Observe(const Simulation& sim, const LogRow& before, bool point_mass, double dc_min_cm) {
-    const plant::GroundContact g = sim.plant().Ground();
+    const plant::GroundContact& g = sim.state().plant.ground;
     const plant::Kinematics& k = sim.signals().kin;
     const double t = sim.state().t_s;
     if (!report_ && g.touching) {

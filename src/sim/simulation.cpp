@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "fcs/weight_on_wheels.h"
+#include "plant/fuel_burn.h"
 #include "plant/point_mass.h"
 #include "plant/rigid_body.h"
 #include "sim/guidance_setup.h"
@@ -18,42 +19,45 @@ bool IsFinite(const plant::Kinematics& k) {
          std::isfinite(k.vz_mps) && std::isfinite(k.theta_rad) && std::isfinite(k.q_radps);
 }
 
-std::unique_ptr<plant::Plant> MakePlant(const SimModel& model, const SceneDef& scene,
-                                        const InitialCondition& ic) {
+std::unique_ptr<plant::Plant> MakePlant(const SimModel& model, const SceneDef& scene) {
   switch (scene.sim.model) {
     case plant::PlantModel::kPointMass:
-      return std::make_unique<plant::PointMassPlant>(ic.kin, 0.0);
+      return std::make_unique<plant::PointMassPlant>(0.0);
     case plant::PlantModel::kPointMassLag:
-      return std::make_unique<plant::PointMassPlant>(ic.kin, scene.sim.lag_time_constant_s);
+      return std::make_unique<plant::PointMassPlant>(scene.sim.lag_time_constant_s);
     case plant::PlantModel::kRigid:
       break;
   }
   // The gear exists only where the run means to land.
   std::optional<tables::GearData> gear;
   if (scene.sim.stop == SceneDef::Sim::Stop::kTouchdown) gear = model.gear;
-  return std::make_unique<plant::RigidBodyPlant>(ic.state.mass_kg, model.vehicle.iyy_kgm2,
-                                                 model.aero_constants.gravity_mps2, ic.kin, gear);
+  return std::make_unique<plant::RigidBodyPlant>(model.vehicle.iyy_kgm2,
+                                                 model.aero_constants.gravity_mps2, gear);
+}
+
+// The initial state of a scene: trim flight (eqs. 33-35) at the nominal start offset by
+// the scene's initial errors.
+SimState MakeInitialState(const SimModel& model, const SceneDef& scene,
+                          const guidance::GuidanceModel& guidance, const plant::Plant& plant) {
+  const guidance::GuidancePoint start = guidance.approach.At(guidance.approach.first_x_m());
+  plant::Kinematics kin;
+  kin.x_m = start.x_m;
+  kin.z_m = start.zn_m - scene.initial.altitude_offset_m;
+  kin.vx_mps = start.vxcn_mps + scene.initial.vx_offset_mps;
+  kin.vz_mps = start.vzcn_mps + scene.initial.vz_offset_mps;
+  const Wind wind = WindAt(scene.wind, -kin.z_m);
+  const tables::TrimPoint trim =
+      model.trim.Lookup(kin.vx_mps - wind.wx_mps, kin.vz_mps - wind.wz_mps).trim;
+  kin.theta_rad = trim.theta_o_rad;
+  kin.q_radps = 0;
+  SimState state;
+  state.plant = plant.Start(kin);
+  state.fcs = fcs::TrimFcsState(model.gains, trim, kin.z_m);
+  state.mass_kg = model.vehicle.mass_kg * scene.initial.mass_factor;
+  return state;
 }
 
 }  // namespace
-
-InitialCondition MakeInitialCondition(const SimModel& model, const SceneDef& scene,
-                                      const guidance::GuidanceModel& guidance) {
-  const guidance::GuidancePoint start = guidance.approach.At(guidance.approach.first_x_m());
-  InitialCondition ic;
-  ic.kin.x_m = start.x_m;
-  ic.kin.z_m = start.zn_m - scene.initial.altitude_offset_m;
-  ic.kin.vx_mps = start.vxcn_mps + scene.initial.vx_offset_mps;
-  ic.kin.vz_mps = start.vzcn_mps + scene.initial.vz_offset_mps;
-  const Wind wind = WindAt(scene.wind, -ic.kin.z_m);
-  const tables::TrimPoint trim =
-      model.trim.Lookup(ic.kin.vx_mps - wind.wx_mps, ic.kin.vz_mps - wind.wz_mps).trim;
-  ic.kin.theta_rad = trim.theta_o_rad;
-  ic.kin.q_radps = 0;
-  ic.state.fcs = fcs::TrimFcsState(model.gains, trim, ic.kin.z_m);
-  ic.state.mass_kg = model.vehicle.mass_kg * scene.initial.mass_factor;
-  return ic;
-}
 
 StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
                             const guidance::GuidanceModel& guidance, const plant::Kinematics& kin,
@@ -95,39 +99,45 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
 }
 
 Simulation::Simulation(const SimModel& model, const SceneDef& scene)
-    : Simulation(model, scene, BuildGuidance(model, scene)) {}
+    : Simulation(model, scene, BuildGuidance(model, scene)) {
+  state_ = MakeInitialState(model_, scene_, guidance_, *plant_);
+}
+
+Simulation::Simulation(const SimModel& model, const SceneDef& scene, const SimState& state)
+    : Simulation(model, scene, BuildGuidance(model, scene)) {
+  state_ = state;
+}
 
 Simulation::Simulation(const SimModel& model, const SceneDef& scene,
                        guidance::GuidanceModel guidance)
-    : Simulation(model, scene, guidance, MakeInitialCondition(model, scene, guidance)) {}
-
-Simulation::Simulation(const SimModel& model, const SceneDef& scene,
-                       guidance::GuidanceModel guidance, const InitialCondition& ic)
     : model_(model),
       scene_(scene),
       guidance_(std::move(guidance)),
-      state_(ic.state),
-      plant_(MakePlant(model, scene, ic)) {
-  signals_ = EvaluateSignals(model_, scene_, guidance_, plant_->State(), state_);
+      plant_(MakePlant(model_, scene_)) {}
+
+const StepSignals& Simulation::signals() const {
+  if (!signals_) signals_ = EvaluateSignals(model_, scene_, guidance_, kinematics(), state_);
+  return *signals_;
 }
 
 bool Simulation::Step() {
   const double dt = scene_.sim.dt_s;
+  // Signals of the current state: sense, guidance, command limits, FCS, aerodynamics.
+  const StepSignals& s = signals();
   // Health: the state and the loads about to be applied, checked before the engine sees them.
   const bool rigid = scene_.sim.model == plant::PlantModel::kRigid;
-  fault_ =
-      CheckHealth({state_.t_s, signals_.kin, signals_.v_air_mps, signals_.loads.force_N,
-                   signals_.loads.moment_Nm, state_.mass_kg,
-                   model_.aero_constants.reference_mass_kg * model_.aero_constants.gravity_mps2,
-                   model_.vehicle.iyy_kgm2, scene_.sim.stop != SceneDef::Sim::Stop::kTouchdown,
-                   rigid ? &model_.gear : nullptr});
+  fault_ = CheckHealth(
+      {state_.t_s, s.kin, s.v_air_mps, s.loads.force_N, s.loads.moment_Nm, state_.mass_kg,
+       model_.aero_constants.reference_mass_kg * model_.aero_constants.gravity_mps2,
+       model_.vehicle.iyy_kgm2, scene_.sim.stop != SceneDef::Sim::Stop::kTouchdown,
+       rigid ? &model_.gear : nullptr});
   if (fault_) return false;
-  // Plant: the loads (rigid body) or the commands (point masses) of this state's signals,
+  // Plant: the loads (rigid body) or the commands (point masses) of these signals,
   // integrated over one step.
   try {
-    plant_->Step({signals_.loads.force_N, signals_.loads.moment_Nm, signals_.command.vxc_mps,
-                  signals_.command.vzc_mps, signals_.loads.lookup.trim.theta_o_rad},
-                 dt);
+    plant_->Step({s.loads.force_N, s.loads.moment_Nm, s.command.vxc_mps, s.command.vzc_mps,
+                  s.loads.lookup.trim.theta_o_rad},
+                 state_.mass_kg, dt, state_.plant);
   } catch (const plant::PhysicsEngineError& e) {
     // ODE is not exception-safe: after this its world is only fit to be destroyed, and the
     // run ends here.
@@ -136,34 +146,34 @@ bool Simulation::Step() {
                                                        state_.t_s, e.what())};
     return false;
   }
-  // FCS integrators, eqs. (27)-(29), and fuel burn, eq. (26): explicit Euler over the same
-  // step, from the rates at its start.
-  const fcs::FcsState& rate = signals_.controls.rate;
-  state_.fcs.vx_err_int_m += rate.vx_err_int_m * dt;
-  state_.fcs.theta_err_int_rad_s += rate.theta_err_int_rad_s * dt;
-  state_.fcs.vzc_int_m += rate.vzc_int_m * dt;
-  const double burned_kg = signals_.loads.lookup.trim.fuel_flow_kgps * dt;
-  state_.mass_kg -= burned_kg;
-  state_.fuel_burned_kg += burned_kg;
+  // The laws' own states over the same step, from the rates at its start: the FCS
+  // integrators of eqs. (27)-(29) and the fuel burn of eq. (26).
+  state_.fcs = fcs::AdvanceFcs(state_.fcs, s.controls.rate, dt);
+  const plant::FuelBurn fuel = plant::BurnFuel({state_.mass_kg, state_.fuel_burned_kg},
+                                               s.loads.lookup.trim.fuel_flow_kgps, dt);
+  state_.mass_kg = fuel.mass_kg;
+  state_.fuel_burned_kg = fuel.fuel_burned_kg;
   ++state_.steps;
   state_.t_s = static_cast<double>(state_.steps) * dt;
-  const plant::Kinematics kin = plant_->State();
+  const plant::Kinematics kin = kinematics();
   if (!IsFinite(kin)) {
+    signals_.reset();
     fault_ = HealthFault{Fault::kDiverged,
                          fmt::format("the state became non-finite at t = {:.2f} s", state_.t_s)};
     return false;
   }
-  if (state_.mass_kg > 0) plant_->SetMass(state_.mass_kg);  // else the next check stops
-  if (!state_.touchdown && plant_->Ground().touching) {
+  // Touchdown: the first runway contact records what the weight-on-wheels controls start
+  // from; guidance: the terminal law takes over past the approach schedule.
+  if (!state_.touchdown && state_.plant.ground.touching) {
     fcs::WeightOnWheels w;
     w.contact_t_s = state_.t_s;
     w.contact_theta_rad = kin.theta_rad;
-    w.contact_de_cm = signals_.controls.de_cm;
-    w.contact_dc_cm = signals_.controls.dc_cm;
+    w.contact_de_cm = s.controls.de_cm;
+    w.contact_dc_cm = s.controls.dc_cm;
     state_.touchdown = w;
   }
   state_.guidance = guidance::AdvanceGuidance(guidance_, state_.guidance, state_.t_s, kin.x_m);
-  signals_ = EvaluateSignals(model_, scene_, guidance_, kin, state_);
+  signals_.reset();  // they were the state's before the step: `s` is gone from here on
   return true;
 }
 

@@ -19,10 +19,14 @@
 
 namespace vtol::sim {
 
-// What changes during a run besides the plant's own state (ODE holds the rigid body's).
+// Everything that changes during a run, and nothing else (MuJoCo's mjData): a copy of it
+// and the model and scene it was flown with resume the run exactly (Simulation below).
 struct SimState {
   long steps = 0;  // steps taken; t_s = steps * dt, free of summation drift
   double t_s = 0;
+  // The rigid body as ODE holds it (or the point mass's kinematics), and the runway
+  // contact of the last step. The kinematics are derived from it: plant::KinematicsOf.
+  plant::PlantState plant;
   fcs::FcsState fcs;                 // integrators of eqs. (27)-(29)
   guidance::GuidanceState guidance;  // which guidance law is flying
   // Set at the first runway contact: from then on the weight-on-wheels controls fly.
@@ -42,16 +46,8 @@ struct StepSignals {
   aero::NearTrimLoads loads;
 };
 
-// The initial condition of a scene: trim flight (eqs. 33-35) at the nominal start offset
-// by the scene's initial errors.
-struct InitialCondition {
-  plant::Kinematics kin;
-  SimState state;
-};
-InitialCondition MakeInitialCondition(const SimModel& model, const SceneDef& scene,
-                                      const guidance::GuidanceModel& guidance);
-
-// The stages of a step before the plant, as one pure function of model, scene and state.
+// The stages of a step before the plant, as one pure function of model, scene and state
+// (kin: the state's kinematics, or any others to evaluate the laws at).
 // For the point-mass models the FCS and the aero forces do not exist: the controls are
 // reported at their trim values for the current velocity, and the look-up still gives the
 // fuel flow and the attitude the point is shown at.
@@ -61,7 +57,12 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
 
 class Simulation {
  public:
+  // The start of the scene: trim flight (eqs. 33-35) at the nominal start offset by the
+  // scene's initial errors.
   Simulation(const SimModel& model, const SceneDef& scene);
+  // Resumes a run from its state() (taken with the same model and scene): it continues
+  // bit for bit as the run it was taken from.
+  Simulation(const SimModel& model, const SceneDef& scene, const SimState& state);
 
   // Advances one fixed step scene.sim.dt_s. Returns false, with fault() set, when the health
   // check (sim/health.h) fails before the step (nothing advanced), when the physics engine
@@ -69,22 +70,23 @@ class Simulation {
   bool Step();
 
   const SimState& state() const { return state_; }
-  const StepSignals& signals() const { return signals_; }  // at the current state
-  const plant::Plant& plant() const { return *plant_; }
+  plant::Kinematics kinematics() const {
+    return plant::KinematicsOf(scene_.sim.model, state_.plant);
+  }
+  // The signals at the current state (what the next Step flies on), computed once per state.
+  const StepSignals& signals() const;
   const guidance::GuidanceModel& guidance() const { return guidance_; }
   const std::optional<HealthFault>& fault() const { return fault_; }
 
  private:
   Simulation(const SimModel& model, const SceneDef& scene, guidance::GuidanceModel guidance);
-  Simulation(const SimModel& model, const SceneDef& scene, guidance::GuidanceModel guidance,
-             const InitialCondition& ic);
 
   const SimModel& model_;
   SceneDef scene_;
-  guidance::GuidanceModel guidance_;
+  guidance::GuidanceModel guidance_;     // constant per run, built from model and scene
+  std::unique_ptr<plant::Plant> plant_;  // a workspace only: the state is state_.plant
   SimState state_;
-  std::unique_ptr<plant::Plant> plant_;
-  StepSignals signals_;
+  mutable std::optional<StepSignals> signals_;  // of state_, once asked for
   std::optional<HealthFault> fault_;
 };
 
