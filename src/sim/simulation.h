@@ -1,5 +1,6 @@
 // One simulated approach: the constant model, the evolving state, and the fixed step.
-// Step() reads top to bottom: sense, guidance, FCS, aero, plant, integrators, health.
+// Step() reads top to bottom: signals (sense, guidance, FCS, aero), health, plant, the
+// laws' own states, touchdown and guidance phase.
 #pragma once
 
 #include <memory>
