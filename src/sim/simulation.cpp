@@ -115,6 +115,11 @@ Simulation::Simulation(const SimModel& model, const SceneDef& scene,
       guidance_(std::move(guidance)),
       plant_(MakePlant(model_, scene_)) {}
 
+plant::Kinematics Simulation::kinematics() const {
+  if (!kinematics_) kinematics_ = plant::KinematicsOf(scene_.sim.model, state_.plant);
+  return *kinematics_;
+}
+
 const StepSignals& Simulation::signals() const {
   if (!signals_) signals_ = EvaluateSignals(model_, scene_, guidance_, kinematics(), state_);
   return *signals_;
@@ -155,6 +160,7 @@ bool Simulation::Step() {
   state_.fuel_burned_kg = fuel.fuel_burned_kg;
   ++state_.steps;
   state_.t_s = static_cast<double>(state_.steps) * dt;
+  kinematics_.reset();
   const plant::Kinematics kin = kinematics();
   if (!IsFinite(kin)) {
     signals_.reset();

@@ -71,9 +71,7 @@ class Simulation {
   bool Step();
 
   const SimState& state() const { return state_; }
-  plant::Kinematics kinematics() const {
-    return plant::KinematicsOf(scene_.sim.model, state_.plant);
-  }
+  plant::Kinematics kinematics() const;  // of the state (plant::KinematicsOf)
   // The signals at the current state (what the next Step flies on), computed once per state.
   const StepSignals& signals() const;
   const guidance::GuidanceModel& guidance() const { return guidance_; }
@@ -87,7 +85,10 @@ class Simulation {
   guidance::GuidanceModel guidance_;     // constant per run, built from model and scene
   std::unique_ptr<plant::Plant> plant_;  // a workspace only: the state is state_.plant
   SimState state_;
-  mutable std::optional<StepSignals> signals_;  // of state_, once asked for
+  // Derived from state_ when first asked for (each state's kinematics once: for a rigid
+  // body they take a quaternion normalisation and an atan2).
+  mutable std::optional<plant::Kinematics> kinematics_;
+  mutable std::optional<StepSignals> signals_;
   std::optional<HealthFault> fault_;
 };
 
