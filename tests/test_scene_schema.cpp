@@ -36,7 +36,8 @@ TEST(SceneSchema, EveryKeyIsCheckedOnAProgrammaticSceneAsInAFile) {
       } else {
         *k.optional(scene) = bad;
       }
-      EXPECT_NE(ValidationMessage(scene).find("'" + k.Name() + "' = "), std::string::npos)
+      const std::string named = std::string("'").append(k.Name()).append("' = ");
+      EXPECT_NE(ValidationMessage(scene).find(named), std::string::npos)
           << k.Name() << " = " << bad;
     }
   }
