@@ -70,7 +70,7 @@ struct AirframeRun {
 AirframeRun FlyFrozen(const Vec4& start, const FrozenControls& c, double seconds) {
   const auto& m = Model();
   const double mass = m.aero_constants.reference_mass_kg;
-  plant::RigidBodyPlant body(m.vehicle.iyy_kgm2, m.aero_constants.gravity_mps2);
+  plant::RigidBodyPlant body(m.vehicle.mass_kg, m.vehicle.iyy_kgm2, m.aero_constants.gravity_mps2);
   plant::PlantState state = body.Start({0, -250, start[0], start[1], start[2], start[3]});
   AirframeRun run;
   const int steps = static_cast<int>(std::lround(seconds / kDt));

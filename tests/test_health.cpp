@@ -14,7 +14,7 @@ namespace vtol::test {
 namespace {
 
 TEST(OdeHandlers, AnOdeAssertionThrowsInsteadOfAborting) {
-  plant::RigidBodyPlant body(1e5, 9.80665);
+  plant::RigidBodyPlant body(1e4, 1e5, 9.80665);
   plant::PlantState s = body.Start(plant::Kinematics{0, -250, 25, 0, 0, 0});
   // ODE's mass check fails an internal assertion, which by default calls abort().
   EXPECT_THROW(body.Step({}, 0, -1, 0.01, s), plant::PhysicsEngineError);

@@ -20,4 +20,11 @@ inline double LowestTyreHeight(const Kinematics& k, const tables::GearData& gear
   return lowest_m;
 }
 
+// The farthest a tyre bottom is from the c.g. at any attitude: above this height the gear
+// cannot reach the runway, whatever theta.
+inline double GearReach(const tables::GearData& gear) {
+  const double bx = std::max(std::abs(gear.fore_x_m), std::abs(gear.aft_x_m));
+  return std::sqrt(bx * bx + gear.z_m * gear.z_m);
+}
+
 }  // namespace vtol::plant

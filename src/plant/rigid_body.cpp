@@ -51,6 +51,9 @@ void EnsureOdeReadyForThisThread() {
 
 // At most this many runway contacts at once (one per tyre, with room to spare).
 constexpr int kMaxContacts = 8;
+// A sphere meets the plane only when its bottom is at or below it: with the lowest tyre
+// this far above the runway dCollide is certain to find nothing, and is not asked.
+constexpr double kCertainlyClear_m = 0.5;
 
 struct RigidBodyPlant::OdeObjects {
   dThreadingImplementationID threading = nullptr;
@@ -89,19 +92,23 @@ RigidBodyState RigidBodyStateAt(const Kinematics& start) {
 }
 
 Kinematics RigidBodyKinematics(const RigidBodyState& s) {
-  // What dBodySetQuaternion does with the state's quaternion, and so what the body reports.
-  dQuaternion q = {s.quaternion[0], s.quaternion[1], s.quaternion[2], s.quaternion[3]};
-  dNormalize4(q);
-  dMatrix3 r;  // 3x4, row-major; column 0 = body X
-  dRfromQ(r, q);
+  // A pure pitch (w, 0, 0, z) = (cos theta/2, 0, 0, sin theta/2) up to its norm, which
+  // atan2 does not see; the sign of w is the quaternion's double cover.
+  const double w = s.quaternion[0], z = s.quaternion[3];
   const auto& p = s.position_m;
   const auto& v = s.linear_velocity_mps;
-  return {p[0], -p[1], v[0], -v[1], std::atan2(r[4], r[0]), s.angular_velocity_radps[2]};
+  return {p[0],
+          -p[1],
+          v[0],
+          -v[1],
+          2 * std::atan2(w < 0 ? -z : z, std::abs(w)),
+          s.angular_velocity_radps[2]};
 }
 
-RigidBodyPlant::RigidBodyPlant(double iyy_kgm2, double gravity_mps2,
+RigidBodyPlant::RigidBodyPlant(double workspace_mass_kg, double iyy_kgm2, double gravity_mps2,
                                const std::optional<tables::GearData>& gear)
     : ode_(std::make_unique<OdeObjects>()),
+      workspace_mass_kg_(workspace_mass_kg),
       iyy_kgm2_(iyy_kgm2),
       gear_(gear),
       ode_mass_kg_(std::numeric_limits<double>::quiet_NaN()) {
@@ -141,12 +148,8 @@ PlantState RigidBodyPlant::Start(const Kinematics& start) const {
   return s;
 }
 
-void RigidBodyPlant::CollideWithRunway(const Kinematics& k, double dt_s) {
+void RigidBodyPlant::CollideWithRunway(double dt_s) {
   ode_->contact_count = 0;
-  // A sphere meets the plane only when its bottom is at or below it: with the lowest tyre
-  // this far above the runway dCollide is certain to find nothing, and is not asked.
-  constexpr double kCertainlyClear_m = 0.5;
-  if (LowestTyreHeight(k, *gear_) > kCertainlyClear_m) return;
   // Spring-damper normal force through ODE's soft-contact parameters (ODE manual,
   // "Soft constraint and constraint force mixing"): ERP = h k / (h k + c), CFM = 1 / (h k + c).
   const double hk = dt_s * gear_->stiffness_N_per_m;
@@ -201,8 +204,7 @@ void RigidBodyPlant::SetMass(double mass_kg) {
   ode_mass_kg_ = mass_kg;
 }
 
-void RigidBodyPlant::CopyIn(const RigidBodyState& s, double mass_kg) {
-  SetMass(mass_kg);
+void RigidBodyPlant::CopyIn(const RigidBodyState& s) {
   dBodySetPosition(ode_->body, s.position_m[0], s.position_m[1], s.position_m[2]);
   dBodySetQuaternion(ode_->body, s.quaternion.data());  // normalises its copy
   dBodySetLinearVel(ode_->body, s.linear_velocity_mps[0], s.linear_velocity_mps[1],
@@ -213,27 +215,39 @@ void RigidBodyPlant::CopyIn(const RigidBodyState& s, double mass_kg) {
 
 void RigidBodyPlant::Step(const aero::BodyVector& force_body_N, double moment_Nm, double mass_kg,
                           double dt_s, PlantState& s) {
-  CopyIn(s.body, mass_kg);
+  CopyIn(s.body);
+  // The mass burns down every step (eq. 26), and giving ODE a new mass costs a Cholesky
+  // check and an inverse of the inertia (a fifth of the step). In the air the body moves
+  // only under gravity, the aero force and the pitching moment, and the pitch inertia is
+  // constant, so ODE keeps one workspace mass m_w and the force is applied as F m_w / m:
+  // the same accelerations, F/m and g. The runway's contact forces act on the real mass, so
+  // it is set whenever the tyres may touch (and a mass <= 0 goes to ODE to be refused).
+  const bool may_touch =
+      gear_ && LowestTyreHeight(RigidBodyKinematics(s.body), *gear_) <= kCertainlyClear_m;
+  const bool real_mass = may_touch || !(mass_kg > 0);
+  SetMass(real_mass ? mass_kg : workspace_mass_kg_);
+  const double scale = real_mass ? 1.0 : workspace_mass_kg_ / mass_kg;
   // Body z is down in the report, body Y is up in ODE.
-  dBodyAddRelForce(ode_->body, force_body_N.x, -force_body_N.z, 0);
+  dBodyAddRelForce(ode_->body, force_body_N.x * scale, -force_body_N.z * scale, 0);
   dBodyAddRelTorque(ode_->body, 0, 0, moment_Nm);
-  if (gear_) CollideWithRunway(RigidBodyKinematics(s.body), dt_s);
+  if (may_touch) CollideWithRunway(dt_s);
   dWorldStep(ode_->world, dt_s);
 
   // Copy out, realigned as ODE's demo_plane2d does: the joint holds the plane only to the
   // solver's tolerance, so keep the rotation a pure pitch and the motion exactly in the
-  // plane. The quaternion is kept as computed here; the next CopyIn normalises it again.
+  // plane. The quaternion is kept as it is here; the next CopyIn normalises it.
   const dReal* quat = dBodyGetQuaternion(ode_->body);
-  const double norm = std::hypot(quat[0], quat[3]);
-  s.body.quaternion = {quat[0] / norm, 0, 0, quat[3] / norm};
+  s.body.quaternion = {quat[0], 0, 0, quat[3]};
   const dReal* w = dBodyGetAngularVel(ode_->body);
   s.body.angular_velocity_radps = {0, 0, w[2]};
   const dReal* p = dBodyGetPosition(ode_->body);
   s.body.position_m = {p[0], p[1], 0};
   const dReal* v = dBodyGetLinearVel(ode_->body);
   s.body.linear_velocity_mps = {v[0], v[1], 0};
-  s.ground = MeasureGround(RigidBodyKinematics(s.body));  // reads the contact forces of this step
-  if (gear_) dJointGroupEmpty(ode_->contacts);
+  if (gear_) {
+    s.ground = MeasureGround(RigidBodyKinematics(s.body));  // the contact forces of this step
+    dJointGroupEmpty(ode_->contacts);
+  }
 }
 
 Kinematics KinematicsOf(PlantModel model, const PlantState& s) {

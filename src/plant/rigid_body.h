@@ -19,15 +19,16 @@ namespace vtol::plant {
 
 // The body state at `start` (the quaternion as dQFromAxisAndAngle gives it).
 RigidBodyState RigidBodyStateAt(const Kinematics& start);
-// The report-frame kinematics of a body state, with theta from the rotation matrix ODE
-// derives from the (normalised) quaternion: exactly what ODE's body would report.
+// The report-frame kinematics of a body state.
 Kinematics RigidBodyKinematics(const RigidBodyState& s);
 
 class RigidBodyPlant final : public Plant {
  public:
   // With gear, the fore and aft tyres collide with the runway plane (height 0) through
   // ODE contacts: a spring-damper normal force and Coulomb friction.
-  RigidBodyPlant(double iyy_kgm2, double gravity_mps2,
+  // ODE's body holds `workspace_mass_kg` while in the air (a constant of the model, e.g.
+  // Table B-I's mass, so that a restored run steps exactly as the uninterrupted one).
+  RigidBodyPlant(double workspace_mass_kg, double iyy_kgm2, double gravity_mps2,
                  const std::optional<tables::GearData>& gear = std::nullopt);
   ~RigidBodyPlant();
   RigidBodyPlant(const RigidBodyPlant&) = delete;
@@ -46,12 +47,13 @@ class RigidBodyPlant final : public Plant {
 
  private:
   struct OdeObjects;
-  void CopyIn(const RigidBodyState& s, double mass_kg);
+  void CopyIn(const RigidBodyState& s);
   void SetMass(double mass_kg);
-  void CollideWithRunway(const Kinematics& k, double dt_s);
+  void CollideWithRunway(double dt_s);
   GroundContact MeasureGround(const Kinematics& k) const;
 
   std::unique_ptr<OdeObjects> ode_;
+  double workspace_mass_kg_;
   double iyy_kgm2_;
   std::optional<tables::GearData> gear_;
   double ode_mass_kg_;  // the mass the ODE body holds (NaN before the first step)

@@ -28,6 +28,11 @@ bool AllFinite(std::initializer_list<double> values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }
 
+// The length of a finite vector: no need for hypot's care of overflow, at a fifth of its cost.
+double Norm(double x, double z) {
+  return std::sqrt(x * x + z * z);
+}
+
 }  // namespace
 
 const char* ToString(Fault f) {
@@ -54,7 +59,7 @@ std::optional<HealthFault> CheckHealth(const HealthInput& in) {
   if (!(in.mass_kg > 0)) {
     return fault(Fault::kDiverged, fmt::format("the mass reached {:.1f} kg", in.mass_kg));
   }
-  const double speed = std::hypot(k.vx_mps, k.vz_mps);
+  const double speed = Norm(k.vx_mps, k.vz_mps);
   if (speed > kMaxSpeed_mps) {
     return fault(Fault::kDiverged, fmt::format("the speed reached {:.4g} m/s", speed));
   }
@@ -70,7 +75,7 @@ std::optional<HealthFault> CheckHealth(const HealthInput& in) {
   if (!AllFinite({in.force_N.x, in.force_N.z, in.moment_Nm})) {
     return fault(Fault::kDiverged, "the aerodynamic loads became non-finite");
   }
-  const double load_factor = std::hypot(in.force_N.x, in.force_N.z) / in.reference_weight_N;
+  const double load_factor = Norm(in.force_N.x, in.force_N.z) / in.reference_weight_N;
   if (load_factor > kMaxLoadFactor) {
     return fault(Fault::kDiverged,
                  fmt::format("the aerodynamic force reached {:.4g} times the weight", load_factor));
@@ -82,7 +87,8 @@ std::optional<HealthFault> CheckHealth(const HealthInput& in) {
   }
   // The runway, for a run that does not mean to land.
   if (in.runway_is_obstacle) {
-    const double lowest_m = in.gear ? plant::LowestTyreHeight(k, *in.gear) : -k.z_m;
+    const bool gear_may_reach = in.gear && -k.z_m <= plant::GearReach(*in.gear);
+    const double lowest_m = gear_may_reach ? plant::LowestTyreHeight(k, *in.gear) : -k.z_m;
     if (lowest_m <= 0) {
       return fault(Fault::kGroundImpact,
                    fmt::format("the aircraft met the runway at x = {:.1f} m, V_z = {:.2f} m/s",
@@ -94,7 +100,7 @@ std::optional<HealthFault> CheckHealth(const HealthInput& in) {
     return fault(Fault::kLeftEnvelope, fmt::format("the pitch attitude reached {:.1f} deg",
                                                    k.theta_rad * units::kDegPerRad));
   }
-  const double airspeed = std::hypot(in.v_air_mps.x, in.v_air_mps.z);
+  const double airspeed = Norm(in.v_air_mps.x, in.v_air_mps.z);
   if (airspeed > kMaxAirspeed_mps) {
     return fault(Fault::kLeftEnvelope, fmt::format("the airspeed reached {:.1f} m/s", airspeed));
   }

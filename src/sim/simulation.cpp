@@ -31,7 +31,7 @@ std::unique_ptr<plant::Plant> MakePlant(const SimModel& model, const SceneDef& s
   // The gear exists only where the run means to land.
   std::optional<tables::GearData> gear;
   if (scene.sim.stop == SceneDef::Sim::Stop::kTouchdown) gear = model.gear;
-  return std::make_unique<plant::RigidBodyPlant>(model.vehicle.iyy_kgm2,
+  return std::make_unique<plant::RigidBodyPlant>(model.vehicle.mass_kg, model.vehicle.iyy_kgm2,
                                                  model.aero_constants.gravity_mps2, gear);
 }
 

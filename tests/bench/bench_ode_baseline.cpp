@@ -1,12 +1,16 @@
-// What a step costs against the physics engine alone: a bare ODE world with one body of the
-// YHC-1A's mass and pitch inertia in a Plane2D joint, forces of the aero model's size
-// applied each step, and dWorldStep - the floor under BM_Step.
+// What a step costs against the physics engine and the aerodynamics alone: a bare ODE world
+// with one body of the YHC-1A's mass and pitch inertia in a Plane2D joint, the near-trim
+// loads of eqs. (20)-(25) at the trim controls worked out from the body's state and applied
+// each step, and dWorldStep - the floor under BM_Step (which adds guidance, FCS, fuel burn,
+// the health check and its complete state).
 #include <benchmark/benchmark.h>
 #include <ode/ode.h>
 
+#include <cmath>
 #include <ctime>
 #include <memory>
 
+#include "aero/near_trim.h"
 #include "io/scene_file.h"
 #include "sim/simulation.h"
 
@@ -52,10 +56,18 @@ class BareOdeWorld {
   BareOdeWorld(const BareOdeWorld&) = delete;
   BareOdeWorld& operator=(const BareOdeWorld&) = delete;
 
-  // Thrust that about holds the weight, a little drag, a small pitching moment.
+  // The same aero as a step's (still air, the trim controls of the velocity), then ODE.
   void Step(double dt_s) {
-    dBodyAddRelForce(body_, -500, mass_kg_ * 9.8, 0);
-    dBodyAddRelTorque(body_, 0, 0, 10);
+    const dReal* v = dBodyGetLinearVel(body_);
+    const dReal* r = dBodyGetRotation(body_);
+    const dReal* w = dBodyGetAngularVel(body_);
+    const vtol::aero::EarthVector v_mps{v[0], -v[1]};  // report frame: z down
+    const vtol::tables::TrimPoint trim = Model().trim.Lookup(v_mps.x, v_mps.z).trim;
+    const vtol::aero::NearTrimLoads loads = vtol::aero::ComputeNearTrimLoads(
+        Model().trim, Model().aero_constants,
+        {v_mps, v_mps, std::atan2(r[4], r[0]), w[2], trim.de_o_cm, trim.dc_o_cm, mass_kg_});
+    dBodyAddRelForce(body_, loads.force_N.x, -loads.force_N.z, 0);
+    dBodyAddRelTorque(body_, 0, 0, loads.moment_Nm);
     dWorldStep(world_, dt_s);
   }
 
