@@ -1,10 +1,15 @@
 #include "io/run_outputs.h"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <iterator>
 #include <sstream>
+#include <string>
 
 #include "base/checked_file.h"
+#include "base/log_schema.h"
 #include "base/temporaries.h"
 #include "io/scene_file.h"
 #include "io/scene_writer.h"
@@ -21,28 +26,37 @@ nlohmann::json ErrorsJson(const sim::TerminalErrors& e) {
 
 }  // namespace
 
-const std::vector<std::string>& LogColumns() {
-  static const std::vector<std::string> columns = {
-      "t_s",   "x_m",        "z_m",        "h_m",     "vx_mps",      "vz_mps",  "theta_deg",
-      "q_dps", "de_cm",      "dc_cm",      "mass_kg", "vxc_mps",     "vzc_mps", "zn_m",
-      "hn_m",  "vx_air_mps", "vz_air_mps", "xn_m",    "gear_load_N", "phase"};
-  return columns;
-}
-
-void WriteLogCsv(std::ostream& out, const std::vector<sim::LogRow>& log, int every) {
-  const auto& columns = LogColumns();
-  for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
-  out << '\n';
-  std::string line;
+std::string FormatLogCsv(const std::vector<sim::LogRow>& log, int every) {
+  const auto written = [&](std::size_t i) {
+    return i % static_cast<std::size_t>(every) == 0 || i + 1 == log.size();
+  };
+  // Reserved once for the longest the rows can be, so that the text never grows (a copy
+  // and fresh pages per doubling); pages beyond the end written are never touched.
+  constexpr std::size_t kMaxNumberChars = 24;  // "-1.2345678901234567e-308"
+  std::size_t capacity = 0;
+  for (const std::string_view column : base::kLogColumns) capacity += column.size() + 1;
   for (std::size_t i = 0; i < log.size(); ++i) {
-    if (i % static_cast<std::size_t>(every) != 0 && i + 1 != log.size()) continue;
-    const sim::LogRow& r = log[i];
-    line = fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.t_s,
-                       r.x_m, r.z_m, r.h_m, r.vx_mps, r.vz_mps, r.theta_deg, r.q_dps, r.de_cm,
-                       r.dc_cm, r.mass_kg, r.vxc_mps, r.vzc_mps, r.zn_m, r.hn_m, r.vx_air_mps,
-                       r.vz_air_mps, r.xn_m, r.gear_load_N, r.phase);
-    out << line;
+    if (!written(i)) continue;
+    capacity += (kMaxNumberChars + 1) * (base::kLogColumns.size() - 1) +
+                std::char_traits<char>::length(log[i].phase) + 1;
   }
+  std::string text;
+  text.reserve(capacity);
+  auto out = std::back_inserter(text);
+  fmt::format_to(out, "{}\n", fmt::join(base::kLogColumns, ","));
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    if (!written(i)) continue;
+    const sim::LogRow& r = log[i];
+    // "{}" is the shortest text that reads back as the same double: the same run gives
+    // the same bytes, and a reader gets back exactly what was logged.
+#define VTOL_LOG_FIELD_FORMAT(name) "{},"
+#define VTOL_LOG_FIELD_VALUE(name) r.name,
+    fmt::format_to(out, FMT_COMPILE(VTOL_LOG_NUMBER_COLUMNS(VTOL_LOG_FIELD_FORMAT) "{}\n"),
+                   VTOL_LOG_NUMBER_COLUMNS(VTOL_LOG_FIELD_VALUE) r.phase);
+#undef VTOL_LOG_FIELD_VALUE
+#undef VTOL_LOG_FIELD_FORMAT
+  }
+  return text;
 }
 
 nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& r) {
@@ -111,13 +125,12 @@ const std::vector<std::string>& RunFileNames() {
 void WriteRunFiles(const fs::path& dir, const sim::SimModel& model, const sim::SceneDef& scene,
                    const sim::RunResult& result, int log_every, const Provenance& provenance) {
   base::MakeDirectories(dir);
-  std::ostringstream log, schedule;
-  WriteLogCsv(log, result.log, log_every);
-  base::WriteWholeFile(dir / "log.csv", log.str());
+  base::WriteWholeFile(dir / "log.csv", FormatLogCsv(result.log, log_every));
   nlohmann::json summary = MakeSummary(scene, result);
   summary["provenance"] = ToJson(provenance);
   base::WriteWholeFile(dir / "summary.json", summary.dump(2) + "\n");
   base::WriteWholeFile(dir / "scene.toml", FormatResolvedScene(scene, model.weights));
+  std::ostringstream schedule;
   WriteScheduleCsv(schedule, result.schedule);
   base::WriteWholeFile(dir / "schedule.csv", schedule.str());
 }

@@ -4,7 +4,8 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <ostream>
+#include <string>
+#include <vector>
 
 #include "guidance/schedule.h"
 #include "io/provenance.h"
@@ -14,12 +15,10 @@
 
 namespace vtol::io {
 
-// The log's columns, in order; names carry units (docs/ARCHITECTURE.md: units in every name).
-const std::vector<std::string>& LogColumns();
-
-// Every `every`-th row, plus the last; numbers printed with round-trip precision so that
-// the same run gives the same bytes.
-void WriteLogCsv(std::ostream& out, const std::vector<sim::LogRow>& log, int every);
+// log.csv's text: the header (base/log_schema.h's columns), then every `every`-th row plus
+// the last; numbers printed with round-trip precision so that the same run gives the same
+// bytes.
+std::string FormatLogCsv(const std::vector<sim::LogRow>& log, int every);
 
 nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& result);
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "base/log_schema.h"
 #include "guidance/schedule.h"
 #include "sim/landing.h"
 #include "sim/model.h"
@@ -13,12 +14,12 @@
 
 namespace vtol::sim {
 
-// One logged instant: the state and what the stages computed from it.
+// One logged instant: the state and what the stages computed from it, a field per column
+// of log.csv, named as the column and in its order (base/log_schema.h says what each is).
 struct LogRow {
-  double t_s, x_m, z_m, h_m, vx_mps, vz_mps, theta_deg, q_dps, de_cm, dc_cm, mass_kg;
-  double vxc_mps, vzc_mps, zn_m, hn_m, vx_air_mps, vz_air_mps;
-  double xn_m;             // the nominal's range (= x_m on the range-indexed law)
-  double gear_load_N;      // runway force on the gear (touchdown runs)
+#define VTOL_LOG_ROW_FIELD(name) double name;
+  VTOL_LOG_NUMBER_COLUMNS(VTOL_LOG_ROW_FIELD)
+#undef VTOL_LOG_ROW_FIELD
   const char* phase = "";  // the nominal's phase being flown (NominalPhase::name, a
                            // literal), or kOnGroundPhase from the first runway contact
 };

@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <sstream>
 
 #include "base/checked_file.h"
 #include "io/provenance.h"
@@ -31,9 +30,7 @@ const NominalRun& Nominal() {
 }
 
 std::string LogBytes() {
-  std::ostringstream out;
-  vtol::io::WriteLogCsv(out, Nominal().result.log, 1);
-  return out.str();
+  return vtol::io::FormatLogCsv(Nominal().result.log, 1);
 }
 
 fs::path ScratchDir() {
