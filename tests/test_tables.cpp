@@ -4,22 +4,25 @@
 
 #include <cmath>
 
+#include "base/csv.h"
 #include "base/units.h"
 #include "helpers.h"
 #include "tables/breakpoints.h"
-#include "tables/csv.h"
 
 namespace vtol::test {
 namespace {
 
-using tables::CsvFile;
-using tables::ReadCsv;
+using base::CsvFile;
+
+CsvFile ReadCsv(const std::filesystem::path& path) {
+  return base::ReadCsv(path, "table file");
+}
 
 // The printed value in `column` of the row whose first field is `key`.
 double Printed(const CsvFile& csv, const std::string& key, std::size_t column,
                std::size_t key_col = 0) {
   for (const auto& row : csv.rows) {
-    if (row.fields[key_col] == key) return tables::ParseNumber(csv, row, column);
+    if (row.fields[key_col] == key) return base::ParseNumber(csv, row, column);
   }
   ADD_FAILURE() << "no row " << key << " in " << csv.path;
   return NAN;

@@ -2,6 +2,7 @@
 # way outputs are written (output_set.h); it links nothing but the standard library.
 add_library(vtol_base STATIC
   checked_file.cpp
+  csv.cpp
   executables.cpp
   manifest.cpp
   output_set.cpp

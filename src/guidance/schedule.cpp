@@ -1,17 +1,17 @@
 #include "guidance/schedule.h"
 
+#include "base/csv.h"
 #include "tables/breakpoints.h"
-#include "tables/csv.h"
 
 namespace vtol::guidance {
 
 GuidanceSchedule GuidanceSchedule::LoadTable3(const std::filesystem::path& path) {
-  const tables::CsvFile csv = tables::ReadCsv(path);
-  tables::RequireHeader(
-      csv, {"x [m]", "z_n [m]", "Vxcn [m/s]", "Vzcn [m/s]", "C_Vx [1/s]", "C_Vz [1/s]"});
+  const base::CsvFile csv = base::ReadCsv(path, "table file");
+  base::RequireHeader(csv,
+                      {"x [m]", "z_n [m]", "Vxcn [m/s]", "Vzcn [m/s]", "C_Vx [1/s]", "C_Vz [1/s]"});
   std::vector<GuidancePoint> points;
-  for (const tables::CsvRow& row : csv.rows) {
-    auto num = [&](std::size_t c) { return tables::ParseNumber(csv, row, c); };
+  for (const base::CsvRow& row : csv.rows) {
+    auto num = [&](std::size_t c) { return base::ParseNumber(csv, row, c); };
     points.push_back({num(0), num(1), num(2), num(3), num(4), num(5)});
   }
   return FromPoints(std::move(points), path);

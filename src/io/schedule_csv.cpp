@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "tables/csv.h"
+#include "base/csv.h"
 
 namespace vtol::io {
 namespace {
@@ -21,11 +21,11 @@ void WriteScheduleCsv(std::ostream& out, const guidance::GuidanceSchedule& sched
 }
 
 guidance::GuidanceSchedule ReadScheduleCsv(const std::filesystem::path& path) {
-  const tables::CsvFile csv = tables::ReadCsv(path);
-  tables::RequireHeader(csv, kColumns);
+  const base::CsvFile csv = base::ReadCsv(path, "schedule file");
+  base::RequireHeader(csv, kColumns);
   std::vector<guidance::GuidancePoint> points;
-  for (const tables::CsvRow& row : csv.rows) {
-    auto at = [&](std::size_t c) { return tables::ParseNumber(csv, row, c); };
+  for (const base::CsvRow& row : csv.rows) {
+    auto at = [&](std::size_t c) { return base::ParseNumber(csv, row, c); };
     points.push_back({at(0), at(1), at(2), at(3), at(4), at(5)});
   }
   return guidance::GuidanceSchedule::FromPoints(std::move(points), path);

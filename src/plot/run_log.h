@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/run.h"
@@ -12,16 +13,17 @@ namespace vtol::plot {
 
 class RunLog {
  public:
-  // Reads log.csv. Non-finite numbers (nan, inf) are kept: a run that went non-finite is
-  // plotted up to where it did. The text column "phase" is skipped. Throws InputError naming file,
-  // line and column on a missing file, a ragged row or a field that is not a number.
+  // Reads log.csv (base/csv.h). Non-finite numbers (nan, inf) are kept: a run that went
+  // non-finite is plotted up to where it did. The text column "phase" is skipped. Throws
+  // InputError naming file, line and column on a missing file, a ragged row or a field that
+  // is not a number.
   static RunLog Read(const std::filesystem::path& csv);
 
   // The columns the plots use, from an in-memory log (e.g. `vtolsim table4`'s results).
   static RunLog FromRows(const std::vector<sim::LogRow>& rows);
 
   // Throws InputError naming the source and the column when there is no such column.
-  const std::vector<double>& Column(const std::string& name) const;
+  const std::vector<double>& Column(std::string_view name) const;
   std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().size(); }
   const std::vector<std::string>& names() const { return names_; }
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
+#include "base/log_schema.h"
 #include "io/schedule_csv.h"
 #include "plot/gnuplot_script.h"
 #include "plot/schedule_series.h"
@@ -22,7 +23,7 @@ constexpr const char* kRangeLabel = "Range x [m]  (negative before touchdown)";
 
 struct Quantity {
   const char* stem;
-  const char* column;
+  std::string_view column;  // of log.csv
   Nominal nominal;
   const char* name;        // panel title
   const char* axis_label;  // with units
@@ -34,11 +35,11 @@ struct Quantity {
 
 const std::vector<Quantity>& Quantities() {
   static const std::vector<Quantity> q = {
-      {"altitude", "h_m", Nominal::kAltitude, "Altitude", "Altitude h [m]", "δh_f", "m",
-       &sim::TerminalErrors::dh_m, 10.0},
-      {"vx", "vx_mps", Nominal::kVx, "Downrange velocity", "Downrange velocity V_x [m/s]",
-       "δV_{x_f}", "m/s", &sim::TerminalErrors::dvx_mps, 1.0},
-      {"vz", "vz_mps", Nominal::kVz, "Vertical velocity",
+      {"altitude", base::log_column::h_m, Nominal::kAltitude, "Altitude", "Altitude h [m]", "δh_f",
+       "m", &sim::TerminalErrors::dh_m, 10.0},
+      {"vx", base::log_column::vx_mps, Nominal::kVx, "Downrange velocity",
+       "Downrange velocity V_x [m/s]", "δV_{x_f}", "m/s", &sim::TerminalErrors::dvx_mps, 1.0},
+      {"vz", base::log_column::vz_mps, Nominal::kVz, "Vertical velocity",
        "Vertical velocity V_z [m/s]  (+ descending)", "δV_{z_f}", "m/s",
        &sim::TerminalErrors::dvz_mps, 1.0}};
   return q;
@@ -63,9 +64,9 @@ std::string TerminalNote(const RunInfo& info, const Quantity& q) {
   return note;
 }
 
-Series OursSeries(const RunLog& log, const std::vector<std::size_t>& rows, const char* column,
+Series OursSeries(const RunLog& log, const std::vector<std::size_t>& rows, std::string_view column,
                   const std::string& title) {
-  const std::vector<double>& x = log.Column("x_m");
+  const std::vector<double>& x = log.Column(base::log_column::x_m);
   const std::vector<double>& y = log.Column(column);
   Series s{title, {}, {}, OursStyle()};
   for (const std::size_t i : rows) {
@@ -78,7 +79,7 @@ Series OursSeries(const RunLog& log, const std::vector<std::size_t>& rows, const
 Panel QuantityPanel(const RunLog& log, const std::vector<std::size_t>& rows, const RunInfo& info,
                     const guidance::GuidanceSchedule& schedule, const Quantity& q,
                     const std::string& title) {
-  const std::vector<double>& x = log.Column("x_m");
+  const std::vector<double>& x = log.Column(base::log_column::x_m);
   const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
   const std::string ours =
       info.report_run > 0 ? fmt::format("run {} (vtolsim)", info.report_run) : "vtolsim";

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
+#include "base/log_schema.h"
 #include "plot/gnuplot_script.h"
 #include "plot/schedule_series.h"
 #include "plot/write_figures.h"
@@ -144,7 +145,7 @@ Figure ContactSheet(const std::vector<Table4Run>& runs,
   // One range for every panel, so the runs compare at a glance.
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo;
   for (const Table4Run* r : drawn) {
-    const auto& x = r->log->Column("x_m");
+    const auto& x = r->log->Column(base::log_column::x_m);
     const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
     x_lo = std::min(x_lo, *lo);
     x_hi = std::max(x_hi, *hi);
@@ -160,8 +161,8 @@ Figure ContactSheet(const std::vector<Table4Run>& runs,
     p.key = "off";
     p.series.push_back(NominalSeries(schedule, Nominal::kAltitude, x_lo, x_hi, "nominal"));
     Series ours{"vtolsim", {}, {}, OursStyle()};
-    const auto& x = r.log->Column("x_m");
-    const auto& h = r.log->Column("h_m");
+    const auto& x = r.log->Column(base::log_column::x_m);
+    const auto& h = r.log->Column(base::log_column::h_m);
     for (const std::size_t i : ThinnedRows(r.log->rows(), kSheetPoints)) {
       ours.x.push_back(x[i]);
       ours.y.push_back(h[i]);

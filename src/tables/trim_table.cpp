@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <numeric>
 
+#include "base/csv.h"
 #include "base/input_error.h"
 #include "base/units.h"
 #include "tables/breakpoints.h"
-#include "tables/csv.h"
 
 namespace vtol::tables {
 namespace {
@@ -61,12 +61,12 @@ struct FileRows {
 
 FileRows LoadOneRateOfDescent(const std::filesystem::path& path) {
   using namespace units;
-  const CsvFile csv = ReadCsv(path);
-  RequireHeader(csv, kColumns);
+  const base::CsvFile csv = base::ReadCsv(path, "table file");
+  base::RequireHeader(csv, kColumns);
   FileRows out;
-  for (const CsvRow& row : csv.rows) {
+  for (const base::CsvRow& row : csv.rows) {
     std::array<double, 21> v{};
-    for (std::size_t c = 0; c < v.size(); ++c) v[c] = ParseNumber(csv, row, c);
+    for (std::size_t c = 0; c < v.size(); ++c) v[c] = base::ParseNumber(csv, row, c);
     const double rod_mps = v[0] * kMpsPerFpm;
     if (&row == &csv.rows.front()) {
       out.descent_rate_mps = rod_mps;

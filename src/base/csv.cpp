@@ -1,0 +1,151 @@
+#include "base/csv.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+#include "base/checked_file.h"
+#include "base/input_error.h"
+
+namespace vtol::base {
+namespace {
+
+// The whole file in one read: a 4 MB log is split in place, never copied line by line.
+std::string ReadBytes(const std::filesystem::path& path, std::string_view what) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) {
+    throw InputError(path, 0,
+                     "cannot open the " + std::string(what) + " (" + SystemMessage(errno) + ")");
+  }
+  std::string bytes;
+  std::error_code ignored;  // a size unknown (a pipe) just means no reservation
+  const auto size = std::filesystem::file_size(path, ignored);
+  if (!ignored) bytes.reserve(static_cast<std::size_t>(size));
+  char chunk[1 << 16];
+  std::size_t n = 0;
+  while ((n = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.append(chunk, n);
+  const bool failed = std::ferror(file) != 0;
+  const int error = errno;
+  std::fclose(file);
+  if (failed) {
+    throw InputError(path, 0,
+                     "cannot read the " + std::string(what) + " (" + SystemMessage(error) + ")");
+  }
+  return bytes;
+}
+
+std::string_view Trimmed(std::string_view s) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+// Fields of one line, trimmed; a pair of double quotes around a field is dropped (a log
+// edited in a spreadsheet). "a,b," has three fields, the last empty.
+void SplitFields(std::string_view line, std::vector<std::string_view>* fields) {
+  fields->clear();
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    std::string_view field = Trimmed(line.substr(start, comma - start));
+    if (field.size() >= 2 && field.front() == '"' && field.back() == '"') {
+      field = field.substr(1, field.size() - 2);
+    }
+    fields->push_back(field);
+    if (comma == std::string_view::npos) return;
+    start = comma + 1;
+  }
+}
+
+// from_chars, which is locale-free and exact, plus the leading '+' it does not take.
+bool ParseDouble(std::string_view text, double* value) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (text.empty()) return false;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), *value);
+  return error == std::errc() && end == text.data() + text.size();
+}
+
+}  // namespace
+
+std::optional<std::size_t> CsvFile::FindColumn(std::string_view name) const {
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    if (header[c] == name) return c;
+  }
+  return std::nullopt;
+}
+
+CsvFile ReadCsv(const std::filesystem::path& path, std::string_view what, CsvRows rows) {
+  CsvFile csv;
+  csv.path = path;
+  csv.text = std::make_shared<const std::string>(ReadBytes(path, what));
+  const std::string_view text = *csv.text;
+  std::vector<std::string_view> fields;
+  int line_number = 0;
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t newline = text.find('\n', start);
+    const std::string_view line = text.substr(start, newline - start);
+    start = newline == std::string_view::npos ? text.size() : newline + 1;
+    ++line_number;
+    if (Trimmed(line).empty()) continue;
+    SplitFields(line, &fields);
+    if (csv.header.empty()) {
+      csv.header = fields;
+      continue;
+    }
+    if (fields.size() != csv.header.size()) {
+      throw InputError(path, line_number,
+                       "expected " + std::to_string(csv.header.size()) + " fields, found " +
+                           std::to_string(fields.size()));
+    }
+    csv.rows.push_back({line_number, fields});
+  }
+  if (csv.header.empty()) {
+    throw InputError(path, 0, "the " + std::string(what) + " is empty (no header line)");
+  }
+  if (rows == CsvRows::kAtLeastOne && csv.rows.empty()) {
+    throw InputError(path, 0, "the " + std::string(what) + " has a header but no rows");
+  }
+  return csv;
+}
+
+void RequireHeader(const CsvFile& csv, const std::vector<std::string>& expected) {
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    if (i >= csv.header.size() || csv.header[i] != expected[i]) {
+      const std::string found(i < csv.header.size() ? csv.header[i] : std::string_view());
+      throw InputError(csv.path, 1,
+                       "column " + std::to_string(i + 1) + " should be '" + expected[i] +
+                           "', found '" + found + "'");
+    }
+  }
+  if (csv.header.size() != expected.size()) {
+    throw InputError(csv.path, 1,
+                     "expected " + std::to_string(expected.size()) + " columns, found " +
+                         std::to_string(csv.header.size()));
+  }
+}
+
+double ParseNumber(const CsvFile& csv, const CsvRow& row, std::size_t column) {
+  const std::string_view text = row.fields.at(column);
+  double value = 0;
+  if (!ParseDouble(text, &value) || !std::isfinite(value)) {
+    throw InputError(csv.path, row.line,
+                     "column '" + std::string(csv.header.at(column)) + "': '" + std::string(text) +
+                         "' is not a finite number");
+  }
+  return value;
+}
+
+double ParseNumberOrNonFinite(const CsvFile& csv, const CsvRow& row, std::size_t column) {
+  const std::string_view text = row.fields.at(column);
+  double value = 0;
+  if (!ParseDouble(text, &value)) {
+    throw InputError(csv.path, row.line,
+                     "column '" + std::string(csv.header.at(column)) + "': '" + std::string(text) +
+                         "' is not a number");
+  }
+  return value;
+}
+
+}  // namespace vtol::base

@@ -1,0 +1,56 @@
+// The one reader of comma-separated files: the tables in tables/, a run's log.csv and
+// schedule.csv, `vtolsim compare`'s compare.csv, for the simulation and the renderer alike.
+// A header row, then rows with as many fields; blank lines are skipped, fields are trimmed
+// of surrounding blanks (and of a pair of double quotes). Every error is an InputError
+// naming the file, the line and, for a field, the column.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vtol::base {
+
+struct CsvRow {
+  int line = 0;                          // 1-based line number in the file
+  std::vector<std::string_view> fields;  // views into CsvFile::text, trimmed
+};
+
+struct CsvFile {
+  std::filesystem::path path;
+  std::vector<std::string_view> header;  // views into `text`, trimmed
+  std::vector<CsvRow> rows;
+  // The file's bytes, which header and fields view: shared so that copies and moves of a
+  // CsvFile leave the views valid.
+  std::shared_ptr<const std::string> text;
+
+  // The index of the header's column `name`, if there is one.
+  std::optional<std::size_t> FindColumn(std::string_view name) const;
+};
+
+// Whether a file with a header and no data rows is an error (a table) or an empty series
+// (a log of a run that stopped at once).
+enum class CsvRows { kMayBeNone, kAtLeastOne };
+
+// Reads `path`. `what` names the kind of file in messages ("table file", "run log").
+// Throws InputError when it cannot be opened, has no header, a row's field count differs
+// from the header's, or (kAtLeastOne) it has no data rows.
+CsvFile ReadCsv(const std::filesystem::path& path, std::string_view what,
+                CsvRows rows = CsvRows::kAtLeastOne);
+
+// Throws InputError unless the header is exactly `expected`, naming the first mismatch.
+void RequireHeader(const CsvFile& csv, const std::vector<std::string>& expected);
+
+// Field `column` of `row` as a finite number; throws InputError naming file, line and
+// column otherwise.
+double ParseNumber(const CsvFile& csv, const CsvRow& row, std::size_t column);
+
+// As ParseNumber, but "nan" and "inf" are numbers too: a run that went non-finite logged
+// them, and its plots show it up to where it did.
+double ParseNumberOrNonFinite(const CsvFile& csv, const CsvRow& row, std::size_t column);
+
+}  // namespace vtol::base
