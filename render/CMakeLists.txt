@@ -32,7 +32,6 @@ add_library(vtol_render STATIC
   shader_program.cpp
   shaders.cpp
   strip_chart.cpp
-  synthetic_log.cpp
   video.cpp
   video_encoder.cpp
   ycbcr.cpp

@@ -1,9 +1,10 @@
 // FlightLog: the time series the renderer draws, read from a run's log.csv (or filled in
 // memory by a caller), and FlightSample, the state at one instant interpolated from it.
 //
-// Columns are read by name; unknown columns are ignored. Required: t_s, x_m, theta_deg and
-// h_m (or z_m, altitude = -z_m). Optional columns missing from the file are NaN and shown
-// as "--" in the overlay. Frames (report frame): x downrange, negative before touchdown;
+// Columns are read by name (base/log_schema.h, the names vtolsim writes); unknown columns
+// are ignored. Required: t_s, x_m, theta_deg and h_m (or z_m, altitude = -z_m). Optional
+// columns missing from the file are NaN, and a missing phase is "", all shown as "--" in
+// the overlay. Frames (report frame): x downrange, negative before touchdown;
 // altitude h up; V_z positive in descent; theta nose-up positive.
 #pragma once
 
@@ -40,12 +41,13 @@ struct FlightSample {
   double de_cm = 0.0;
   double dc_cm = 0.0;
   double hn_m = 0.0;
-  std::string phase;
+  std::string phase;  // "" when the log has no phase column
 };
 
-// Reads `path` (a log.csv, or a run directory containing one). Throws Error naming the
-// file, line and column for a missing file, a missing required column, a malformed or
-// non-finite number, a short row, time not increasing, or fewer than two rows.
+// Reads `path` (a log.csv, or a run directory containing one) with the shared reader
+// (base/csv.h). Throws Error naming the file, line and column for a missing file, a missing
+// required column, a malformed or non-finite number, a short row, time not increasing, or fewer
+// than two rows.
 FlightLog ReadFlightLog(const std::filesystem::path& path);
 
 // Checks an in-memory log as ReadFlightLog checks a file (equal lengths, finite required
@@ -53,12 +55,8 @@ FlightLog ReadFlightLog(const std::filesystem::path& path);
 void ValidateFlightLog(const FlightLog& log);
 
 // The state at t_s, linearly interpolated between the bracketing rows (clamped at the
-// ends). The phase is the logged label of the earlier row, or DerivePhase when absent.
+// ends). The phase is the logged label of the earlier row, or "" when the log has none: the
+// renderer shows what the log says and never guesses an approach's segments from x.
 FlightSample SampleAt(const FlightLog& log, double t_s);
-
-// The approach phase implied by position when the log has no "phase" column (vtolsim's
-// logs have one): the nominal's segments, named as vtolsim names them (level to
-// x = -3000 m, transition to -2600 m, glide to -600 m, then flare).
-std::string DerivePhase(double x_m);
 
 }  // namespace vtol::render

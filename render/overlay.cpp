@@ -18,15 +18,15 @@ const Rgba kLabel{0.7f, 0.75f, 0.82f, 1.0f};
 const Rgba kValue{1.0f, 1.0f, 1.0f, 1.0f};
 const Rgba kPhase{1.0f, 0.78f, 0.2f, 1.0f};
 
-// "final-deceleration" -> "FINAL DECELERATION".
+}  // namespace
+
 std::string PhaseLabel(std::string phase) {
+  if (phase.empty()) return "--";
   std::transform(phase.begin(), phase.end(), phase.begin(), [](unsigned char c) {
     return c == '-' ? ' ' : static_cast<char>(std::toupper(c));
   });
   return phase;
 }
-
-}  // namespace
 
 std::string FormatReading(double value, const char* format) {
   if (!std::isfinite(value)) return "--";

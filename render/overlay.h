@@ -24,6 +24,10 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
 // shows no minus sign: "-0.00" of a helicopter at rest reads as motion.
 std::string FormatReading(double value, const char* format);
 
+// The phase as the panel's header shows it: "final-deceleration" -> "FINAL DECELERATION";
+// "--" for a log without phases, as for the other channels a log may lack.
+std::string PhaseLabel(std::string phase);
+
 // The overlay's text size for a frame height: 20 px at 720 p, scaled, at least 10 px.
 float OverlayTextPx(int height_px);
 

@@ -9,8 +9,8 @@
 #include <filesystem>
 
 #include "render/frame_renderer.h"
-#include "render/synthetic_log.h"
 #include "render/video.h"
+#include "synthetic_log.h"
 
 namespace {
 

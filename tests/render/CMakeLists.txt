@@ -10,6 +10,7 @@ add_executable(render_tests
   test_render_outputs.cpp
   test_video.cpp
   test_ycbcr.cpp
+  synthetic_log.cpp  # the fixture: a nominal-looking approach made without the simulator
 )
 target_link_libraries(render_tests PRIVATE vtol_render GTest::gtest_main fmt::fmt)
 target_compile_options(render_tests PRIVATE ${VTOL_WARNINGS})

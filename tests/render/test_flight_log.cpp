@@ -50,7 +50,10 @@ TEST(FlightLog, AltitudeFromZWhenHIsAbsentAndMissingOptionalsAreNaN) {
 
 TEST(FlightLog, RejectsCorruptFilesNamingLineAndColumn) {
   ScratchDir dir;
-  EXPECT_NE(ErrorOf(dir / "missing.csv").find("no such file"), std::string::npos);
+  const std::string missing = ErrorOf(dir / "missing.csv");
+  EXPECT_NE(missing.find("missing.csv: cannot open the flight log (No such file"),
+            std::string::npos)
+      << missing;
 
   WriteText(dir / "no_x.csv", "t_s,h_m,theta_deg\n0,1,2\n1,1,2\n");
   EXPECT_NE(ErrorOf(dir / "no_x.csv").find("missing required column 'x_m'"), std::string::npos);
@@ -58,7 +61,7 @@ TEST(FlightLog, RejectsCorruptFilesNamingLineAndColumn) {
   WriteText(dir / "bad_number.csv", "t_s,x_m,h_m,theta_deg\n0,-10,5,1\n0.1,-9,abc,1\n");
   const std::string bad = ErrorOf(dir / "bad_number.csv");
   EXPECT_NE(bad.find("bad_number.csv:3"), std::string::npos) << bad;
-  EXPECT_NE(bad.find("'h_m'"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("column 'h_m': 'abc' is not a finite number"), std::string::npos) << bad;
 
   WriteText(dir / "short_row.csv", "t_s,x_m,h_m,theta_deg\n0,-10,5,1\n0.1,-9\n");
   EXPECT_NE(ErrorOf(dir / "short_row.csv").find(":3: expected 4 fields, found 2"),
@@ -90,16 +93,21 @@ TEST(FlightLog, SamplesInterpolateBetweenRowsAndClampAtTheEnds) {
   EXPECT_DOUBLE_EQ(mid.theta_deg, 2.5);
   EXPECT_DOUBLE_EQ(SampleAt(log, -5.0).x_m, -100.0);
   EXPECT_DOUBLE_EQ(SampleAt(log, 9.0).h_m, 24.0);
-  EXPECT_EQ(mid.phase, "flare");  // derived from x when the log has no phase
+  // No phase column, no phase: the renderer does not guess one approach's segments from x.
+  EXPECT_EQ(mid.phase, "");
   log.phase = {"a", "b", "c"};
   EXPECT_EQ(SampleAt(log, 1.25).phase, "b");
 }
 
-TEST(FlightLog, DerivedPhaseFollowsTheNominalSegments) {
-  EXPECT_EQ(DerivePhase(-3400.0), "level");
-  EXPECT_EQ(DerivePhase(-2800.0), "transition");
-  EXPECT_EQ(DerivePhase(-1500.0), "glide");
-  EXPECT_EQ(DerivePhase(-300.0), "flare");
+TEST(FlightLog, ReadsThePhaseColumnAsText) {
+  ScratchDir dir;
+  WriteText(dir / "log.csv",
+            "t_s,x_m,h_m,theta_deg,phase\n0,-700,40,2,glide\n1,-600,30,2,flare\n"
+            "2,-500,25,3,\"on-ground\"\n");
+  const FlightLog log = ReadFlightLog(dir / "log.csv");
+  EXPECT_EQ(log.phase, (std::vector<std::string>{"glide", "flare", "on-ground"}));
+  EXPECT_EQ(SampleAt(log, 0.5).phase, "glide");
+  EXPECT_EQ(SampleAt(log, 9.0).phase, "on-ground");
 }
 
 }  // namespace

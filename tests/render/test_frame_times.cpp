@@ -2,7 +2,7 @@
 
 #include "render/error.h"
 #include "render/frame_times.h"
-#include "render/synthetic_log.h"
+#include "synthetic_log.h"
 
 namespace vtol::render {
 namespace {

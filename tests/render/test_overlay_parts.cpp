@@ -29,6 +29,12 @@ TEST(Overlay, ReadingsRoundingToZeroHaveNoMinusSign) {
   EXPECT_EQ(FormatReading(std::nan(""), "{:.1f} m"), "--");
 }
 
+TEST(Overlay, PhaseIsTheLogsLabelOrNoneAtAll) {
+  EXPECT_EQ(PhaseLabel("final-deceleration"), "FINAL DECELERATION");
+  EXPECT_EQ(PhaseLabel("on-ground"), "ON GROUND");
+  EXPECT_EQ(PhaseLabel(""), "--");  // a log without a phase column: nothing guessed
+}
+
 TEST(Progress, ReportsFramesRateAndTimeLeft) {
   EXPECT_EQ(Progress::Format(100, 400, 10.0, false), "100/400 frames  10.0 fps  ETA 0:30");
   const std::string bar = Progress::Format(200, 400, 10.0, true);

@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "process_helpers.h"
-#include "render/synthetic_log.h"
+#include "synthetic_log.h"
 #include "test_util.h"
 
 namespace vtol::render {

@@ -12,8 +12,8 @@
 #include <iterator>
 
 #include "base/output_set.h"
-#include "render/synthetic_log.h"
 #include "render/video.h"
+#include "synthetic_log.h"
 #include "test_util.h"
 
 namespace vtol::render {
@@ -241,7 +241,9 @@ TEST_F(RenderCommand, BadOptionsExitTwo) {
   EXPECT_NE(out.find("unknown camera"), std::string::npos) << out;
   out = Render((dir_ / "missing").string() + " --video " + (dir_ / "a.mp4").string(), &code);
   EXPECT_EQ(code, 2);
-  EXPECT_NE(out.find("no such file"), std::string::npos) << out;
+  EXPECT_NE(out.find("missing: cannot open the flight log (No such file or directory)"),
+            std::string::npos)
+      << out;
   out = Render(dir_.path().string(), &code);
   EXPECT_EQ(code, 2);
   EXPECT_NE(out.find("--video"), std::string::npos) << out;
