@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "base/log_schema.h"
+
 namespace vtol::render {
 namespace {
 
@@ -62,10 +64,10 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
       {"range", FormatReading(-sample.x_m, "{:.0f} m")},
       {"altitude", FormatReading(sample.h_m, "{:.1f} m")},
       // The guidance error the strip chart is too coarse to show; none once on the gear
-      // (the nominal path ends at h = 0, the c.g. rests 2 m up). "on-ground" is vtolsim's
-      // phase name; a log without phases shows the 2 m.
+      // (the nominal path ends at h = 0, the c.g. rests 2 m up). A log without phases
+      // shows the 2 m.
       {"h \u2212 nominal",
-       FormatReading(sample.phase == "on-ground" ? std::nan("") : sample.h_m - sample.hn_m,
+       FormatReading(sample.phase == base::kOnGroundPhase ? std::nan("") : sample.h_m - sample.hn_m,
                      "{:+.2f} m")},
       {"Vx", FormatReading(sample.vx_mps, "{:.2f} m/s")},
       {"Vz (descent +)", FormatReading(sample.vz_mps, "{:+.2f} m/s")},

@@ -43,10 +43,14 @@ namespace log_column {
 #define VTOL_LOG_COLUMN_NAME(name) inline constexpr std::string_view name = #name;
 VTOL_LOG_NUMBER_COLUMNS(VTOL_LOG_COLUMN_NAME)
 #undef VTOL_LOG_COLUMN_NAME
-// The nominal's phase being flown ("level", "glide", ...), or "on-ground" from the first
+// The nominal's phase being flown ("level", "glide", ...), or kOnGroundPhase from the first
 // runway contact.
 inline constexpr std::string_view phase = "phase";
 }  // namespace log_column
+
+// The phase column's value once the gear is on the runway, whatever the approach: the
+// renderer stops showing the error to the nominal path there.
+inline constexpr const char* kOnGroundPhase = "on-ground";
 
 // Every column, in file order.
 inline constexpr std::array kLogColumns = {

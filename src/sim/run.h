@@ -24,7 +24,7 @@ struct LogRow {
                            // literal), or kOnGroundPhase from the first runway contact
 };
 
-inline constexpr const char* kOnGroundPhase = "on-ground";
+inline constexpr const char* kOnGroundPhase = base::kOnGroundPhase;
 
 // Seconds each control spent on each travel limit, and each guidance command on its limit.
 struct LimitTimes {
