@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "base/log_schema.h"
+
 namespace vtol::render {
 namespace {
 
@@ -18,15 +20,15 @@ const Rgba kLabel{0.7f, 0.75f, 0.82f, 1.0f};
 const Rgba kValue{1.0f, 1.0f, 1.0f, 1.0f};
 const Rgba kPhase{1.0f, 0.78f, 0.2f, 1.0f};
 
-// "final-deceleration" -> "FINAL DECELERATION".
+}  // namespace
+
 std::string PhaseLabel(std::string phase) {
+  if (phase.empty()) return "--";
   std::transform(phase.begin(), phase.end(), phase.begin(), [](unsigned char c) {
     return c == '-' ? ' ' : static_cast<char>(std::toupper(c));
   });
   return phase;
 }
-
-}  // namespace
 
 std::string FormatReading(double value, const char* format) {
   if (!std::isfinite(value)) return "--";
@@ -62,10 +64,10 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
       {"range", FormatReading(-sample.x_m, "{:.0f} m")},
       {"altitude", FormatReading(sample.h_m, "{:.1f} m")},
       // The guidance error the strip chart is too coarse to show; none once on the gear
-      // (the nominal path ends at h = 0, the c.g. rests 2 m up). "on-ground" is vtolsim's
-      // phase name; a log without phases shows the 2 m.
+      // (the nominal path ends at h = 0, the c.g. rests 2 m up). A log without phases
+      // shows the 2 m.
       {"h \u2212 nominal",
-       FormatReading(sample.phase == "on-ground" ? std::nan("") : sample.h_m - sample.hn_m,
+       FormatReading(sample.phase == base::kOnGroundPhase ? std::nan("") : sample.h_m - sample.hn_m,
                      "{:+.2f} m")},
       {"Vx", FormatReading(sample.vx_mps, "{:.2f} m/s")},
       {"Vz (descent +)", FormatReading(sample.vz_mps, "{:+.2f} m/s")},
