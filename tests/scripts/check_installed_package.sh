@@ -18,9 +18,10 @@ echo "example: $out"
 [[ $out == reached-stop* ]] || { echo "the example did not reach start-flare" >&2; exit 1; }
 
 # The example links the flight core and the base, nothing of io, plot or the renderer.
-nm -C "$work/example/fly_high_start" | grep -q 'vtol::sim::RunScene' || {
+nm -C "$work/example/fly_high_start" >"$work/symbols"  # (grep -q on a pipe would SIGPIPE nm)
+grep -q 'vtol::sim::RunScene' "$work/symbols" || {
   echo "the example's symbols are not readable" >&2; exit 1; }
-if nm -C "$work/example/fly_high_start" | grep -qE 'vtol::(io|plot|render)::'; then
+if grep -qE 'vtol::(io|plot|render)::' "$work/symbols"; then
   echo "the example linked more than vtolsim::core" >&2
   exit 1
 fi
@@ -36,7 +37,8 @@ grep -q "\"data_dir\": \"$work/moved/share/vtolsim\"" "$work/run/summary.json" |
   grep data_dir "$work/run/summary.json" >&2
   exit 1
 }
-if strings "$work/moved/bin/vtolsim" | grep -qF "$src"; then
+strings "$work/moved/bin/vtolsim" >"$work/strings"
+if grep -qF "$src" "$work/strings"; then
   echo "the installed vtolsim has the source path $src compiled in" >&2
   exit 1
 fi
