@@ -25,25 +25,35 @@ std::string SystemMessage(int error) {
   return std::strerror(error);
 }
 
-void WriteWholeFile(const std::filesystem::path& path, std::string_view bytes) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) Fail("create", path, errno);
+CheckedFile::CheckedFile(const std::filesystem::path& path) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) Fail("create", path, errno);
+}
+
+CheckedFile::~CheckedFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void CheckedFile::Write(std::string_view bytes) {
   while (!bytes.empty()) {
-    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = n < 0 ? errno : ENOSPC;  // a zero-byte write means no room
-      ::close(fd);
-      Fail("write", path, error);
-    }
+    if (n <= 0) Fail("write", path_, n < 0 ? errno : ENOSPC);  // zero bytes: no room
     bytes.remove_prefix(static_cast<std::size_t>(n));
   }
-  if (::fsync(fd) != 0) {
-    const int error = errno;
-    ::close(fd);
-    Fail("write", path, error);
-  }
-  if (::close(fd) != 0) Fail("write", path, errno);
+}
+
+void CheckedFile::Close() {
+  if (::fsync(fd_) != 0) Fail("write", path_, errno);
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) Fail("write", path_, errno);
+}
+
+void WriteWholeFile(const std::filesystem::path& path, std::string_view bytes) {
+  CheckedFile file(path);
+  file.Write(bytes);
+  file.Close();
 }
 
 void SyncFile(const std::filesystem::path& path) {

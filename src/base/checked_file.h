@@ -8,6 +8,24 @@
 
 namespace vtol::base {
 
+// A file written piece by piece, for text too large to build whole in memory first (a
+// log of millions of rows). Every call throws OutputFailed naming the path and the
+// system's reason; the destructor closes a file that Close() did not reach.
+class CheckedFile {
+ public:
+  explicit CheckedFile(const std::filesystem::path& path);  // creates or truncates it
+  ~CheckedFile();
+  CheckedFile(const CheckedFile&) = delete;
+  CheckedFile& operator=(const CheckedFile&) = delete;
+
+  void Write(std::string_view bytes);
+  void Close();  // fsync, then close
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
+
 // Creates (or truncates) `path` and writes `bytes`; fsyncs and closes it. Throws
 // OutputFailed naming the path and the system's reason.
 void WriteWholeFile(const std::filesystem::path& path, std::string_view bytes);

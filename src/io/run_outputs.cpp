@@ -26,37 +26,34 @@ nlohmann::json ErrorsJson(const sim::TerminalErrors& e) {
 
 }  // namespace
 
-std::string FormatLogCsv(const std::vector<sim::LogRow>& log, int every) {
-  const auto written = [&](std::size_t i) {
-    return i % static_cast<std::size_t>(every) == 0 || i + 1 == log.size();
-  };
-  // Reserved once for the longest the rows can be, so that the text never grows (a copy
-  // and fresh pages per doubling); pages beyond the end written are never touched.
-  constexpr std::size_t kMaxNumberChars = 24;  // "-1.2345678901234567e-308"
-  std::size_t capacity = 0;
-  for (const std::string_view column : base::kLogColumns) capacity += column.size() + 1;
+void WriteLogCsv(const fs::path& path, const std::vector<sim::LogRow>& log, int every) {
+  // Formatted a block at a time into one buffer that stays in the cache, and written as it
+  // fills: the text of a long run (3.9 MB for the nominal) is never held whole, and no
+  // fresh memory is touched for it.
+  constexpr std::size_t kBlockBytes = 1 << 16;
+  base::CheckedFile file(path);
+  fmt::memory_buffer text;
+  text.reserve(2 * kBlockBytes);
+  fmt::format_to(std::back_inserter(text), "{}\n", fmt::join(base::kLogColumns, ","));
   for (std::size_t i = 0; i < log.size(); ++i) {
-    if (!written(i)) continue;
-    capacity += (kMaxNumberChars + 1) * (base::kLogColumns.size() - 1) +
-                std::char_traits<char>::length(log[i].phase) + 1;
-  }
-  std::string text;
-  text.reserve(capacity);
-  auto out = std::back_inserter(text);
-  fmt::format_to(out, "{}\n", fmt::join(base::kLogColumns, ","));
-  for (std::size_t i = 0; i < log.size(); ++i) {
-    if (!written(i)) continue;
+    if (i % static_cast<std::size_t>(every) != 0 && i + 1 != log.size()) continue;
     const sim::LogRow& r = log[i];
     // "{}" is the shortest text that reads back as the same double: the same run gives
     // the same bytes, and a reader gets back exactly what was logged.
 #define VTOL_LOG_FIELD_FORMAT(name) "{},"
 #define VTOL_LOG_FIELD_VALUE(name) r.name,
-    fmt::format_to(out, FMT_COMPILE(VTOL_LOG_NUMBER_COLUMNS(VTOL_LOG_FIELD_FORMAT) "{}\n"),
+    fmt::format_to(std::back_inserter(text),
+                   FMT_COMPILE(VTOL_LOG_NUMBER_COLUMNS(VTOL_LOG_FIELD_FORMAT) "{}\n"),
                    VTOL_LOG_NUMBER_COLUMNS(VTOL_LOG_FIELD_VALUE) r.phase);
 #undef VTOL_LOG_FIELD_VALUE
 #undef VTOL_LOG_FIELD_FORMAT
+    if (text.size() >= kBlockBytes) {
+      file.Write({text.data(), text.size()});
+      text.clear();
+    }
   }
-  return text;
+  file.Write({text.data(), text.size()});
+  file.Close();
 }
 
 nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& r) {
@@ -125,7 +122,7 @@ const std::vector<std::string>& RunFileNames() {
 void WriteRunFiles(const fs::path& dir, const sim::SimModel& model, const sim::SceneDef& scene,
                    const sim::RunResult& result, int log_every, const Provenance& provenance) {
   base::MakeDirectories(dir);
-  base::WriteWholeFile(dir / "log.csv", FormatLogCsv(result.log, log_every));
+  WriteLogCsv(dir / "log.csv", result.log, log_every);
   nlohmann::json summary = MakeSummary(scene, result);
   summary["provenance"] = ToJson(provenance);
   base::WriteWholeFile(dir / "summary.json", summary.dump(2) + "\n");

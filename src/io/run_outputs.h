@@ -15,10 +15,10 @@
 
 namespace vtol::io {
 
-// log.csv's text: the header (base/log_schema.h's columns), then every `every`-th row plus
-// the last; numbers printed with round-trip precision so that the same run gives the same
-// bytes.
-std::string FormatLogCsv(const std::vector<sim::LogRow>& log, int every);
+// Writes log.csv to `path` (base::CheckedFile): the header (base/log_schema.h's columns),
+// then every `every`-th row plus the last; numbers printed with round-trip precision so
+// that the same run gives the same bytes.
+void WriteLogCsv(const std::filesystem::path& path, const std::vector<sim::LogRow>& log, int every);
 
 nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& result);
 

@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "base/checked_file.h"
 #include "io/provenance.h"
@@ -29,10 +31,6 @@ const NominalRun& Nominal() {
   return run;
 }
 
-std::string LogBytes() {
-  return vtol::io::FormatLogCsv(Nominal().result.log, 1);
-}
-
 fs::path ScratchDir() {
   const fs::path dir =
       fs::temp_directory_path() / ("vtol_bench_outputs." + std::to_string(getpid()));
@@ -40,14 +38,26 @@ fs::path ScratchDir() {
   return dir;
 }
 
-// log.csv's bytes made in memory: the formatting, no file.
-void BM_FormatLogCsv(benchmark::State& state) {
-  Nominal();
-  std::size_t bytes = 0;
-  for (auto _ : state) bytes = LogBytes().size();
-  state.counters["MB"] = static_cast<double>(bytes) / 1e6;
+// log.csv's bytes, as io::WriteLogCsv writes them.
+std::string LogBytes() {
+  const fs::path dir = ScratchDir();
+  vtol::io::WriteLogCsv(dir / "log.csv", Nominal().result.log, 1);
+  std::ifstream in(dir / "log.csv", std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  fs::remove_all(dir);
+  return bytes.str();
 }
-BENCHMARK(BM_FormatLogCsv)->Unit(benchmark::kMillisecond);
+
+// log.csv formatted and written, fsync included.
+void BM_WriteLogCsv(benchmark::State& state) {
+  Nominal();
+  const fs::path dir = ScratchDir();
+  for (auto _ : state) vtol::io::WriteLogCsv(dir / "log.csv", Nominal().result.log, 1);
+  state.counters["MB"] = static_cast<double>(fs::file_size(dir / "log.csv")) / 1e6;
+  fs::remove_all(dir);
+}
+BENCHMARK(BM_WriteLogCsv)->Unit(benchmark::kMillisecond);
 
 // The four files of the run directory, as `vtolsim run --no-plots` writes them.
 void BM_WriteRunFiles(benchmark::State& state) {
