@@ -72,7 +72,7 @@ void WriteCompareCsv(const fs::path& path, const sim::RangeComparison& c) {
 }
 
 int Compare(const CompareOptions& o) {
-  sim::SceneDef base = io::LoadScene(o.scene_path);
+  sim::SceneDef base = io::LoadScene(o.scene_path, o.overrides.settings);
   o.overrides.ApplyTo(base);
   const fs::path data_dir = o.data.Resolve();
   const sim::SimModel model = sim::LoadModel(data_dir);

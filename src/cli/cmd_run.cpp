@@ -71,7 +71,7 @@ void PrintResult(const sim::SceneDef& scene, const sim::RunResult& r) {
 }
 
 int Run(const RunOptions& o) {
-  sim::SceneDef scene = io::LoadScene(o.scene_path);
+  sim::SceneDef scene = io::LoadScene(o.scene_path, o.overrides.settings);
   o.overrides.ApplyTo(scene);
   const fs::path data_dir = o.data.Resolve();
   const sim::SimModel model = sim::LoadModel(data_dir);

@@ -16,6 +16,11 @@
 namespace vtol::cli {
 
 void SceneOverrides::AddTo(CLI::App* cmd, bool with_model) {
+  cmd->add_option("--set", settings,
+                  "Override any scene key, KEY=VALUE with the scene file's dotted key: "
+                  "--set initial.altitude_offset_m=50 --set aero.trim_velocity=air (checked "
+                  "as in the file; `vtolsim scene-keys` lists the numeric keys)")
+      ->allow_extra_args(false);
   if (with_model) {
     cmd->add_option("--model", model,
                     "Plant: 'rigid' (ODE body, FCS, near-trim aero; default), 'point-mass' "

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "base/output_set.h"
 #include "sim/model.h"
@@ -16,8 +17,9 @@ namespace vtol::cli {
 
 // Overrides of a scene's settings from the command line.
 struct SceneOverrides {
-  std::string trim_velocity;  // "", "inertial" or "air"
-  std::string model;          // "", "rigid", "point-mass" or "point-mass-lag"
+  std::vector<std::string> settings;  // --set KEY=VALUE, applied as the scene is read
+  std::string trim_velocity;          // "", "inertial" or "air"
+  std::string model;                  // "", "rigid", "point-mass" or "point-mass-lag"
   std::optional<double> lag_s;
   std::optional<double> dt_s;
   std::string schedule;  // "", "table3" or "synthesized"

@@ -16,6 +16,10 @@
 namespace vtol::io {
 namespace {
 
+// The keys that --set settings gave, and the setting each came from: an error in one names
+// the setting, not the file.
+using SettingOrigins = std::map<std::string, std::string>;
+
 int LineOf(const toml::node& n) {
   return static_cast<int>(n.source().begin.line);
 }
@@ -26,8 +30,8 @@ class TableReader {
  public:
   // With `keys`, every numeric key read is also described there (SceneKeys()).
   TableReader(const toml::table& table, const std::filesystem::path& file, std::string prefix,
-              std::vector<SceneKey>* keys = nullptr)
-      : table_(table), file_(file), prefix_(std::move(prefix)), keys_(keys) {}
+              std::vector<SceneKey>* keys = nullptr, const SettingOrigins* origins = nullptr)
+      : table_(table), file_(file), prefix_(std::move(prefix)), keys_(keys), origins_(origins) {}
 
   double Number(const std::string& key, double fallback, const Range& range) {
     Describe(key, fallback, range);
@@ -112,6 +116,11 @@ class TableReader {
 
   [[noreturn]] void Fail(const toml::node& n, const std::string& key,
                          const std::string& reason) const {
+    const auto setting =
+        origins_ ? origins_->find(prefix_ + key) : SettingOrigins::const_iterator();
+    if (origins_ && setting != origins_->end()) {
+      throw InputError(setting->second + ": '" + prefix_ + key + "' " + reason);
+    }
     throw InputError(file_, LineOf(n), "'" + prefix_ + key + "' " + reason);
   }
 
@@ -129,9 +138,56 @@ class TableReader {
   const std::filesystem::path& file_;
   std::string prefix_;
   std::vector<SceneKey>* keys_;
+  const SettingOrigins* origins_;
   std::set<std::string> used_;
   toml::table empty_;
 };
+
+// Puts KEY=VALUE settings (the scene file's dotted keys: "initial.mass_factor=1.1",
+// "aero.trim_velocity=air") into the parsed file, as if it had said so, so that the reader
+// checks them as it checks the file's own keys. A VALUE that is not a TOML value is a
+// string.
+SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& settings) {
+  SettingOrigins origins;
+  for (const std::string& setting : settings) {
+    const std::string origin = "--set " + setting;
+    const auto eq = setting.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError(origin + ": expected KEY=VALUE, e.g. initial.mass_factor=1.1");
+    }
+    const std::string key = setting.substr(0, eq), text = setting.substr(eq + 1);
+    toml::table value;
+    try {
+      value = toml::parse("v = " + text, origin);
+    } catch (const toml::parse_error&) {
+      // A bare word (aero.trim_velocity=air): the string itself, quoted for TOML.
+      std::string quoted = "\"";
+      for (const char c : text) {
+        if (c == '"' || c == '\\') quoted += '\\';
+        quoted += c;
+      }
+      try {
+        value = toml::parse("v = " + quoted + "\"", origin);
+      } catch (const toml::parse_error& e) {
+        throw InputError(origin + ": not a value: " + std::string(e.description()));
+      }
+    }
+    toml::table* table = &root;
+    std::string leaf = key;
+    if (const auto dot = key.find('.'); dot != std::string::npos) {
+      const std::string section = key.substr(0, dot);
+      leaf = key.substr(dot + 1);
+      if (!root.contains(section)) root.insert(section, toml::table{});
+      table = root.get(section)->as_table();
+      if (!table || leaf.empty() || leaf.find('.') != std::string::npos) {
+        throw InputError(origin + ": '" + key + "' is not a scene key (see vtolsim scene-keys)");
+      }
+    }
+    table->insert_or_assign(leaf, *value.get("v"));
+    origins[key] = origin;
+  }
+  return origins;
+}
 
 // The numeric keys of `section` (scene_schema.h), read into `d`; a key the file does not
 // set keeps SceneDef's default.
@@ -148,22 +204,23 @@ void ReadNumbers(TableReader& table, std::string_view section, sim::SceneDef& d)
 }
 
 sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& file,
-                        std::vector<SceneKey>* keys = nullptr) {
+                        std::vector<SceneKey>* keys = nullptr,
+                        const SettingOrigins* origins = nullptr) {
   sim::SceneDef d;  // the defaults (sim/scene.h)
-  TableReader top(root, file, "", keys);
+  TableReader top(root, file, "", keys, origins);
   d.name = top.String("name", file.stem().string());
   d.description = top.String("description", d.description);
   d.report_run = top.Integer("run", d.report_run, 0, 999);
 
-  TableReader initial(top.Table("initial"), file, "initial.", keys);
+  TableReader initial(top.Table("initial"), file, "initial.", keys, origins);
   ReadNumbers(initial, "initial", d);
   initial.RejectUnknownKeys();
 
-  TableReader wind(top.Table("wind"), file, "wind.", keys);
+  TableReader wind(top.Table("wind"), file, "wind.", keys, origins);
   ReadNumbers(wind, "wind", d);
   wind.RejectUnknownKeys();
 
-  TableReader aero(top.Table("aero"), file, "aero.", keys);
+  TableReader aero(top.Table("aero"), file, "aero.", keys, origins);
   d.aero.trim_velocity = ParseTrimVelocity(
       aero.Choice("trim_velocity", ToString(d.aero.trim_velocity), {"inertial", "air"}));
   d.aero.trim_force_mass = aero.Choice("trim_force_mass", ToString(d.aero.trim_force_mass),
@@ -172,7 +229,7 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
                                : aero::TrimForceMass::kReference;
   aero.RejectUnknownKeys();
 
-  TableReader guid(top.Table("guidance"), file, "guidance.", keys);
+  TableReader guid(top.Table("guidance"), file, "guidance.", keys, origins);
   d.guidance.schedule =
       guid.Choice("schedule", ToString(d.guidance.schedule), {"table3", "synthesized"}) == "table3"
           ? sim::SceneDef::Guidance::Schedule::kTable3
@@ -180,11 +237,11 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
   ReadNumbers(guid, "guidance", d);
   guid.RejectUnknownKeys();
 
-  TableReader nom(top.Table("nominal"), file, "nominal.", keys);
+  TableReader nom(top.Table("nominal"), file, "nominal.", keys, origins);
   ReadNumbers(nom, "nominal", d);
   nom.RejectUnknownKeys();
 
-  TableReader simt(top.Table("sim"), file, "sim.", keys);
+  TableReader simt(top.Table("sim"), file, "sim.", keys, origins);
   d.sim.stop =
       simt.Choice("stop", ToString(d.sim.stop), {"start-flare", "touchdown"}) == "touchdown"
           ? sim::SceneDef::Sim::Stop::kTouchdown
@@ -195,29 +252,35 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
   simt.RejectUnknownKeys();
 
   // Each value is in its range; together they may still not be flyable. Name the keys at
-  // fault that this file set, at the first one's line.
+  // fault that this file (or a --set) set, at the first one's line (or setting).
   if (const auto problem = FindConsistencyProblem(d)) {
     const std::map<std::string, const TableReader*> readers = {{"initial", &initial},
                                                                {"wind", &wind},
                                                                {"guidance", &guid},
                                                                {"nominal", &nom},
                                                                {"sim", &simt}};
-    std::string set;
+    std::string set, setting;
     int line = 0;
     for (const std::string& key : problem->keys) {
       const auto dot = key.find('.');
-      const int l = readers.at(key.substr(0, dot))->LineOfKey(key.substr(dot + 1));
-      if (!l) continue;
+      const auto from_setting = origins ? origins->find(key) : SettingOrigins::const_iterator();
+      const bool by_setting = origins && from_setting != origins->end();
+      const int l = by_setting ? 0 : readers.at(key.substr(0, dot))->LineOfKey(key.substr(dot + 1));
+      if (!by_setting && !l) continue;
       set += (set.empty() ? "" : ", ") + key;
+      if (by_setting && setting.empty()) setting = from_setting->second;
       line = line ? line : l;
     }
     if (set.empty()) {
       for (const std::string& key : problem->keys) set += (set.empty() ? "" : ", ") + key;
     }
+    if (!setting.empty()) {
+      throw InputError(setting + ": '" + set + "': " + problem->reason);
+    }
     throw InputError(file, line, fmt::format("'{}': {}", set, problem->reason));
   }
 
-  TableReader expect(top.Table("expect"), file, "expect.", keys);
+  TableReader expect(top.Table("expect"), file, "expect.", keys, origins);
   const auto dh = expect.OptionalNumber("dh_m");
   const auto dvx = expect.OptionalNumber("dvx_mps");
   const auto dvz = expect.OptionalNumber("dvz_mps");
@@ -283,7 +346,8 @@ const char* ToString(plant::PlantModel m) {
   return "?";
 }
 
-sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin) {
+sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin,
+                         const std::vector<std::string>& settings) {
   toml::table root;
   try {
     root = toml::parse(toml_text, origin.string());
@@ -291,27 +355,30 @@ sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path
     throw InputError(origin, static_cast<int>(e.source().begin.line),
                      "malformed TOML: " + std::string(e.description()));
   }
-  return ReadScene(root, origin);
+  const SettingOrigins origins = ApplySettings(root, settings);
+  return ReadScene(root, origin, nullptr, &origins);
 }
 
-sim::SceneDef LoadScene(const std::filesystem::path& path) {
+sim::SceneDef LoadScene(const std::filesystem::path& path,
+                        const std::vector<std::string>& settings) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open scene file");
   std::ostringstream text;
   text << in.rdbuf();
-  return ParseScene(text.str(), path);
+  return ParseScene(text.str(), path, settings);
 }
 
 }  // namespace vtol::io
 
 namespace vtol::io {
 
-std::vector<sim::SceneDef> LoadReportScenes(const std::filesystem::path& dir) {
+std::vector<sim::SceneDef> LoadReportScenes(const std::filesystem::path& dir,
+                                            const std::vector<std::string>& settings) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir, 0, "not a scenes directory");
   std::vector<sim::SceneDef> scenes;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".toml") continue;
-    sim::SceneDef scene = LoadScene(entry.path());
+    sim::SceneDef scene = LoadScene(entry.path(), settings);
     if (scene.report_run > 0 && scene.expect) scenes.push_back(std::move(scene));
   }
   if (scenes.empty()) throw InputError(dir, 0, "no scene with a 'run' number and [expect]");

@@ -26,7 +26,10 @@
 
 namespace vtol::io {
 
-sim::SceneDef LoadScene(const std::filesystem::path& path);
+// `settings` are "KEY=VALUE" overrides with the file's dotted keys (--set), applied as if
+// the file had them and checked as its own keys are; an error names the setting.
+sim::SceneDef LoadScene(const std::filesystem::path& path,
+                        const std::vector<std::string>& settings = {});
 
 // A numeric key as the reader checks it: its default (none for the optional Table 2
 // overrides) and the interval it must lie in.
@@ -42,10 +45,12 @@ std::vector<SceneKey> SceneKeys();
 
 // The scenes of TR-64 Table 4 in `dir`: every *.toml with a `run` number and [expect],
 // ordered by run number. Throws InputError if there is none or one is bad.
-std::vector<sim::SceneDef> LoadReportScenes(const std::filesystem::path& dir);
+std::vector<sim::SceneDef> LoadReportScenes(const std::filesystem::path& dir,
+                                            const std::vector<std::string>& settings = {});
 
 // The same, from text (for tests and for --set style overrides); `origin` names it in errors.
-sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin);
+sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin,
+                         const std::vector<std::string>& settings = {});
 
 // "inertial" | "air"; throws InputError otherwise.
 aero::TrimVelocity ParseTrimVelocity(std::string_view text);
