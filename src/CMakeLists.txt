@@ -38,7 +38,13 @@ target_link_libraries(vtolsim_plot
   PUBLIC vtolsim_io
   PRIVATE fmt::fmt)
 
-foreach(layer IN ITEMS core io plot)
+# vtolsim::study: sweeps and Monte Carlo dispersions (its counter-based random numbers).
+vtol_layer_sources(STUDY_SOURCES study)
+add_library(vtolsim_study STATIC ${STUDY_SOURCES})
+add_library(vtolsim::study ALIAS vtolsim_study)
+target_link_libraries(vtolsim_study PUBLIC vtolsim_io)
+
+foreach(layer IN ITEMS core io plot study)
   target_compile_options(vtolsim_${layer} PRIVATE ${VTOL_WARNINGS})
   set_target_properties(vtolsim_${layer} PROPERTIES EXPORT_NAME ${layer} POSITION_INDEPENDENT_CODE ON)
 endforeach()

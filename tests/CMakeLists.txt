@@ -4,7 +4,7 @@ include(GoogleTest)
 # Every test_*.cpp here is part of the one test binary.
 file(GLOB VTOL_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 add_executable(vtol_tests helpers.cpp ${VTOL_TEST_SOURCES})
-target_link_libraries(vtol_tests PRIVATE vtolsim::plot GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(vtol_tests PRIVATE vtolsim::plot vtolsim::study GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(vtol_tests PRIVATE ${VTOL_WARNINGS})
 target_compile_definitions(vtol_tests PRIVATE
   VTOL_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}" VTOLSIM_EXE="$<TARGET_FILE:vtolsim>")

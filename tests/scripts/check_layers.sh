@@ -17,7 +17,8 @@ declare -A below=(
   [sim]="base tables aero fcs guidance plant"
   [io]="base tables aero fcs guidance plant sim"
   [plot]="base tables aero fcs guidance plant sim io"
-  [cli]="base tables aero fcs guidance plant sim io plot render"
+  [study]="base tables aero fcs guidance plant sim io"
+  [cli]="base tables aero fcs guidance plant sim io plot study render"
   [render]="base"
 )
 
@@ -34,7 +35,7 @@ check() {  # FOLDER LAYER
   done < <(grep -rHE '^#include "[a-z_]+/' "$folder" --include='*.h' --include='*.cpp' || true)
 }
 
-for layer in base tables aero fcs guidance plant sim io plot cli; do
+for layer in base tables aero fcs guidance plant sim io plot study cli; do
   check "$root/src/$layer" "$layer"
 done
 # The renderer's own sources (its asset generator and benchmark are programs of their own).
@@ -56,7 +57,7 @@ for layer in tables aero fcs guidance plant sim; do
   foreign "$layer" "toml|nlohmann|openssl|CLI|GL|assimp|Eigen|stb"
 done
 for layer in tables aero fcs guidance; do foreign "$layer" "ode"; done
-for layer in io plot; do foreign "$layer" "ode|CLI|GL|assimp"; done
+for layer in io plot study; do foreign "$layer" "ode|CLI|GL|assimp"; done
 foreign render "ode|toml|openssl|CLI"
 [ "$status" = 0 ] && echo "no layer includes one above it"
 exit "$status"

@@ -1,0 +1,34 @@
+// The random numbers of a study, counter-based: draw j of varied key k in case i is a pure
+// function of (seed, i, k, j), so a case's values do not depend on how many threads, shards
+// or other cases there are, nor on their order. The generator is Philox4x64-10 (Salmon et
+// al., "Parallel random numbers: as easy as 1, 2, 3", SC11), the bit generator numpy offers
+// as numpy.random.Philox: key (seed, i), counter (j, k, 0, 0).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace vtol::study {
+
+using PhiloxBlock = std::array<std::uint64_t, 4>;
+using PhiloxKey = std::array<std::uint64_t, 2>;
+
+// Philox4x64 with 10 rounds: the 256-bit counter encrypted under the 128-bit key.
+PhiloxBlock Philox4x64(PhiloxBlock counter, PhiloxKey key);
+
+// The draws of one case: for each varied key (by its index in the spec) a stream of
+// doubles.
+class CaseStream {
+ public:
+  CaseStream(std::uint64_t seed, std::uint64_t case_index) : key_{seed, case_index} {}
+
+  // Uniform on [0, 1): the top 53 bits of draw j's first word, times 2^-53.
+  double Uniform(std::uint64_t key_index, std::uint64_t j) const;
+  // Uniform on (0, 1]: for logarithms.
+  double UniformOpenZero(std::uint64_t key_index, std::uint64_t j) const;
+
+ private:
+  PhiloxKey key_;
+};
+
+}  // namespace vtol::study
