@@ -1,0 +1,224 @@
+#include "study/spec.h"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "base/input_error.h"
+#include "io/scene_schema.h"
+
+namespace vtol::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The largest study: a case count beyond it is a typo, not a plan.
+constexpr std::uint64_t kMaxCases = 100'000'000;
+
+int LineOf(const toml::node& n) {
+  return static_cast<int>(n.source().begin.line);
+}
+
+class SpecReader {
+ public:
+  explicit SpecReader(const fs::path& path) : path_(path) {}
+
+  [[noreturn]] void Fail(const toml::node& n, const std::string& what) const {
+    throw InputError(path_, LineOf(n), what);
+  }
+
+  double Number(const toml::node& n, const std::string& what) const {
+    double v = 0;
+    if (const auto i = n.as_integer()) {
+      v = static_cast<double>(i->get());
+    } else if (const auto f = n.as_floating_point()) {
+      v = f->get();
+    } else {
+      Fail(n, what + " must be a number");
+    }
+    if (!std::isfinite(v)) Fail(n, what + " must be finite");
+    return v;
+  }
+
+  double Field(const toml::table& t, const toml::node& owner, const std::string& key,
+               const std::string& field) const {
+    const toml::node* n = t.get(field);
+    if (!n) Fail(owner, "'" + key + "' needs " + field);
+    return Number(*n, "'" + key + "'." + field);
+  }
+
+  // A numeric scene key, not yet used in the spec.
+  void CheckKey(const std::string& key, const toml::node& n) {
+    const auto& numbers = io::SceneNumbers();
+    const bool known = std::any_of(numbers.begin(), numbers.end(),
+                                   [&](const io::SceneNumber& k) { return k.Name() == key; });
+    if (!known) Fail(n, "'" + key + "' is not a numeric scene key (see vtolsim scene-keys)");
+    if (!used_.insert(key).second) Fail(n, "'" + key + "' is varied twice");
+  }
+
+  Distribution ReadDistribution(const std::string& key, const toml::node& n) const {
+    const toml::table* t = n.as_table();
+    if (!t) Fail(n, "'" + key + "' must be a table, { dist = \"normal\", mean = 0, sd = 1 }");
+    const toml::node* dist = t->get("dist");
+    const auto name = dist && dist->as_string() ? dist->as_string()->get() : std::string();
+    Distribution d;
+    if (name == "uniform") {
+      d = MakeUniform(Field(*t, n, key, "low"), Field(*t, n, key, "high"));
+    } else if (name == "normal") {
+      d = MakeNormal(Field(*t, n, key, "mean"), Field(*t, n, key, "sd"));
+    } else if (name == "truncated-normal") {
+      d = MakeTruncatedNormal(Field(*t, n, key, "mean"), Field(*t, n, key, "sd"),
+                              Field(*t, n, key, "low"), Field(*t, n, key, "high"));
+    } else if (name == "choice") {
+      const toml::node* values = t->get("values");
+      if (!values || !values->as_array()) Fail(n, "'" + key + "' needs values = [...]");
+      std::vector<double> list;
+      for (const toml::node& v : *values->as_array()) list.push_back(Number(v, "'" + key + "'"));
+      d = MakeChoice(std::move(list));
+    } else {
+      Fail(n, "'" + key +
+                  "'.dist must be \"uniform\", \"normal\", \"truncated-normal\" or "
+                  "\"choice\"");
+    }
+    try {
+      ValidateDistribution(d, "'" + key + "'");
+    } catch (const InputError& e) {
+      Fail(n, e.what());
+    }
+    return d;
+  }
+
+  std::vector<double> ReadGridValues(const std::string& key, const toml::node& n) const {
+    const toml::table* t = n.as_table();
+    if (!t) Fail(n, "'" + key + "' must be a table, { values = [...] } or { from, to, steps }");
+    std::vector<double> values;
+    if (const toml::node* list = t->get("values")) {
+      if (!list->as_array() || list->as_array()->empty()) {
+        Fail(n, "'" + key + "'.values must be a list of numbers");
+      }
+      for (const toml::node& v : *list->as_array()) values.push_back(Number(v, "'" + key + "'"));
+      return values;
+    }
+    const double from = Field(*t, n, key, "from"), to = Field(*t, n, key, "to");
+    const double steps = Field(*t, n, key, "steps");
+    if (steps < 1 || steps != std::floor(steps) || steps > 1e6) {
+      Fail(n, "'" + key + "'.steps must be a whole number from 1 to 1000000");
+    }
+    if (steps > 1 && !(from < to)) Fail(n, "'" + key + "': from must be below to");
+    const auto count = static_cast<std::size_t>(steps);
+    for (std::size_t i = 0; i < count; ++i) {
+      // Endpoints exact; the points between evenly spaced.
+      const double t_frac = count > 1 ? static_cast<double>(i) / static_cast<double>(count - 1) : 0;
+      values.push_back(i + 1 == count && count > 1 ? to : from + (to - from) * t_frac);
+    }
+    return values;
+  }
+
+ private:
+  const fs::path& path_;
+  std::set<std::string> used_;
+};
+
+}  // namespace
+
+StudySpec LoadStudySpec(const fs::path& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(path, static_cast<int>(e.source().begin.line),
+                     "malformed TOML: " + std::string(e.description()));
+  }
+  SpecReader reader(path);
+  StudySpec spec;
+  spec.path = path;
+  for (auto&& [key, node] : root) {
+    const std::string k(key.str());
+    if (k != "base" && k != "runs" && k != "seed" && k != "vary" && k != "grid") {
+      reader.Fail(node, "'" + k + "' unknown key (base, runs, seed, [vary], [grid])");
+    }
+  }
+  const toml::node* base = root.get("base");
+  if (!base || !base->as_string()) throw InputError(path, 0, "needs base = \"SCENE.toml\"");
+  spec.base = fs::path(base->as_string()->get());
+  if (spec.base.is_relative()) spec.base = path.parent_path() / spec.base;
+  if (const toml::node* runs = root.get("runs")) {
+    const auto i = runs->as_integer();
+    if (!i || i->get() < 1) reader.Fail(*runs, "'runs' must be a whole number >= 1");
+    spec.runs = static_cast<std::uint64_t>(i->get());
+  }
+  if (const toml::node* seed = root.get("seed")) {
+    const auto i = seed->as_integer();
+    if (!i || i->get() < 0) reader.Fail(*seed, "'seed' must be a whole number >= 0");
+    spec.seed = static_cast<std::uint64_t>(i->get());
+  }
+  if (const toml::node* grid = root.get("grid")) {
+    if (!grid->as_table()) reader.Fail(*grid, "'grid' must be a table, [grid]");
+    for (auto&& [key, node] : *grid->as_table()) {
+      const std::string k(key.str());
+      reader.CheckKey(k, node);
+      spec.grid.push_back({k, reader.ReadGridValues(k, node)});
+    }
+  }
+  if (const toml::node* vary = root.get("vary")) {
+    if (!vary->as_table()) reader.Fail(*vary, "'vary' must be a table, [vary]");
+    if (!spec.runs && !vary->as_table()->empty()) {
+      reader.Fail(*vary, "[vary] draws `runs` cases: say how many (runs = N)");
+    }
+    for (auto&& [key, node] : *vary->as_table()) {
+      const std::string k(key.str());
+      reader.CheckKey(k, node);
+      spec.vary.push_back({k, reader.ReadDistribution(k, node)});
+    }
+  }
+  if (spec.grid.empty() && spec.vary.empty()) {
+    throw InputError(path, 0, "nothing is varied: give [vary] (with runs) or [grid]");
+  }
+  // The count, checked before it can overflow.
+  std::uint64_t cases = spec.runs.value_or(1);
+  for (const GridKey& g : spec.grid) {
+    if (g.values.size() > kMaxCases / cases) {
+      throw InputError(path, 0, fmt::format("more than {} cases", kMaxCases));
+    }
+    cases *= g.values.size();
+  }
+  return spec;
+}
+
+std::uint64_t CaseCount(const StudySpec& spec) {
+  std::uint64_t cases = spec.runs.value_or(1);
+  for (const GridKey& g : spec.grid) cases *= g.values.size();
+  return cases;
+}
+
+std::vector<CaseValue> CaseValues(const StudySpec& spec, std::uint64_t case_index) {
+  std::vector<CaseValue> values;
+  // Cases run through the grid points slowest and the Monte Carlo runs fastest; the last
+  // grid key varies fastest among the grid's.
+  std::uint64_t point = case_index / spec.runs.value_or(1);
+  std::vector<CaseValue> grid(spec.grid.size());
+  for (std::size_t g = spec.grid.size(); g-- > 0;) {
+    const auto& v = spec.grid[g].values;
+    grid[g] = {spec.grid[g].key, v[point % v.size()]};
+    point /= v.size();
+  }
+  values = std::move(grid);
+  // The draws depend on (seed, case) only: not on the other cases, threads or shards.
+  const CaseStream stream(spec.seed, case_index);
+  for (std::size_t k = 0; k < spec.vary.size(); ++k) {
+    values.push_back({spec.vary[k].key, Draw(spec.vary[k].distribution, stream, k)});
+  }
+  return values;
+}
+
+std::vector<std::string> CaseSettings(const std::vector<CaseValue>& values) {
+  std::vector<std::string> settings;
+  for (const CaseValue& v : values) settings.push_back(fmt::format("{}={}", v.key, v.value));
+  return settings;
+}
+
+}  // namespace vtol::study
