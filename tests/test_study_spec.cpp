@@ -108,6 +108,9 @@ TEST(StudySpec, BadSpecsAreRefusedWithFileLineAndKey) {
   EXPECT_EQ(Refusal("base = \"BASE\"\nruns = 5\n[vary]\n\"wind.wx_mps\" = { dist = \"gauss\" }\n"),
             "spec.toml:4: 'wind.wx_mps'.dist must be \"uniform\", \"normal\", "
             "\"truncated-normal\" or \"choice\"");
+  EXPECT_EQ(Refusal("base = \"BASE\"\nruns = 200000000\n[vary]\n\"wind.wx_mps\" = { dist = "
+                    "\"uniform\", low = 0, high = 1 }\n"),
+            "spec.toml: more than 100000000 cases: a typo, not a plan?");
   EXPECT_EQ(Refusal("base = \"BASE\"\nruns = 5\n"),
             "spec.toml: nothing is varied: give [vary] (with runs) or [grid]");
 }

@@ -179,11 +179,13 @@ StudySpec LoadStudySpec(const fs::path& path) {
     throw InputError(path, 0, "nothing is varied: give [vary] (with runs) or [grid]");
   }
   // The count, checked before it can overflow.
+  const auto too_many = [&] {
+    return InputError(path, 0, fmt::format("more than {} cases: a typo, not a plan?", kMaxCases));
+  };
   std::uint64_t cases = spec.runs.value_or(1);
+  if (cases > kMaxCases) throw too_many();
   for (const GridKey& g : spec.grid) {
-    if (g.values.size() > kMaxCases / cases) {
-      throw InputError(path, 0, fmt::format("more than {} cases", kMaxCases));
-    }
+    if (g.values.size() > kMaxCases / cases) throw too_many();
     cases *= g.values.size();
   }
   return spec;
