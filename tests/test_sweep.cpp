@@ -2,12 +2,12 @@
 // its independence of the number of workers, and its refusals.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "base/csv.h"
 #include "helpers.h"
 
 namespace vtol::test {
@@ -15,21 +15,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Column `name` of a cases.csv, as numbers (empty fields skipped).
+// Column `name` of a cases.csv, as numbers (empty fields skipped), read with the project's
+// one CSV reader.
 std::vector<double> Column(const fs::path& csv, const std::string& name) {
-  std::istringstream in(ReadFile(csv));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream h(line);
-  for (std::string field; std::getline(h, field, ',');) header.push_back(field);
-  const auto at = std::find(header.begin(), header.end(), name) - header.begin();
+  const base::CsvFile file = base::ReadCsv(csv, "cases file");
+  const auto column = file.FindColumn(name);
+  EXPECT_TRUE(column) << name;
   std::vector<double> values;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string field;
-    for (long i = 0; i <= at; ++i) std::getline(row, field, ',');
-    if (!field.empty()) values.push_back(std::stod(field));
+  for (const base::CsvRow& row : file.rows) {
+    if (column && !row.fields[*column].empty()) {
+      values.push_back(base::ParseNumber(file, row, *column));
+    }
   }
   return values;
 }
@@ -129,6 +125,15 @@ TEST(Sweep, ABadSpecExitsTwoAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("spec.toml:4: 'wind.wx_mps': sd must be >= 0"), std::string::npos)
       << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  // A base scene that cannot be read is the sweep's error, not every case's.
+  WriteFile(spec,
+            "base = \"missing.toml\"\nruns = 3\n[vary]\n\"wind.wx_mps\" = { dist = "
+            "\"uniform\", low = 0, high = 1 }\n");
+  const auto missing = RunVtolsim("sweep " + spec.string() + " --out " + out.string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("missing.toml: cannot open the base scene"), std::string::npos)
+      << missing.output;
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -4,8 +4,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
+#include "base/input_error.h"
 #include "base/output_errors.h"
 #include "base/temporaries.h"
 
@@ -54,6 +56,30 @@ void WriteWholeFile(const std::filesystem::path& path, std::string_view bytes) {
   CheckedFile file(path);
   file.Write(bytes);
   file.Close();
+}
+
+// One read into a string reserved to the file's size: a 4 MB log is never copied.
+std::string ReadWholeFile(const std::filesystem::path& path, std::string_view what) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) {
+    throw InputError(path, 0,
+                     "cannot open the " + std::string(what) + " (" + SystemMessage(errno) + ")");
+  }
+  std::string bytes;
+  std::error_code ignored;  // a size unknown (a pipe) just means no reservation
+  const auto size = std::filesystem::file_size(path, ignored);
+  if (!ignored) bytes.reserve(static_cast<std::size_t>(size));
+  char chunk[1 << 16];
+  std::size_t n = 0;
+  while ((n = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.append(chunk, n);
+  const bool failed = std::ferror(file) != 0;
+  const int error = errno;
+  std::fclose(file);
+  if (failed) {
+    throw InputError(path, 0,
+                     "cannot read the " + std::string(what) + " (" + SystemMessage(error) + ")");
+  }
+  return bytes;
 }
 
 void SyncFile(const std::filesystem::path& path) {

@@ -30,6 +30,10 @@ class CheckedFile {
 // OutputFailed naming the path and the system's reason.
 void WriteWholeFile(const std::filesystem::path& path, std::string_view bytes);
 
+// The whole of `path` in one string. Throws InputError "PATH: cannot open the WHAT (reason)"
+// or "cannot read the WHAT (...)"; `what` names the kind of file ("scene file").
+std::string ReadWholeFile(const std::filesystem::path& path, std::string_view what);
+
 // Flushes a file that another program wrote (gnuplot, ffmpeg) to the disk before it is
 // renamed into place; throws OutputFailed.
 void SyncFile(const std::filesystem::path& path);

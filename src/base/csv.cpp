@@ -11,30 +11,6 @@
 namespace vtol::base {
 namespace {
 
-// The whole file in one read: a 4 MB log is split in place, never copied line by line.
-std::string ReadBytes(const std::filesystem::path& path, std::string_view what) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) {
-    throw InputError(path, 0,
-                     "cannot open the " + std::string(what) + " (" + SystemMessage(errno) + ")");
-  }
-  std::string bytes;
-  std::error_code ignored;  // a size unknown (a pipe) just means no reservation
-  const auto size = std::filesystem::file_size(path, ignored);
-  if (!ignored) bytes.reserve(static_cast<std::size_t>(size));
-  char chunk[1 << 16];
-  std::size_t n = 0;
-  while ((n = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.append(chunk, n);
-  const bool failed = std::ferror(file) != 0;
-  const int error = errno;
-  std::fclose(file);
-  if (failed) {
-    throw InputError(path, 0,
-                     "cannot read the " + std::string(what) + " (" + SystemMessage(error) + ")");
-  }
-  return bytes;
-}
-
 std::string_view Trimmed(std::string_view s) {
   const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
   while (!s.empty() && blank(s.front())) s.remove_prefix(1);
@@ -79,7 +55,7 @@ std::optional<std::size_t> CsvFile::FindColumn(std::string_view name) const {
 CsvFile ReadCsv(const std::filesystem::path& path, std::string_view what, CsvRows rows) {
   CsvFile csv;
   csv.path = path;
-  csv.text = std::make_shared<const std::string>(ReadBytes(path, what));
+  csv.text = std::make_shared<const std::string>(ReadWholeFile(path, what));
   const std::string_view text = *csv.text;
   std::vector<std::string_view> fields;
   int line_number = 0;

@@ -5,8 +5,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "base/checked_file.h"
 #include "cli/commands.h"
@@ -28,20 +26,13 @@ struct SweepOptions {
   OutputOptions output;
 };
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 int Sweep(const SweepOptions& o) {
   const study::StudySpec spec = study::LoadStudySpec(o.spec_path);
   const sim::SimModel model = sim::LoadModel(o.data.Resolve());
   const fs::path out_dir =
       o.out_dir.empty() ? fs::path("runs") / fs::path(o.spec_path).stem() : fs::path(o.out_dir);
   base::OutputSet out(out_dir, "sweep", base::Placement::kOwnDirectory, o.output.policy());
-  base::WriteWholeFile(out.Stage("spec.toml"), ReadText(o.spec_path));
+  base::WriteWholeFile(out.Stage("spec.toml"), base::ReadWholeFile(o.spec_path, "study spec"));
   const std::uint64_t total = study::CaseCount(spec);
   fmt::print("{}: {} cases of {}\n", fs::path(o.spec_path).filename().string(), total,
              spec.base.string());

@@ -5,11 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
+#include "base/checked_file.h"
 #include "base/input_error.h"
 #include "io/scene_schema.h"
 
@@ -361,11 +360,7 @@ sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path
 
 sim::SceneDef LoadScene(const std::filesystem::path& path,
                         const std::vector<std::string>& settings) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseScene(text.str(), path, settings);
+  return ParseScene(base::ReadWholeFile(path, "scene file"), path, settings);
 }
 
 }  // namespace vtol::io

@@ -78,6 +78,10 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudySpec& spec,
                      const std::vector<std::string>& settings,
                      const std::filesystem::path& cases_csv, int jobs,
                      const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
+  // The base scene read once, and checked with the user's settings before any case: a bad
+  // base is the study's error, not every case's.
+  const std::string base_text = base::ReadWholeFile(spec.base, "base scene");
+  (void)io::ParseScene(base_text, spec.base, settings);
   StudyCounts counts;
   counts.cases = CaseCount(spec);
   base::CheckedFile out(cases_csv);
@@ -96,7 +100,7 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudySpec& spec,
       std::vector<std::string> all = settings;
       for (const std::string& s : CaseSettings(values.back())) all.push_back(s);
       try {
-        scenes.push_back(io::LoadScene(spec.base, all));
+        scenes.push_back(io::ParseScene(base_text, spec.base, all));
         refused.emplace_back();
       } catch (const InputError& e) {
         refused.emplace_back(e.what());

@@ -22,7 +22,9 @@ struct StudyCounts {
 
 // `settings` (--set) apply to the base scene before each case's own values. A case whose
 // values the scene reader refuses (a draw outside a key's range) is a row with status
-// "invalid", never the end of the study. `progress(done, total)` is called after each batch.
+// "invalid", never the end of the study; a base scene that is bad by itself (or with
+// `settings`) throws InputError before any case is flown. `progress(done, total)` is called after
+// each batch.
 StudyCounts RunStudy(const sim::SimModel& model, const StudySpec& spec,
                      const std::vector<std::string>& settings,
                      const std::filesystem::path& cases_csv, int jobs,

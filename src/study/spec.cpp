@@ -198,17 +198,15 @@ std::uint64_t CaseCount(const StudySpec& spec) {
 }
 
 std::vector<CaseValue> CaseValues(const StudySpec& spec, std::uint64_t case_index) {
-  std::vector<CaseValue> values;
   // Cases run through the grid points slowest and the Monte Carlo runs fastest; the last
   // grid key varies fastest among the grid's.
+  std::vector<CaseValue> values(spec.grid.size());
   std::uint64_t point = case_index / spec.runs.value_or(1);
-  std::vector<CaseValue> grid(spec.grid.size());
   for (std::size_t g = spec.grid.size(); g-- > 0;) {
     const auto& v = spec.grid[g].values;
-    grid[g] = {spec.grid[g].key, v[point % v.size()]};
+    values[g] = {spec.grid[g].key, v[point % v.size()]};
     point /= v.size();
   }
-  values = std::move(grid);
   // The draws depend on (seed, case) only: not on the other cases, threads or shards.
   const CaseStream stream(spec.seed, case_index);
   for (std::size_t k = 0; k < spec.vary.size(); ++k) {
