@@ -42,7 +42,7 @@ target_link_libraries(vtolsim_plot
 vtol_layer_sources(STUDY_SOURCES study)
 add_library(vtolsim_study STATIC ${STUDY_SOURCES})
 add_library(vtolsim::study ALIAS vtolsim_study)
-target_link_libraries(vtolsim_study PUBLIC vtolsim_io PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
+target_link_libraries(vtolsim_study PUBLIC vtolsim_io PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 
 foreach(layer IN ITEMS core io plot study)
   target_compile_options(vtolsim_${layer} PRIVATE ${VTOL_WARNINGS})

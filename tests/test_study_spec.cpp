@@ -104,7 +104,7 @@ TEST(StudySpec, BadSpecsAreRefusedWithFileLineAndKey) {
                     "[vary]\n\"wind.wx_mps\" = { dist = \"uniform\", low = 0, high = 1 }\n"),
             "spec.toml:6: 'wind.wx_mps' is varied twice");
   EXPECT_EQ(Refusal("base = \"BASE\"\nrunz = 5\n"),
-            "spec.toml:2: 'runz' unknown key (base, runs, seed, [vary], [grid])");
+            "spec.toml:2: 'runz' unknown key (base, runs, seed, [vary], [grid], [envelope])");
   EXPECT_EQ(Refusal("base = \"BASE\"\nruns = 5\n[vary]\n\"wind.wx_mps\" = { dist = \"gauss\" }\n"),
             "spec.toml:4: 'wind.wx_mps'.dist must be \"uniform\", \"normal\", "
             "\"truncated-normal\" or \"choice\"");

@@ -1,16 +1,20 @@
-// vtolsim sweep SPEC.toml: fly every case of a study spec (a grid, a Monte Carlo, or both)
-// and write DIR/cases.csv, one row per case, with DIR/spec.toml, the spec it came from.
+// vtolsim sweep SPEC.toml: fly every case of a study spec (a grid, a Monte Carlo, or both),
+// or one shard of them, or one case again with its full log.
 #include <fmt/core.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "base/checked_file.h"
+#include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "io/provenance.h"
+#include "study/case_directory.h"
 #include "study/run_study.h"
-#include "study/spec.h"
+#include "study/study_results.h"
 
 namespace vtol::cli {
 namespace {
@@ -21,44 +25,97 @@ struct SweepOptions {
   std::string spec_path;
   std::string out_dir;
   int jobs = 0;
+  std::string shard;
+  std::optional<std::uint64_t> case_index;
+  std::uint64_t keep_worst = 0;
+  std::string worst_by;
   std::vector<std::string> settings;
   DataOption data;
   OutputOptions output;
 };
 
+// `--case N`: the case flown again into its own run directory.
+int FlyOneCase(const SweepOptions& o, const sim::SimModel& model, const fs::path& data_dir,
+               const study::StudyInputs& study) {
+  const std::uint64_t total = study::CaseCount(study.spec);
+  const std::uint64_t i = *o.case_index;
+  if (i >= total) {
+    throw InputError(fmt::format("--case {}: the study has cases 0 to {}", i, total - 1));
+  }
+  const fs::path out_dir = o.out_dir.empty()
+                               ? fs::path("runs") / (fs::path(o.spec_path).stem().string() + "-" +
+                                                     study::CaseDirectoryName(i))
+                               : fs::path(o.out_dir);
+  base::OutputSet out(out_dir, "case", base::Placement::kOwnDirectory, o.output.policy());
+  study::WriteCaseDirectory(out.staging(), model, data_dir, study,
+                            fs::path(o.spec_path).filename().string(), i);
+  const std::string row = base::ReadWholeFile(out.staging() / "case.csv", "case row");
+  out.Commit();
+  fmt::print("case {} of {}: its row of cases.csv is\n{}  wrote {}\n", i,
+             fs::path(o.spec_path).filename().string(), row.substr(row.find('\n') + 1),
+             out_dir.string());
+  return kExitOk;
+}
+
 int Sweep(const SweepOptions& o) {
-  const study::StudySpec spec = study::LoadStudySpec(o.spec_path);
-  const sim::SimModel model = sim::LoadModel(o.data.Resolve());
+  const fs::path data_dir = o.data.Resolve();
+  const sim::SimModel model = sim::LoadModel(data_dir);
+  const study::StudyInputs study =
+      study::PrepareStudy(model, study::LoadStudySpec(o.spec_path), o.settings);
+  if (o.case_index) return FlyOneCase(o, model, data_dir, study);
+  const study::Shard shard = o.shard.empty() ? study::Shard{} : study::ParseShard(o.shard);
+  study::StudyRecord record;
+  record.spec_name = fs::path(o.spec_path).filename().string();
+  record.settings = o.settings;
+  const io::Provenance provenance = io::MakeProvenance(model, data_dir, study.base);
+  record.version = provenance.version;
+  record.commit = provenance.commit;
+  for (const auto& [file, sha] : provenance.file_sha256) record.table_sha256[file] = sha;
+  record.cases = study::CaseCount(study.spec);
+  if (o.keep_worst > 0) {
+    if (o.worst_by.empty()) throw InputError("--keep-worst needs --by COLUMN (a cases.csv output)");
+    study::CheckWorstColumn(o.worst_by);
+    record.keep_worst = study::WorstPolicy{o.keep_worst, o.worst_by};
+  }
+  record.shard = shard;
+
+  const std::string stem = fs::path(o.spec_path).stem().string();
   const fs::path out_dir =
-      o.out_dir.empty() ? fs::path("runs") / fs::path(o.spec_path).stem() : fs::path(o.out_dir);
+      !o.out_dir.empty() ? fs::path(o.out_dir)
+      : shard == study::Shard{}
+          ? fs::path("runs") / stem
+          : fs::path("runs") / fmt::format("{}-shard-{}-of-{}", stem, shard.index, shard.count);
   base::OutputSet out(out_dir, "sweep", base::Placement::kOwnDirectory, o.output.policy());
-  base::WriteWholeFile(out.Stage("spec.toml"), base::ReadWholeFile(o.spec_path, "study spec"));
-  const std::uint64_t total = study::CaseCount(spec);
-  fmt::print("{}: {} cases of {}\n", fs::path(o.spec_path).filename().string(), total,
-             spec.base.string());
+  study::WriteStudyDescription(out.staging(), base::ReadWholeFile(o.spec_path, "study spec"),
+                               study.base_text, record);
+  fmt::print("{}: {} cases of {}{}\n", record.spec_name, record.cases, study.spec.base.string(),
+             shard == study::Shard{} ? "" : fmt::format(", shard {}", o.shard));
   // A progress line on a terminal, nothing otherwise (logs and CI stay quiet).
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();
-  const auto progress = [&](std::uint64_t done, std::uint64_t all) {
+  const auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const auto progress = [&](std::uint64_t done, const study::StudyCounts& so_far) {
     if (!terminal) return;
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double rate = static_cast<double>(done) / std::max(s, 1e-9);
-    fmt::print(stderr, "\rsweep: {}/{} cases  {:.0f}/s  ETA {:.0f} s   ", done, all, rate,
-               static_cast<double>(all - done) / std::max(rate, 1e-9));
-    if (done == all) fmt::print(stderr, "\n");
+    const double rate = static_cast<double>(done) / std::max(seconds(), 1e-9);
+    fmt::print(stderr, "\rsweep: {}/{} cases  {:.0f}/s  ETA {:.0f} s  {} failed   ", done,
+               so_far.cases, rate, static_cast<double>(so_far.cases - done) / std::max(rate, 1e-9),
+               so_far.failed);
+    if (done == so_far.cases) fmt::print(stderr, "\n");
   };
   const study::StudyCounts counts =
-      study::RunStudy(model, spec, o.settings, out.Stage("cases.csv"), o.jobs, progress);
+      study::RunStudy(model, study, shard, out.staging(), o.jobs, progress);
+  if (shard == study::Shard{}) {
+    study::WriteStudyResults(out.staging(), model, data_dir, study, record);
+  }
   out.Commit();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const std::string& why : counts.refusals) fmt::print(stderr, "vtolsim: warning: {}\n", why);
   std::string statuses;
   for (const auto& [status, n] : counts.by_status) {
     statuses += fmt::format("{}{} {}", statuses.empty() ? "" : ", ", n, status);
   }
-  fmt::print("  {} in {:.1f} s\n  wrote {}\n", statuses, seconds, out_dir.string());
+  fmt::print("  {} in {:.1f} s\n  wrote {}\n", statuses, seconds(), out_dir.string());
   return kExitOk;  // the cases' statuses are the study's results, not its failure
 }
 
@@ -69,17 +126,31 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "sweep",
       "Fly every case of a study spec (a grid and/or a Monte Carlo; docs/STUDIES.md) and write "
-      "DIR/cases.csv, one row per case, and DIR/spec.toml");
+      "DIR/cases.csv (a row per case), stations.csv, stats.json, envelope.csv, spec.toml, "
+      "base.toml and study.json");
   cmd->add_option("spec", opts->spec_path, "Study spec (TOML)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", opts->out_dir,
                   "Output directory: new, empty, or written by vtolsim (default: runs/<spec "
-                  "name>)");
+                  "name>, runs/<spec name>-shard-K-of-N, runs/<spec name>-case-NNNN)");
   cmd->add_option("--jobs,-j", opts->jobs, "Parallel runs (default: one per core)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--shard", opts->shard,
+                  "Fly only every N-th case, from case K-1 on (K from 1 to N), into a shard "
+                  "directory for `vtolsim merge`, e.g. --shard $SLURM_ARRAY_TASK_ID/8");
+  CLI::Option* one_case =
+      cmd->add_option("--case", opts->case_index,
+                      "Fly case N alone again with its full log (a run directory, and case.csv: "
+                      "its row of cases.csv)");
+  cmd->add_option("--keep-worst", opts->keep_worst,
+                  "Fly the K worst cases again and keep their logs in DIR/worst/case-NNNN");
+  cmd->add_option("--by", opts->worst_by,
+                  "The cases.csv column --keep-worst ranks by, largest |value| first (e.g. "
+                  "touchdown.vz_mps, terminal.dh_m)");
   cmd->add_option("--set", opts->settings,
                   "Override a key of the base scene for every case, KEY=VALUE (as for run)");
+  one_case->excludes("--shard")->excludes("--keep-worst");
   opts->data.AddTo(cmd);
   opts->output.AddTo(cmd);
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Sweep(*opts); }); });

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   vtol::cli::AddTable4Command(app, &exit_code);
   vtol::cli::AddCompareCommand(app, &exit_code);
   vtol::cli::AddSweepCommand(app, &exit_code);
+  vtol::cli::AddMergeCommand(app, &exit_code);
   vtol::cli::AddGainsCommand(app, &exit_code);
   vtol::cli::AddTrimCommand(app, &exit_code);
   vtol::cli::AddPlotCommand(app, &exit_code);

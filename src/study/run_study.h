@@ -1,5 +1,6 @@
-// Flies a study's cases and writes one row per case to cases.csv as they finish, in case
-// order: memory stays that of a few runs at a time, however many cases there are.
+// Flies a study's cases (or one shard's) and writes a row per case to cases.csv and
+// stations.csv as they finish, in case order: memory stays that of a few runs at a time,
+// however many cases there are.
 #pragma once
 
 #include <cstdint>
@@ -10,28 +11,23 @@
 #include <vector>
 
 #include "sim/model.h"
-#include "study/spec.h"
+#include "study/study_inputs.h"
+#include "study/study_record.h"
 
 namespace vtol::study {
 
 struct StudyCounts {
-  std::uint64_t cases = 0;
+  std::uint64_t cases = 0;   // flown or refused, in this shard
+  std::uint64_t failed = 0;  // neither reached-stop nor landed (invalid ones included)
   std::map<std::string, std::uint64_t> by_status;  // "reached-stop", "crashed", "invalid", ...
   std::vector<std::string> refusals;               // why the first few "invalid" cases were refused
 };
 
-// `settings` (--set) apply to the base scene before each case's own values. A case whose
-// values the scene reader refuses (a draw outside a key's range) is a row with status
-// "invalid", never the end of the study; a base scene that is bad by itself (or with
-// `settings`) throws InputError before any case is flown. `progress(done, total)` is called after
-// each batch.
-StudyCounts RunStudy(const sim::SimModel& model, const StudySpec& spec,
-                     const std::vector<std::string>& settings,
-                     const std::filesystem::path& cases_csv, int jobs,
-                     const std::function<void(std::uint64_t, std::uint64_t)>& progress);
-
-// cases.csv's columns: case, each grid and varied key as the spec names it, status, then the
-// outputs named as summary.json's keys joined by dots.
-std::vector<std::string> CasesCsvColumns(const StudySpec& spec);
+// Writes dir/cases.csv and dir/stations.csv (case_outputs.h) for the cases of `shard`. A
+// case whose values the scene reader refuses is a row with status "invalid", never the end
+// of the study. `progress(done, counts)` is called after each batch.
+StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const Shard& shard,
+                     const std::filesystem::path& dir, int jobs,
+                     const std::function<void(std::uint64_t, const StudyCounts&)>& progress);
 
 }  // namespace vtol::study

@@ -138,8 +138,9 @@ StudySpec LoadStudySpec(const fs::path& path) {
   spec.path = path;
   for (auto&& [key, node] : root) {
     const std::string k(key.str());
-    if (k != "base" && k != "runs" && k != "seed" && k != "vary" && k != "grid") {
-      reader.Fail(node, "'" + k + "' unknown key (base, runs, seed, [vary], [grid])");
+    if (k != "base" && k != "runs" && k != "seed" && k != "vary" && k != "grid" &&
+        k != "envelope") {
+      reader.Fail(node, "'" + k + "' unknown key (base, runs, seed, [vary], [grid], [envelope])");
     }
   }
   const toml::node* base = root.get("base");
@@ -173,6 +174,17 @@ StudySpec LoadStudySpec(const fs::path& path) {
       const std::string k(key.str());
       reader.CheckKey(k, node);
       spec.vary.push_back({k, reader.ReadDistribution(k, node)});
+    }
+  }
+  if (const toml::node* envelope = root.get("envelope")) {
+    const toml::table* t = envelope->as_table();
+    if (!t) reader.Fail(*envelope, "'envelope' must be a table, [envelope]");
+    for (auto&& [key, node] : *t) {
+      if (key.str() != "step_m") reader.Fail(node, "[envelope] has only step_m");
+      spec.envelope_step_m = reader.Number(node, "[envelope] step_m");
+      if (!(spec.envelope_step_m >= 1 && spec.envelope_step_m <= 10000)) {
+        reader.Fail(node, "[envelope] step_m must be from 1 to 10000 m");
+      }
     }
   }
   if (spec.grid.empty() && spec.vary.empty()) {

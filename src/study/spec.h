@@ -28,8 +28,9 @@ struct StudySpec {
   std::filesystem::path base;  // the base scene, relative paths resolved from the spec's folder
   std::optional<std::uint64_t> runs;  // Monte Carlo cases per grid point
   std::uint64_t seed = 0;
-  std::vector<VariedKey> vary;  // in key order
-  std::vector<GridKey> grid;    // in key order; the last varies fastest
+  std::vector<VariedKey> vary;   // in key order
+  std::vector<GridKey> grid;     // in key order; the last varies fastest
+  double envelope_step_m = 250;  // [envelope] step_m: spacing of envelope.csv's range stations
 };
 
 // Reads and checks a spec: every key a numeric scene key (io/scene_schema.h), varied at

@@ -1,0 +1,63 @@
+// vtolsim merge OUT SHARD_DIR...: the shards of one study (sweep --shard K/N, e.g. the tasks
+// of a Slurm job array) put back together into what the unsharded sweep writes.
+#include <fmt/core.h>
+
+#include "base/checked_file.h"
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "study/merge.h"
+#include "study/study_results.h"
+
+namespace vtol::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MergeOptions {
+  std::string out_dir;
+  std::vector<std::string> shard_dirs;
+  DataOption data;
+  OutputOptions output;
+};
+
+int Merge(const MergeOptions& o) {
+  const std::vector<fs::path> shards(o.shard_dirs.begin(), o.shard_dirs.end());
+  const study::ShardSet set = study::CheckShards(shards);
+  const fs::path data_dir = o.data.Resolve();
+  const sim::SimModel model = sim::LoadModel(data_dir);
+  // The study as the shards flew it: their spec and base scene (the same bytes in each).
+  study::StudySpec spec = study::LoadStudySpec(set.first / "spec.toml");
+  spec.base = set.first / "base.toml";
+  const study::StudyInputs study = study::PrepareStudy(model, spec, set.study.settings);
+  base::OutputSet out(o.out_dir, "merge", base::Placement::kOwnDirectory, o.output.policy());
+  study::WriteStudyDescription(out.staging(),
+                               base::ReadWholeFile(set.first / "spec.toml", "study spec"),
+                               study.base_text, set.study);
+  study::MergeShardRows(set, shards, out.staging());
+  study::WriteStudyResults(out.staging(), model, data_dir, study, set.study);
+  out.Commit();
+  fmt::print("merged {} shards of {} ({} cases)\n  wrote {}\n", shards.size(), set.study.spec_name,
+             set.study.cases, o.out_dir);
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddMergeCommand(CLI::App& app, int* exit_code) {
+  auto opts = std::make_shared<MergeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "merge",
+      "Put the shards of one study (vtolsim sweep --shard K/N) back together: OUT gets what "
+      "the unsharded sweep writes, byte for byte. Refuses shards of different specs, base "
+      "scenes, settings or vtolsim builds, and a missing or doubled shard");
+  cmd->add_option("out", opts->out_dir, "Output directory: new, empty, or written by vtolsim")
+      ->required();
+  cmd->add_option("shards", opts->shard_dirs, "The shard directories, all N of them, any order")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  opts->data.AddTo(cmd);
+  opts->output.AddTo(cmd);
+  cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Merge(*opts); }); });
+}
+
+}  // namespace vtol::cli

@@ -1,0 +1,85 @@
+#include "study/column_table.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <string_view>
+
+#include "base/input_error.h"
+
+namespace vtol::study {
+namespace {
+
+// Our own files: no quoting, a comma between fields.
+std::vector<std::string_view> Split(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma - start));
+    if (comma == std::string_view::npos) return fields;
+    start = comma + 1;
+  }
+}
+
+}  // namespace
+
+std::optional<std::size_t> ColumnTable::Find(const std::string& name) const {
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (names[c] == name) return c;
+  }
+  return std::nullopt;
+}
+
+ColumnTable ReadColumnTable(const std::filesystem::path& path,
+                            const std::set<std::string>& text_columns) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open it");
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path, 0, "empty: no header");
+  ColumnTable t;
+  for (const std::string_view name : Split(line)) t.names.emplace_back(name);
+  t.numbers.resize(t.names.size());
+  t.texts.resize(t.names.size());
+  t.is_text.resize(t.names.size());
+  for (std::size_t c = 0; c < t.names.size(); ++c) {
+    t.is_text[c] = text_columns.count(t.names[c]) > 0;
+  }
+  int line_number = 1;
+  std::string field;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::vector<std::string_view> fields = Split(line);
+    if (fields.size() != t.names.size()) {
+      throw InputError(path, line_number,
+                       fmt::format("{} fields, the header has {}", fields.size(), t.names.size()));
+    }
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      if (t.is_text[c]) {
+        t.texts[c].emplace_back(fields[c]);
+        continue;
+      }
+      if (fields[c].empty()) {
+        t.numbers[c].push_back(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
+      field.assign(fields[c]);
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(field.c_str(), &end);
+      if (end != field.c_str() + field.size() || errno == ERANGE) {
+        throw InputError(path, line_number,
+                         fmt::format("column '{}': '{}' is not a number", t.names[c], field));
+      }
+      t.numbers[c].push_back(v);
+    }
+    ++t.rows;
+  }
+  return t;
+}
+
+}  // namespace vtol::study

@@ -1,0 +1,30 @@
+// A study's CSV files read back by column (cases.csv, stations.csv): numbers as doubles, NaN
+// for an empty field; the text columns kept as text. Read a line at a time, so the memory is
+// that of the values alone.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace vtol::study {
+
+struct ColumnTable {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> numbers;     // by column; empty for a text column
+  std::vector<std::vector<std::string>> texts;  // by column; empty for a numeric column
+  std::vector<bool> is_text;
+  std::size_t rows = 0;
+
+  std::optional<std::size_t> Find(const std::string& name) const;
+};
+
+// Throws InputError naming the file, the line and the column for a field that is not a
+// number in a numeric column, or a row with another field count than the header.
+ColumnTable ReadColumnTable(const std::filesystem::path& path,
+                            const std::set<std::string>& text_columns);
+
+}  // namespace vtol::study

@@ -1,0 +1,130 @@
+#include "study/merge.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include "base/checked_file.h"
+#include "base/input_error.h"
+
+namespace vtol::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What differs between two records of a study, for the refusal.
+std::string Difference(const StudyRecord& a, const StudyRecord& b) {
+  if (a.spec_name != b.spec_name || a.spec_sha256 != b.spec_sha256) return "another spec";
+  if (a.base_sha256 != b.base_sha256) return "another base scene";
+  if (a.settings != b.settings) return "other --set settings";
+  if (a.version != b.version || a.commit != b.commit) {
+    return fmt::format("another vtolsim build ({} {} against {} {})", b.version, b.commit,
+                       a.version, a.commit);
+  }
+  if (a.table_sha256 != b.table_sha256) return "other data tables";
+  if (a.keep_worst != b.keep_worst) return "another --keep-worst";
+  return "another case count";
+}
+
+// Copies the shards' rows of `file` into `out` in case order: case i is the next row of shard
+// i mod N, and must say so.
+void Interleave(const std::vector<fs::path>& by_shard, const std::string& file, std::uint64_t cases,
+                const fs::path& out_path) {
+  std::vector<std::unique_ptr<std::ifstream>> in;
+  std::vector<int> line_numbers(by_shard.size(), 1);
+  std::string header, line;
+  for (const fs::path& dir : by_shard) {
+    in.push_back(std::make_unique<std::ifstream>(dir / file, std::ios::binary));
+    if (!*in.back() || !std::getline(*in.back(), line)) {
+      throw InputError(dir / file, 0, "cannot read it");
+    }
+    if (header.empty()) header = line;
+    if (line != header) throw InputError(dir / file, 1, "another header than the other shards'");
+  }
+  base::CheckedFile out(out_path);
+  std::string block = header + "\n";
+  for (std::uint64_t i = 0; i < cases; ++i) {
+    const std::size_t s = i % by_shard.size();
+    const fs::path path = by_shard[s] / file;
+    if (!std::getline(*in[s], line)) {
+      throw InputError(path, 0, fmt::format("ends before case {}: an unfinished shard?", i));
+    }
+    ++line_numbers[s];
+    const std::string id = fmt::format("{},", i);
+    if (line.compare(0, id.size(), id) != 0) {
+      throw InputError(path, line_numbers[s], fmt::format("expected case {} here", i));
+    }
+    block += line + "\n";
+    if (block.size() >= (1 << 16)) {
+      out.Write(block);
+      block.clear();
+    }
+  }
+  for (std::size_t s = 0; s < by_shard.size(); ++s) {
+    if (std::getline(*in[s], line) && !line.empty()) {
+      throw InputError(by_shard[s] / file, line_numbers[s] + 1, "rows beyond the study's cases");
+    }
+  }
+  out.Write(block);
+  out.Close();
+}
+
+}  // namespace
+
+ShardSet CheckShards(const std::vector<fs::path>& shard_dirs) {
+  if (shard_dirs.empty()) throw InputError("merge: no shard directories given");
+  std::map<std::uint64_t, fs::path> seen;
+  ShardSet set;
+  for (const fs::path& dir : shard_dirs) {
+    const fs::path record_path = dir / "study.json";
+    std::error_code error;
+    if (!fs::is_regular_file(record_path, error)) {
+      throw InputError(dir, 0,
+                       "not a study shard (no study.json): written by vtolsim sweep --shard?");
+    }
+    const StudyRecord r = ReadStudyRecord(record_path);
+    if (r.shard == Shard{}) {
+      throw InputError(dir, 0, "a whole study, not a shard (sweep --shard K/N writes shards)");
+    }
+    if (seen.empty()) {
+      set.study = r;
+      set.first = dir;
+    } else if (!set.study.SameStudy(r)) {
+      throw InputError(
+          dir, 0,
+          fmt::format("a shard of {} than {}", Difference(set.study, r), set.first.string()));
+    } else if (r.shard.count != set.study.shard.count) {
+      throw InputError(dir, 0,
+                       fmt::format("shard {}/{}, but {} is one of {}", r.shard.index, r.shard.count,
+                                   set.first.string(), set.study.shard.count));
+    }
+    const auto [at, fresh] = seen.emplace(r.shard.index, dir);
+    if (!fresh) {
+      throw InputError(dir, 0,
+                       fmt::format("shard {}/{} given twice (also {})", r.shard.index,
+                                   r.shard.count, at->second.string()));
+    }
+  }
+  for (std::uint64_t k = 1; k <= set.study.shard.count; ++k) {
+    if (!seen.count(k)) {
+      throw InputError(fmt::format("merge: shard {}/{} is missing", k, set.study.shard.count));
+    }
+  }
+  set.study.shard = {};
+  return set;
+}
+
+void MergeShardRows(const ShardSet& set, const std::vector<fs::path>& shard_dirs,
+                    const fs::path& dir) {
+  std::vector<fs::path> by_shard(shard_dirs.size());
+  for (const fs::path& d : shard_dirs) {
+    by_shard[ReadStudyRecord(d / "study.json").shard.index - 1] = d;
+  }
+  for (const char* file : {"cases.csv", "stations.csv"}) {
+    Interleave(by_shard, file, set.study.cases, dir / file);
+  }
+}
+
+}  // namespace vtol::study

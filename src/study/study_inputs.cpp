@@ -1,0 +1,26 @@
+#include "study/study_inputs.h"
+
+#include "base/checked_file.h"
+#include "io/scene_file.h"
+#include "study/case_outputs.h"
+
+namespace vtol::study {
+
+StudyInputs PrepareStudy(const sim::SimModel& model, StudySpec spec,
+                         std::vector<std::string> settings) {
+  StudyInputs s;
+  s.base_text = base::ReadWholeFile(spec.base, "base scene");
+  s.base = io::ParseScene(s.base_text, spec.base, settings);
+  s.stations_m = EnvelopeStations(model, s.base, spec.envelope_step_m);
+  s.spec = std::move(spec);
+  s.settings = std::move(settings);
+  return s;
+}
+
+sim::SceneDef CaseScene(const StudyInputs& study, std::uint64_t case_index) {
+  std::vector<std::string> all = study.settings;
+  for (const std::string& s : CaseSettings(CaseValues(study.spec, case_index))) all.push_back(s);
+  return io::ParseScene(study.base_text, study.spec.base, all);
+}
+
+}  // namespace vtol::study

@@ -1,0 +1,55 @@
+// study.json: which study a directory holds (or which shard of it), so that a merge can
+// check that its shards belong together, and a kept case can be flown again.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vtol::study {
+
+// Every count-th case, from case index - 1 on: `--shard K/N` (1 <= K <= N), as a Slurm job
+// array's task K of N runs it. The whole study is shard 1/1.
+struct Shard {
+  std::uint64_t index = 1, count = 1;
+  bool Contains(std::uint64_t case_index) const { return case_index % count == index - 1; }
+  bool operator==(const Shard&) const = default;
+};
+
+// "K/N"; throws InputError naming the option otherwise.
+Shard ParseShard(const std::string& text);
+
+// --keep-worst K --by COLUMN.
+struct WorstPolicy {
+  std::uint64_t count = 0;
+  std::string by;
+  bool operator==(const WorstPolicy&) const = default;
+};
+
+struct StudyRecord {
+  std::string spec_name;                 // the spec's file name, as the sweep was given it
+  std::string spec_sha256, base_sha256;  // of DIR/spec.toml and DIR/base.toml
+  std::vector<std::string> settings;     // --set, applied to the base scene
+  std::string version, commit;           // the vtolsim that flew it
+  std::map<std::string, std::string> table_sha256;  // the data files its model read
+  std::uint64_t cases = 0;                          // in the whole study
+  std::optional<WorstPolicy> keep_worst;
+  Shard shard;  // written only for a shard
+
+  // Everything but the shard: the shards of one study agree on it.
+  bool SameStudy(const StudyRecord& other) const;
+};
+
+std::string StudyRecordText(const StudyRecord& record);
+
+// Writes dir/spec.toml and dir/base.toml (the texts, as read), then dir/study.json: `record`
+// with their digests filled in. Returns the record written.
+StudyRecord WriteStudyDescription(const std::filesystem::path& dir, const std::string& spec_text,
+                                  const std::string& base_text, StudyRecord record);
+// Throws InputError naming the file.
+StudyRecord ReadStudyRecord(const std::filesystem::path& path);
+
+}  // namespace vtol::study
