@@ -23,6 +23,8 @@
 set -euo pipefail
 
 me=$(basename "${BASH_SOURCE[0]}")
+# The daemons are in /usr/sbin, which a non-login PATH may lack.
+PATH=$PATH:/usr/sbin:/sbin
 die() { echo "$me: $*" >&2; exit 1; }
 say() { echo "$me: $*" >&2; }
 
