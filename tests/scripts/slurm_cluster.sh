@@ -145,12 +145,16 @@ spawn() {
   echo "$name $!" >>"$dir/pids"
 }
 
+# The last lines of each daemon's log (its log file, or else what it printed: slurmctld -D
+# and slurmd -D print their log lines on stderr too).
 show_logs() {
-  local dir=$1 f
-  for f in "$dir"/munged.out "$dir"/slurmctld.out "$dir"/slurmctld.log "$dir"/slurmd.out "$dir"/slurmd.log; do
+  local dir=$1 name f
+  for name in munged slurmctld slurmd; do
+    f=$dir/$name.log
+    [ -s "$f" ] || f=$dir/$name.out
     [ -s "$f" ] || continue
     echo "---- last lines of $f" >&2
-    tail -n 20 "$f" >&2
+    tail -n 15 "$f" >&2
   done
 }
 
