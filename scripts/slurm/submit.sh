@@ -16,6 +16,7 @@
 #   SHARD_ROOT     where the shard directories go (default OUT.shards; must be new or empty);
 #                  the jobs' output is in SHARD_ROOT/logs/
 #   CPUS_PER_TASK  CPUs of each array task, given to `vtolsim sweep --jobs` (default 1)
+#   MAX_RUNNING    at most this many tasks run at once (--array=1-N%MAX_RUNNING; default: no limit)
 #   SBATCH_EXTRA   more sbatch options for both jobs, split on spaces (e.g. "--time=2:00:00");
 #                  sbatch's own input variables (SBATCH_PARTITION, SBATCH_ACCOUNT, ...) work too
 #   SLURM_CONF     the cluster's slurm.conf, as for any Slurm command
@@ -47,6 +48,11 @@ if [[ $vtolsim == */* ]]; then
 fi
 cpus=${CPUS_PER_TASK:-1}
 [[ $cpus =~ ^[1-9][0-9]*$ ]] || die "CPUS_PER_TASK must be 1 or more: '$cpus'"
+array=1-$n
+if [ -n "${MAX_RUNNING:-}" ]; then
+  [[ $MAX_RUNNING =~ ^[1-9][0-9]*$ ]] || die "MAX_RUNNING must be 1 or more: '$MAX_RUNNING'"
+  array+="%$MAX_RUNNING"
+fi
 
 # Refuse now rather than in every task: vtolsim writes only new directories.
 for d in "$out" "$shard_root"; do
@@ -62,7 +68,7 @@ mkdir -p -- "$shard_root/logs"
 export SPEC=$spec OUT=$out SHARD_ROOT=$shard_root SHARDS=$n VTOLSIM=$vtolsim
 read -r -a extra <<<"${SBATCH_EXTRA:-}"
 
-sweep=$(sbatch --parsable --export=ALL --array="1-$n" --cpus-per-task="$cpus" \
+sweep=$(sbatch --parsable --export=ALL --array="$array" --cpus-per-task="$cpus" \
   --job-name=vtolsim-sweep --output="$shard_root/logs/sweep-%A_%a.out" \
   "${extra[@]}" "$here/sweep.sbatch")
 sweep=${sweep%%;*}
