@@ -50,6 +50,10 @@ finish() {
   exit $rc
 }
 trap finish EXIT
+# A signal (a test runner's timeout, ^C) ends the script through the EXIT trap too.
+trap 'exit 129' HUP
+trap 'exit 130' INT
+trap 'exit 143' TERM
 mkdir "$work/shards"
 
 # -q: the command's words are passed as they are (paths with spaces survive); {} is still

@@ -61,6 +61,10 @@ finish() {
   exit $rc
 }
 trap finish EXIT
+# A signal (a test runner's timeout, ^C) ends the script through the EXIT trap too.
+trap 'exit 129' HUP
+trap 'exit 130' INT
+trap 'exit 143' TERM
 
 t0=$(now)
 env_line=$(bash "$here/slurm_cluster.sh" start "$cluster")
