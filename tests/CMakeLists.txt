@@ -35,3 +35,18 @@ add_test(NAME InstalledPackageBuildsTheExample
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_installed_package.sh"
           "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
 set_tests_properties(InstalledPackageBuildsTheExample PROPERTIES TIMEOUT 600)
+
+# Sharded studies write what one process writes, byte for byte: 4 shards as a job array on a
+# throwaway one-node Slurm cluster (started and stopped by the script) with the merge as a
+# dependent job, and 3 shards under GNU parallel. Skipped (77) without root, Slurm or
+# parallel, except under CI=true, where they fail.
+set(VTOL_SHARDED_SPEC "${CMAKE_CURRENT_SOURCE_DIR}/studies/dispersion-400.toml")
+add_test(NAME SlurmShardedSweepEqualsOneProcess
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_slurm_sweep.sh"
+          "$<TARGET_FILE:vtolsim>" "${VTOL_SHARDED_SPEC}" "${CMAKE_BINARY_DIR}")
+add_test(NAME ParallelShardedSweepEqualsOneProcess
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_parallel_sweep.sh"
+          "$<TARGET_FILE:vtolsim>" "${VTOL_SHARDED_SPEC}")
+set_tests_properties(SlurmShardedSweepEqualsOneProcess ParallelShardedSweepEqualsOneProcess
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS sweep
+             ENVIRONMENT "SWEEP_ARGS=--keep-worst 3 --by terminal.dh_m")

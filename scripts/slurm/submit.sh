@@ -15,6 +15,8 @@
 # Environment:
 #   SHARD_ROOT     where the shard directories go (default OUT.shards; must be new or empty);
 #                  the jobs' output is in SHARD_ROOT/logs/
+#   SWEEP_ARGS     more options of vtolsim sweep for every shard, split on spaces (e.g.
+#                  "--keep-worst 5 --by touchdown.vz_mps"); the merge keeps what they say
 #   CPUS_PER_TASK  CPUs of each array task, given to `vtolsim sweep --jobs` (default 1)
 #   MAX_RUNNING    at most this many tasks run at once (--array=1-N%MAX_RUNNING; default: no limit)
 #   SBATCH_EXTRA   more sbatch options for both jobs, split on spaces (e.g. "--time=2:00:00");

@@ -15,6 +15,8 @@
 #   SHARDS      N, the number of shards (optional: default SLURM_ARRAY_TASK_COUNT; set it
 #               when resubmitting only some tasks, e.g. --array=3 to redo shard 3 of 8)
 #   VTOLSIM     the vtolsim binary (default: vtolsim on PATH)
+#   SWEEP_ARGS  more options of vtolsim sweep, split on spaces, the same for every shard
+#               (e.g. "--keep-worst 5 --by touchdown.vz_mps --set sim.dt_s=0.02")
 # --jobs is the task's --cpus-per-task (SLURM_CPUS_PER_TASK, 1 when not given).
 #
 # On a multi-node cluster, SPEC (and the base scene it names), SHARD_ROOT and VTOLSIM must
@@ -51,4 +53,6 @@ if [ "${SLURM_RESTART_COUNT:-0}" -gt 0 ] && [ -e "$out" ]; then
 fi
 
 echo "sweep.sbatch: shard $k/$n on $(hostname -s) with $SLURM_CPUS_ON_NODE CPUs -> $out" >&2
-exec "$vtolsim" sweep "$SPEC" --out "$out" --shard "$k/$n" --jobs "${SLURM_CPUS_PER_TASK:-1}"
+read -r -a sweep_args <<<"${SWEEP_ARGS:-}"
+exec "$vtolsim" sweep "$SPEC" --out "$out" --shard "$k/$n" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
+  "${sweep_args[@]}"

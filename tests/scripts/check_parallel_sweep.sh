@@ -11,9 +11,9 @@ set -euo pipefail
 me=$(basename "${BASH_SOURCE[0]}")
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
-# Names (anywhere in the trees) that may differ by design between the merged and the single
-# output and so are not compared, e.g. (manifest.json). None so far.
-EXCLUDED_NAMES=()
+# Names (anywhere in the trees) not compared: the manifest, which records the command that
+# wrote the directory and when (base/manifest.h), and so differs by design.
+EXCLUDED_NAMES=(.vtolsim-manifest.json)
 shards=3
 
 { [ $# -eq 2 ]; } || { echo "usage: $me VTOLSIM SPEC" >&2; exit 2; }
@@ -55,12 +55,13 @@ trap 'exit 129' HUP
 trap 'exit 130' INT
 trap 'exit 143' TERM
 mkdir "$work/shards"
+read -r -a sweep_args <<<"${SWEEP_ARGS:-}"  # more sweep options, the same for every run
 
 # -q: the command's words are passed as they are (paths with spaces survive); {} is still
 # replaced. --halt now,fail=1: a failing shard stops the others at once.
 t0=$(now)
 parallel --will-cite -j2 --halt now,fail=1 -q \
-  "$vtolsim" sweep "$spec" --out "$work/shards/shard-{}" --shard "{}/$shards" --jobs 1 \
+  "$vtolsim" sweep "$spec" --out "$work/shards/shard-{}" --shard "{}/$shards" --jobs 1 "${sweep_args[@]}" \
   ::: $(seq 1 $shards) </dev/null
 shard_dirs=()
 for k in $(seq 1 $shards); do shard_dirs+=("$work/shards/shard-$k"); done
@@ -69,7 +70,7 @@ t_parallel=$(since "$t0")
 echo "$me: $shards shards with GNU parallel -j2 and merge: $t_parallel s"
 
 t0=$(now)
-"$vtolsim" sweep "$spec" --out "$work/single"
+"$vtolsim" sweep "$spec" --out "$work/single" "${sweep_args[@]}"
 t_single=$(since "$t0")
 echo "$me: single-process sweep: $t_single s"
 

@@ -8,7 +8,8 @@
 #   SPEC            a study spec
 #   WORKDIR_PARENT  where the work directory (shards, merged and single outputs) is made
 #                   (default: TMPDIR or /tmp); it is removed on success, kept on failure
-# Environment: SHARDS (default 4), TIMEOUT (seconds for the jobs, default 600).
+# Environment: SHARDS (default 4), TIMEOUT (seconds for the jobs, default 600), SWEEP_ARGS
+# (more options of vtolsim sweep, the same for the shards and the single process).
 #
 # Needs root and the Debian packages slurmctld, slurmd, slurm-client and munge (the cluster
 # is tests/scripts/slurm_cluster.sh, in a mktemp directory, stopped by PID on any exit).
@@ -18,9 +19,9 @@ me=$(basename "${BASH_SOURCE[0]}")
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
 
-# Names (anywhere in the trees) that may differ by design between the merged and the single
-# output and so are not compared, e.g. (manifest.json). None so far.
-EXCLUDED_NAMES=()
+# Names (anywhere in the trees) not compared: the manifest, which records the command that
+# wrote the directory and when (base/manifest.h), and so differs by design.
+EXCLUDED_NAMES=(.vtolsim-manifest.json)
 
 { [ $# -ge 2 ] && [ $# -le 3 ]; } || { echo "usage: $me VTOLSIM SPEC [WORKDIR_PARENT]" >&2; exit 2; }
 vtolsim=$(realpath -- "$1")
@@ -120,7 +121,8 @@ fi
 echo "$me: $shards-shard Slurm sweep and merge: $t_slurm s from submission to merge done"
 
 t_single=$(now)
-"$vtolsim" sweep "$spec" --out "$work/single" >"$work/single.log" 2>&1 || {
+read -r -a sweep_args <<<"${SWEEP_ARGS:-}"
+"$vtolsim" sweep "$spec" --out "$work/single" "${sweep_args[@]}" >"$work/single.log" 2>&1 || {
   echo "$me: the single-process sweep failed:"
   cat "$work/single.log"
   exit 1
