@@ -8,7 +8,7 @@
 namespace vtol::sim {
 
 std::vector<RunResult> RunScenes(const SimModel& model, const std::vector<SceneDef>& scenes,
-                                 int jobs) {
+                                 int jobs, const RunOptions& options) {
   std::vector<RunResult> results(scenes.size());
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t workers =
@@ -19,7 +19,7 @@ std::vector<RunResult> RunScenes(const SimModel& model, const std::vector<SceneD
   auto work = [&] {
     for (std::size_t i = next++; i < scenes.size() && !failed; i = next++) {
       try {
-        results[i] = RunScene(model, scenes[i]);
+        results[i] = RunScene(model, scenes[i], options);
       } catch (...) {
         if (!failed.exchange(true)) error = std::current_exception();
       }

@@ -8,8 +8,8 @@
 
 namespace vtol::sim {
 
-// results[i] is RunScene(model, scenes[i]); `jobs` <= 0 means one worker per core.
+// results[i] is RunScene(model, scenes[i], options); `jobs` <= 0 means one worker per core.
 std::vector<RunResult> RunScenes(const SimModel& model, const std::vector<SceneDef>& scenes,
-                                 int jobs);
+                                 int jobs, const RunOptions& options = {});
 
 }  // namespace vtol::sim

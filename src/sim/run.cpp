@@ -54,6 +54,15 @@ void AccumulateLimits(const StepSignals& s, const fcs::ControlLimits& lim,
   if (v.vzc_mps >= cmd.vzc_max_mps) t.vzc_max_s += dt;
 }
 
+// Every column of the row a fraction f of the way from a to b (the phase is a's).
+LogRow Between(const LogRow& a, const LogRow& b, double f) {
+  LogRow row = a;
+#define VTOL_LOG_ROW_BETWEEN(name) row.name = a.name + (b.name - a.name) * f;
+  VTOL_LOG_NUMBER_COLUMNS(VTOL_LOG_ROW_BETWEEN)
+#undef VTOL_LOG_ROW_BETWEEN
+  return row;
+}
+
 // The instant x crossed stop_x between rows a and b, interpolated linearly in x.
 TerminalState Interpolate(const LogRow& a, const LogRow& b, double stop_x_m,
                           const guidance::GuidancePoint& nominal) {
@@ -189,7 +198,7 @@ void Judge(const LandingCriteria& criteria, RunResult& r) {
 
 }  // namespace
 
-RunResult RunScene(const SimModel& model, const SceneDef& scene) {
+RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOptions& options) {
   const double dt = scene.sim.dt_s;
   const double stop_x = scene.sim.stop_x_m;
   const bool to_touchdown = scene.sim.stop == SceneDef::Sim::Stop::kTouchdown;
@@ -204,8 +213,21 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene) {
         "represent masses within {:.0f} % of it only",
         scene.initial.mass_factor, kRepresentableMassFraction * 100));
   }
-  r.log.reserve(static_cast<std::size_t>(scene.sim.max_time_s / dt * 0.25));
-  r.log.push_back(MakeRow(sim));
+  if (options.keep_log) r.log.reserve(static_cast<std::size_t>(scene.sim.max_time_s / dt * 0.25));
+  LogRow now = MakeRow(sim), before = now;  // the rows of the last step's end and start
+  const auto keep = [&] {
+    if (options.keep_log) r.log.push_back(now);
+    // A station passed: the row there, between the step's ends (the start's own row for a
+    // station at or behind it).
+    const auto& stations = options.stations_x_m;
+    while (r.at_stations.size() < stations.size() && now.x_m >= stations[r.at_stations.size()]) {
+      const double xs = stations[r.at_stations.size()];
+      r.at_stations.push_back(now.x_m > before.x_m
+                                  ? Between(before, now, (xs - before.x_m) / (now.x_m - before.x_m))
+                                  : now);
+    }
+  };
+  keep();
   TouchdownWatch watch;
   while (true) {
     if (sim.state().t_s >= scene.sim.max_time_s) {
@@ -224,15 +246,15 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene) {
       break;
     }
     ++r.steps;
-    r.log.push_back(MakeRow(sim));
+    before = now;
+    now = MakeRow(sim);
+    keep();
     if (!r.passed_stop_x && sim.signals().kin.x_m >= stop_x) {
       r.passed_stop_x = true;
-      const LogRow& before = r.log[r.log.size() - 2];
-      r.terminal = Interpolate(before, r.log.back(), stop_x, sim.guidance().approach.At(stop_x));
+      r.terminal = Interpolate(before, now, stop_x, sim.guidance().approach.At(stop_x));
       if (!to_touchdown) break;
     }
-    if (to_touchdown &&
-        watch.Observe(sim, r.log[r.log.size() - 2], point_mass, model.limits.dc_min_cm)) {
+    if (to_touchdown && watch.Observe(sim, before, point_mass, model.limits.dc_min_cm)) {
       r.status = RunStatus::kLanded;  // judged below
       break;
     }

@@ -65,12 +65,22 @@ struct TouchdownReport {
   std::string outcome_reason;                        // the limits exceeded
 };
 
+// What a run keeps besides its figures. A study's cases keep no log, only the rows at its
+// range stations: every step's row written to fresh memory costs a case a fifth of its time.
+struct RunOptions {
+  bool keep_log = true;              // RunResult::log: every step
+  std::vector<double> stations_x_m;  // increasing; RunResult::at_stations
+};
+
 struct RunResult {
   RunStatus status = RunStatus::kReachedStop;
-  std::string reason;          // why it ended so: the fault, or the landing limits exceeded
-  std::vector<LogRow> log;     // every step
-  bool passed_stop_x = false;  // the run reached stop_x_m
-  TerminalState terminal;      // at stop_x_m; valid when passed_stop_x
+  std::string reason;       // why it ended so: the fault, or the landing limits exceeded
+  std::vector<LogRow> log;  // every step (RunOptions::keep_log)
+  // The state where x first reached each of RunOptions::stations_x_m, linear in x between
+  // steps; as many as the run reached.
+  std::vector<LogRow> at_stations;
+  bool passed_stop_x = false;                // the run reached stop_x_m
+  TerminalState terminal;                    // at stop_x_m; valid when passed_stop_x
   std::optional<TouchdownReport> touchdown;  // runs flown to touchdown that met the runway
   LimitTimes limits;
   double fuel_burned_kg = 0;
@@ -83,7 +93,7 @@ struct RunResult {
 // Flies the scene until x reaches scene.sim.stop_x_m (the terminal values are interpolated
 // to exactly that range) or, with stop = touchdown, until it has landed and come to rest;
 // or until the state goes non-finite or scene.sim.max_time_s passes.
-RunResult RunScene(const SimModel& model, const SceneDef& scene);
+RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOptions& options = {});
 
 const char* ToString(RunStatus status);
 

@@ -92,22 +92,16 @@ std::vector<std::string> StationsCsvColumns(const std::vector<double>& stations_
 std::string StationsRow(std::uint64_t case_index, const std::vector<double>& stations_m,
                         const sim::RunResult* r) {
   std::string row = fmt::format("{}", case_index);
-  std::size_t k = 0;  // the first logged step at or past the station; stations increase
-  for (const double xs : stations_m) {
-    const std::vector<sim::LogRow>* log = r ? &r->log : nullptr;
-    while (log && k < log->size() && (*log)[k].x_m < xs) ++k;
-    if (!log || k >= log->size()) {
+  for (std::size_t k = 0; k < stations_m.size(); ++k) {
+    if (!r || k >= r->at_stations.size()) {
       row += ",,,";
       continue;
     }
-    const sim::LogRow& b = (*log)[k];
-    const sim::LogRow& a = k > 0 ? (*log)[k - 1] : b;
-    const double f = b.x_m > a.x_m ? (xs - a.x_m) / (b.x_m - a.x_m) : 1.0;
-    const auto at = [f](double va, double vb) { return va + (vb - va) * f; };
-    const guidance::GuidancePoint n = r->schedule.At(xs);
-    const double dh = at(a.h_m, b.h_m) + n.zn_m;  // h_n = -z_n
-    const double dvx = at(a.vx_mps, b.vx_mps) - n.vxcn_mps;
-    const double dvz = at(a.vz_mps, b.vz_mps) - n.vzcn_mps;
+    const sim::LogRow& at = r->at_stations[k];
+    const guidance::GuidancePoint n = r->schedule.At(stations_m[k]);
+    const double dh = at.h_m + n.zn_m;  // h_n = -z_n
+    const double dvx = at.vx_mps - n.vxcn_mps;
+    const double dvz = at.vz_mps - n.vzcn_mps;
     if (std::isfinite(dh) && std::isfinite(dvx) && std::isfinite(dvz)) {
       row += fmt::format(",{:.3f},{:.3f},{:.3f}", dh, dvx, dvz);
     } else {

@@ -39,9 +39,10 @@ inline constexpr std::array<const char*, 3> kStationErrors = {"dh_m", "dvx_mps",
 // stations.csv's columns: case, then "dh_m@X", "dvx_mps@X", "dvz_mps@X" for each station X.
 std::vector<std::string> StationsCsvColumns(const std::vector<double>& stations_m);
 
-// The case's row: h - h_n, V_x - V_xn, V_z - V_zn (the case's own schedule) where x first
-// reaches each station, linear between logged steps; empty where the case never got there
-// (or was not flown). Millimetre precision: the envelope is a picture, not a terminal figure.
+// The case's row: h - h_n, V_x - V_xn, V_z - V_zn (the case's own schedule) at each station
+// (RunResult::at_stations, flown with RunOptions::stations_x_m = stations_m); empty where
+// the case never got there (or was not flown). Millimetre precision: the envelope is a
+// picture, not a terminal figure.
 std::string StationsRow(std::uint64_t case_index, const std::vector<double>& stations_m,
                         const sim::RunResult* result);
 

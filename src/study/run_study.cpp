@@ -46,7 +46,8 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const
         }
       }
     }
-    const std::vector<sim::RunResult> results = sim::RunScenes(model, scenes, jobs);
+    const std::vector<sim::RunResult> results =
+        sim::RunScenes(model, scenes, jobs, {false, study.stations_m});
     std::string case_rows, station_rows;
     std::size_t flown = 0;
     for (std::size_t k = 0; k < ids.size(); ++k) {
