@@ -60,7 +60,7 @@ std::vector<std::uint64_t> WorstCases(const ColumnTable& cases, const WorstPolic
   };
   std::vector<Ranked> ranked;
   for (std::size_t r = 0; r < cases.rows; ++r) {
-    if (status[r] == "invalid") continue;
+    if (status[r] == "invalid" || status[r] == "error") continue;  // not flown
     const bool succeeded = status[r] == "reached-stop" || status[r] == "landed";
     const auto id = static_cast<std::uint64_t>(ids[r]);
     if (std::isfinite(value[r])) {

@@ -28,7 +28,7 @@ void CheckWorstColumn(const std::string& column);
 
 // The worst `policy.count` cases of cases.csv by |column|, largest first (ties: lower case
 // first). Cases that failed before they had the figure (no touchdown, say) come before all
-// of them; cases not flown ("invalid") and successful cases without it are never chosen.
+// of them; cases not flown ("invalid", "error") and successful cases without it are never chosen.
 std::vector<std::uint64_t> WorstCases(const ColumnTable& cases, const WorstPolicy& policy);
 
 // Writes dir/worst/worst.csv (rank, case, status, the column) and dir/worst/case-NNNN/ for

@@ -24,7 +24,7 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const
   cases.Write(fmt::format("{}\n", fmt::join(CasesCsvColumns(study.spec), ",")));
   stations.Write(fmt::format("{}\n", fmt::join(StationsCsvColumns(study.stations_m), ",")));
   // A few cases per worker at a time: enough to keep the cores busy, few enough that the
-  // logs held in memory (a few MB each) stay bounded.
+  // results held in memory stay bounded.
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const std::uint64_t batch = 4 * static_cast<std::uint64_t>(jobs > 0 ? jobs : cores);
   std::uint64_t done = 0;
@@ -33,26 +33,33 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const
     for (std::uint64_t i = first; i < all && ids.size() < batch; i += shard.count) {
       ids.push_back(i);
     }
+    // A case the scene reader refuses, or whose run throws, is a row all the same.
     std::vector<std::optional<std::string>> refused;
     std::vector<sim::SceneDef> scenes;
+    const auto note = [&](std::uint64_t i, const std::string& why) {
+      if (counts.refusals.size() < 5) counts.refusals.push_back(fmt::format("case {}: {}", i, why));
+    };
     for (const std::uint64_t i : ids) {
       try {
         scenes.push_back(CaseScene(study, i));
         refused.emplace_back();
       } catch (const InputError& e) {
-        refused.emplace_back(e.what());
-        if (counts.refusals.size() < 5) {
-          counts.refusals.push_back(fmt::format("case {}: {}", i, e.what()));
-        }
+        refused.emplace_back("invalid");
+        note(i, e.what());
       }
     }
-    const std::vector<sim::RunResult> results =
-        sim::RunScenes(model, scenes, jobs, {false, study.stations_m});
+    const std::vector<sim::TriedRun> runs =
+        sim::TryRunScenes(model, scenes, jobs, {false, study.stations_m});
     std::string case_rows, station_rows;
     std::size_t flown = 0;
     for (std::size_t k = 0; k < ids.size(); ++k) {
-      const sim::RunResult* r = refused[k] ? nullptr : &results[flown++];
-      const std::string status = r ? sim::ToString(r->status) : "invalid";
+      const sim::TriedRun* run = refused[k] ? nullptr : &runs[flown++];
+      if (run && !run->result) {
+        refused[k] = run->bad_input ? "invalid" : "error";
+        note(ids[k], run->error);
+      }
+      const sim::RunResult* r = refused[k] ? nullptr : &*run->result;
+      const std::string status = r ? sim::ToString(r->status) : *refused[k];
       ++counts.by_status[status];
       if (!r || !sim::Succeeded(r->status)) ++counts.failed;
       case_rows += CaseRow(ids[k], CaseValues(study.spec, ids[k]), status, r);

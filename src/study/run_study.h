@@ -19,13 +19,15 @@ namespace vtol::study {
 struct StudyCounts {
   std::uint64_t cases = 0;   // flown or refused, in this shard
   std::uint64_t failed = 0;  // neither reached-stop nor landed (invalid ones included)
-  std::map<std::string, std::uint64_t> by_status;  // "reached-stop", "crashed", "invalid", ...
-  std::vector<std::string> refusals;               // why the first few "invalid" cases were refused
+  // "reached-stop", "crashed", ..., "invalid" (values refused by the scene reader or the
+  // guidance: not flown), "error" (the run threw)
+  std::map<std::string, std::uint64_t> by_status;
+  std::vector<std::string> refusals;  // why the first few invalid or error cases were
 };
 
 // Writes dir/cases.csv and dir/stations.csv (case_outputs.h) for the cases of `shard`. A
-// case whose values the scene reader refuses is a row with status "invalid", never the end
-// of the study. `progress(done, counts)` is called after each batch.
+// case that cannot be flown is a row with status "invalid" or "error", never the end of the
+// study. `progress(done, counts)` is called after each batch.
 StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const Shard& shard,
                      const std::filesystem::path& dir, int jobs,
                      const std::function<void(std::uint64_t, const StudyCounts&)>& progress);
