@@ -320,6 +320,22 @@ TEST(PlotScript, DataInlineOnceAndBothTerminals) {
   EXPECT_EQ(plot::EscapeEnhanced("run_1^{x}"), "run\\_1\\^\\{x\\}");
 }
 
+TEST(PlotScript, ABandIsFilledBetweenItsTwoEdges) {
+  plot::Figure f = plot::Page("f", "", 300, 200);
+  plot::Panel p;
+  p.series.push_back(plot::BandSeries("p5 to p95", {0, 1}, {-1, -2}, {1, 2}, "#8fb6df"));
+  p.series.push_back(plot::VerticalLine("mean", 0.5, 0, 1.5, plot::NominalStyle()));
+  f.panels.push_back(p);
+  const std::string s = plot::GnuplotScript({{&f, "out.png", "out.svg"}});
+  EXPECT_NE(s.find("$f0p0s0 << EOD\n0 -1 1\n1 -2 2\nEOD"), std::string::npos) << s;
+  EXPECT_NE(s.find("$f0p0s1 << EOD\n0.5 0\n0.5 1.5\nEOD"), std::string::npos) << s;
+  EXPECT_NE(s.find("using 1:2:3 with filledcurves fc rgb \"#8fb6df\""), std::string::npos) << s;
+  EXPECT_EQ(plot::FitRange(p.series, 0, 0).max, 2);  // a band's upper edge counts
+  p.series[0].y_upper.pop_back();
+  f.panels[0] = p;
+  EXPECT_THROW(plot::GnuplotScript({{&f, "out.png", "out.svg"}}), std::logic_error);
+}
+
 TEST(PlotScript, TooManyPanelsForTheLayoutIsABug) {
   plot::Figure f = plot::Page("f", "", 300, 200, 1, 1);
   f.panels.resize(2);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -26,6 +27,16 @@ Style ReportStyle() {
   Style s;
   s.color = "#9a9a9a";
   s.width = 1.6;
+  return s;
+}
+
+Style CategoryStyle(std::size_t index) {
+  static constexpr std::array<const char*, 7> kColors = {"#1f5fa8", "#d55e00", "#009e73", "#cc79a7",
+                                                         "#e69f00", "#56b4e9", "#000000"};
+  Style s;
+  s.color = kColors[index % kColors.size()];
+  s.width = 1.8;
+  s.dash = 1 + static_cast<int>(index / kColors.size()) % 4;
   return s;
 }
 
@@ -62,13 +73,29 @@ Figure Page(std::string stem, std::string title, int width_px, int height_px, in
   return f;
 }
 
+Series BandSeries(std::string title, std::vector<double> x, std::vector<double> y_lower,
+                  std::vector<double> y_upper, const std::string& color) {
+  Style style;
+  style.band = true;
+  style.color = color;
+  Series s{std::move(title), std::move(x), std::move(y_lower), style};
+  s.y_upper = std::move(y_upper);
+  return s;
+}
+
+Series VerticalLine(std::string title, double x, double y_from, double y_to, Style style) {
+  return {std::move(title), {x, x}, {y_from, y_to}, std::move(style)};
+}
+
 Range FitRange(const std::vector<Series>& series, double pad_fraction, double min_span) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Series& s : series) {
-    for (const double y : s.y) {
-      if (!std::isfinite(y)) continue;
-      lo = std::min(lo, y);
-      hi = std::max(hi, y);
+    for (const std::vector<double>* values : {&s.y, &s.y_upper}) {
+      for (const double y : *values) {
+        if (!std::isfinite(y)) continue;
+        lo = std::min(lo, y);
+        hi = std::max(hi, y);
+      }
     }
   }
   if (lo > hi) return {0, 1};

@@ -3,6 +3,7 @@
 // functions; gnuplot_script turns them into gnuplot commands. Nothing here draws.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,18 +21,23 @@ struct Style {
   double point_size = 1.0;
   bool bars = false;  // boxes of width bar_width centred on x
   double bar_width = 0.4;
+  bool band = false;  // the area between y and Series::y_upper filled in `color`, no border
 };
 
 // Our simulation; the stored nominal; the report's printed values.
 Style OursStyle();
 Style NominalStyle();
 Style ReportStyle();
+// The index-th of several like curves (a grid's lines): Okabe-Ito colours, which stay apart
+// for the colour-blind, then the same colours dashed.
+Style CategoryStyle(std::size_t index);
 
 struct Series {
   std::string title;         // legend entry; empty: not in the legend
   std::vector<double> x, y;  // equal lengths; a non-finite value breaks the line
   Style style;
-  bool key_only = false;  // no data, only a legend entry (e.g. "dashed: extrapolated")
+  bool key_only = false;          // no data, only a legend entry (e.g. "dashed: extrapolated")
+  std::vector<double> y_upper{};  // style.band: the band's upper edge, as long as y
 };
 
 struct Range {
@@ -101,9 +107,16 @@ std::string SignedFixed(double value, int decimals);
 Figure Page(std::string stem, std::string title, int width_px, int height_px, int rows = 1,
             int cols = 1);
 
-// The smallest range holding every finite y of `series`, padded by pad_fraction of its
-// span on each side and widened (about its centre) to at least min_span, so a nearly flat
-// curve is not magnified into noise. {0, 1} if there is no finite value.
+// A band from y_lower to y_upper along x (e.g. a percentile range), filled in `color`.
+Series BandSeries(std::string title, std::vector<double> x, std::vector<double> y_lower,
+                  std::vector<double> y_upper, const std::string& color);
+
+// A vertical line at x from y_from to y_to.
+Series VerticalLine(std::string title, double x, double y_from, double y_to, Style style);
+
+// The smallest range holding every finite y (and band edge) of `series`, padded by pad_fraction of
+// its span on each side and widened (about its centre) to at least min_span, so a nearly flat curve
+// is not magnified into noise. {0, 1} if there is no finite value.
 Range FitRange(const std::vector<Series>& series, double pad_fraction, double min_span);
 
 }  // namespace vtol::plot

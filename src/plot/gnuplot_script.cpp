@@ -41,13 +41,14 @@ std::string BlockName(std::size_t figure, std::size_t panel, std::size_t series)
 }
 
 void AppendDatablock(std::string& out, const std::string& name, const Series& s) {
-  if (s.x.size() != s.y.size()) {
+  if (s.x.size() != s.y.size() || (s.style.band && s.y_upper.size() != s.y.size())) {
     throw std::logic_error("plot series '" + s.title + "' has x and y of different lengths");
   }
   out += name + " << EOD\n";
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     out += Number(s.x[i]) + ' ' + Number(s.y[i]);
     if (s.style.bars) out += ' ' + Number(s.style.bar_width);
+    if (s.style.band) out += ' ' + Number(s.y_upper[i]);
     out += '\n';
   }
   out += "EOD\n";
@@ -111,8 +112,12 @@ void AppendAxis(std::string& out, const char* name, const Axis& axis, double fon
 std::string SeriesSpec(const std::string& block, const Series& s, bool titled = true) {
   const Style& st = s.style;
   std::string spec = block;
-  const char* columns = block == "keyentry" ? "" : (st.bars ? " using 1:2:3" : " using 1:2");
-  if (st.bars) {
+  const char* columns =
+      block == "keyentry" ? "" : (st.bars || st.band ? " using 1:2:3" : " using 1:2");
+  if (st.band) {
+    spec += fmt::format("{} with filledcurves fc rgb {} fs solid 1.0 noborder", columns,
+                        Quote(st.color));
+  } else if (st.bars) {
     spec += fmt::format("{} with boxes fs solid 0.85 border lc rgb {} lc rgb {}", columns,
                         Quote("#404040"), Quote(st.color));
   } else {
