@@ -36,7 +36,7 @@ add_library(vtolsim_plot STATIC ${PLOT_SOURCES})
 add_library(vtolsim::plot ALIAS vtolsim_plot)
 target_link_libraries(vtolsim_plot
   PUBLIC vtolsim_io
-  PRIVATE fmt::fmt)
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
 
 # vtolsim::study: sweeps and Monte Carlo dispersions (its counter-based random numbers).
 vtol_layer_sources(STUDY_SOURCES study)

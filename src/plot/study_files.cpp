@@ -1,0 +1,140 @@
+#include "plot/study_files.h"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "base/csv.h"
+#include "base/input_error.h"
+
+namespace vtol::plot {
+namespace {
+
+namespace fs = std::filesystem;
+
+StudyTable ReadTable(const fs::path& path, std::string_view what,
+                     const std::set<std::string>& text_columns) {
+  const base::CsvFile csv = base::ReadCsv(path, what, base::CsvRows::kMayBeNone);
+  StudyTable t;
+  t.rows = csv.rows.size();
+  for (const std::string_view name : csv.header) t.names.emplace_back(name);
+  t.numbers.assign(t.names.size(), std::vector<double>(t.rows, std::nan("")));
+  t.texts.resize(t.names.size());
+  for (std::size_t c = 0; c < t.names.size(); ++c) {
+    const bool text = text_columns.count(t.names[c]) > 0;
+    if (text) t.texts[c].reserve(t.rows);
+    for (std::size_t r = 0; r < t.rows; ++r) {
+      const std::string_view field = csv.rows[r].fields[c];
+      if (text) {
+        t.texts[c].emplace_back(field);
+      } else if (!field.empty()) {
+        t.numbers[c][r] = base::ParseNumberOrNonFinite(csv, csv.rows[r], c);
+      }
+    }
+  }
+  return t;
+}
+
+nlohmann::json ReadJson(const fs::path& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, std::string("cannot open the ") + what);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, 0, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+std::optional<double> OptionalNumber(const nlohmann::json& j, const char* key) {
+  if (!j.contains(key) || j[key].is_null()) return std::nullopt;
+  return j[key].get<double>();
+}
+
+void ReadStats(const fs::path& path, StudyFiles& study) {
+  const nlohmann::json j = ReadJson(path, "study statistics");
+  try {
+    for (const auto& [column, s] : j.at("columns").items()) {
+      study.stats[column] = {s.at("n").get<std::size_t>(), OptionalNumber(s, "mean"),
+                             OptionalNumber(s, "sd"), OptionalNumber(s, "mean_minus_3sd"),
+                             OptionalNumber(s, "mean_plus_3sd")};
+    }
+    const nlohmann::json& cep = j.at("touchdown.cep");
+    study.cep = {cep.value("aim_x_m", 0.0), OptionalNumber(cep, "cep50_m"),
+                 OptionalNumber(cep, "cep95_m")};
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, 0, std::string("not a study's stats.json: ") + e.what());
+  }
+}
+
+// The grid keys and runs of spec.toml; the spec was checked when the study was flown.
+void ReadSpec(const fs::path& path, StudyFiles& study) {
+  toml::table spec;
+  try {
+    spec = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(path, 0, std::string("not valid TOML: ") + std::string(e.description()));
+  }
+  if (const auto runs = spec["runs"].value<std::int64_t>(); runs && *runs > 0) {
+    study.runs = static_cast<std::uint64_t>(*runs);
+  }
+  const toml::table* grid = spec["grid"].as_table();
+  if (!grid) return;
+  for (const std::string& column : study.cases_csv.names) {
+    if (grid->contains(column)) study.grid_keys.push_back(column);
+  }
+}
+
+}  // namespace
+
+const std::vector<double>& StudyTable::Numbers(const std::string& column) const {
+  const auto it = std::find(names.begin(), names.end(), column);
+  if (it == names.end()) throw InputError("study table: no column '" + column + "'");
+  return numbers[static_cast<std::size_t>(it - names.begin())];
+}
+
+const std::vector<std::string>& StudyTable::Texts(const std::string& column) const {
+  const auto it = std::find(names.begin(), names.end(), column);
+  if (it == names.end()) throw InputError("study table: no column '" + column + "'");
+  return texts[static_cast<std::size_t>(it - names.begin())];
+}
+
+bool StudyTable::Has(const std::string& column) const {
+  return std::find(names.begin(), names.end(), column) != names.end();
+}
+
+bool IsStudyDirectory(const fs::path& dir) {
+  return fs::exists(dir / "study.json") && fs::exists(dir / "cases.csv");
+}
+
+StudyFiles ReadStudyFiles(const fs::path& dir) {
+  StudyFiles study;
+  const nlohmann::json record = ReadJson(dir / "study.json", "study record");
+  try {
+    study.spec_name = record.at("spec_name").get<std::string>();
+    study.cases = record.at("cases").get<std::uint64_t>();
+    if (record.contains("shard")) {
+      // A shard has rows but no statistics: its figures would be of a part of the study.
+      throw InputError(dir, 0,
+                       fmt::format("is shard {}/{} of a study: plot the merged study (vtolsim "
+                                   "merge OUT SHARD_DIR...)",
+                                   record["shard"].at("index").get<std::uint64_t>(),
+                                   record["shard"].at("count").get<std::uint64_t>()));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(dir / "study.json", 0, std::string("not a study record: ") + e.what());
+  }
+  study.cases_csv = ReadTable(dir / "cases.csv", "study cases", {"status", "touchdown.outcome"});
+  ReadStats(dir / "stats.json", study);
+  if (fs::exists(dir / "envelope.csv")) {
+    study.envelope = ReadTable(dir / "envelope.csv", "study envelope", {});
+  }
+  ReadSpec(dir / "spec.toml", study);
+  return study;
+}
+
+}  // namespace vtol::plot
