@@ -13,6 +13,8 @@
 #include "plot/compare_plots.h"
 #include "plot/nominal_plots.h"
 #include "plot/run_plots.h"
+#include "plot/study_files.h"
+#include "plot/study_plots.h"
 #include "plot/table4_plots.h"
 #include "plot/trim_plots.h"
 #include "sim/guidance_setup.h"
@@ -36,6 +38,11 @@ struct PlotCommandOptions {
 };
 
 void Report(const std::vector<fs::path>& files, const fs::path& where) {
+  if (files.empty()) {
+    // A study none of whose cases was flown, say.
+    fmt::print("nothing to draw in {}\n", where.string());
+    return;
+  }
   fmt::print("wrote {} files into {}:", files.size(), where.string());
   for (const fs::path& f : files) {
     if (f.extension() == ".png") fmt::print(" {}", f.stem().string());
@@ -88,11 +95,14 @@ int Plot(const PlotCommandOptions& o) {
     figures.emplace(o.out_dir, "plot" + drawn, base::Placement::kOwnDirectory, o.output.policy());
   }
   for (std::size_t i = 0; i < run_outputs.size(); ++i) {
-    // A `vtolsim compare` directory holds compare.csv; a run directory, log.csv.
+    // A `vtolsim compare` directory holds compare.csv; a study, study.json and cases.csv;
+    // a run directory, log.csv.
     const fs::path& dir = run_outputs[i]->dir();
     const fs::path& into = run_outputs[i]->staging();
     const auto files = fs::exists(dir / "compare.csv")
                            ? plot::WriteComparePlots(dir, into, model.schedule, options)
+                       : plot::IsStudyDirectory(dir)
+                           ? plot::WriteStudyPlots(dir, into, options)
                            : plot::WriteRunPlots(dir, into, model.schedule, options);
     run_outputs[i]->Commit();
     Report(files, dir);
@@ -142,7 +152,9 @@ void AddPlotCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("run_dir", opts->run_dirs,
                   "Run directories (from `vtolsim run --out DIR`): redraws DIR/altitude, vx, vz "
                   "and approach from DIR/log.csv, as TR-64 Figures 9-23. A `vtolsim compare` "
-                  "directory gets DIR/compare from DIR/compare.csv")
+                  "directory gets DIR/compare from DIR/compare.csv; a `vtolsim sweep` study "
+                  "directory its histograms, scatter, envelope and grid figures "
+                  "(docs/STUDIES.md)")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--tables", opts->tables,
                 "Figures B-1..B-4: trim values and derivatives of Tables B-II..B-IV vs forward "
