@@ -1,7 +1,8 @@
 // The figures of a study: the pure builders against synthetic study files written here
 // (a histogram's bars count every case, its lines sit at stats.json's mean and mean ± 3 sd,
 // the CEP bands at the given radii, the envelope's bands at the nominal plus the
-// percentiles, a grid's lines per value of its second key).
+// percentiles, a grid's lines per value of its second key), and on the command line:
+// `vtolsim plot DIR` on a small sweep, the sweep's own figures and a merge's, byte for byte.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -294,6 +295,83 @@ TEST(StudyPlots, KeyLabelsCarryTheUnitTheirNameEndsIn) {
   EXPECT_EQ(plot::KeyAxisLabel("initial.mass_factor"), "initial.mass\\_factor");
   EXPECT_EQ(plot::SignedAtScale(-0.0049, 0.112), "-0.005");
   EXPECT_EQ(plot::MagnitudeAtScale(-0.0357, 0.05), "0.0357");
+}
+
+// A sweep of a dozen cases at a coarse step, to start-flare: the histograms, the scatter and
+// the envelope.
+std::string SmallSweepSpec(const TempDir& tmp) {
+  const fs::path spec = tmp.path() / "small.toml";
+  WriteFile(spec, "base = \"" + ScenePath("run10-nominal.toml") +
+                      "\"\nruns = 12\nseed = 5\n[vary]\n\"initial.altitude_offset_m\" = { dist = "
+                      "\"normal\", mean = 0.0, sd = 10.0 }\n");
+  return spec.string() + " --set sim.dt_s=0.02";
+}
+
+bool IsPng(const fs::path& path) {
+  return ReadFile(path).substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8);
+}
+
+const std::vector<std::string>& StartFlareStems() {
+  static const std::vector<std::string> stems = {"hist_terminal_dh",  "hist_terminal_dvx",
+                                                 "hist_terminal_dvz", "scatter_dh_dvz",
+                                                 "envelope",          "envelope_errors"};
+  return stems;
+}
+
+TEST(StudyPlotsCli, PlotOfAStudyDirectoryWritesEveryFigure) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "study";
+  const auto sweep =
+      RunVtolsim("sweep " + SmallSweepSpec(tmp) + " --no-plots --out " + dir.string());
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+  EXPECT_FALSE(fs::exists(dir / "envelope.png"));  // --no-plots
+  const auto r = RunVtolsim("plot " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const std::string& stem : StartFlareStems()) {
+    EXPECT_TRUE(IsPng(dir / (stem + ".png"))) << stem;
+    const std::string svg = ReadFile(dir / (stem + ".svg"));
+    EXPECT_NE(svg.find("small.toml — 12 cases"), std::string::npos) << stem;
+  }
+  EXPECT_FALSE(fs::exists(dir / "touchdown_points.png"));  // flown to start-flare only
+  EXPECT_NE(r.output.find("scatter_dh_dvz"), std::string::npos) << r.output;
+}
+
+TEST(StudyPlotsCli, SweepAndTheMergeOfItsShardsDrawTheSameBytes) {
+  TempDir tmp;
+  const std::string spec = SmallSweepSpec(tmp);
+  const fs::path whole = tmp.path() / "whole", merged = tmp.path() / "merged";
+  ASSERT_EQ(RunVtolsim("sweep " + spec + " --out " + whole.string()).exit_code, 0);
+  std::string shards;
+  for (const char* k : {"1", "2"}) {
+    const fs::path shard = tmp.path() / (std::string("shard-") + k);
+    const auto r = RunVtolsim("sweep " + spec + " --shard " + k + "/2 --out " + shard.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_FALSE(fs::exists(shard / "envelope.png")) << "a shard is not plotted";
+    shards += " " + shard.string();
+  }
+  const auto m = RunVtolsim("merge " + merged.string() + shards);
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  for (const std::string& stem : StartFlareStems()) {
+    for (const char* ext : {".png", ".svg"}) {
+      ASSERT_TRUE(fs::exists(whole / (stem + ext))) << stem << ext;
+      EXPECT_EQ(ReadFile(whole / (stem + ext)), ReadFile(merged / (stem + ext))) << stem << ext;
+    }
+  }
+}
+
+TEST(StudyPlotsCli, SweepWithoutGnuplotStopsBeforeFlying) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "study";
+  // vtolsim is run by its full path; gnuplot is looked up on PATH.
+  const auto r =
+      RunVtolsim("sweep " + SmallSweepSpec(tmp) + " --out " + dir.string(), "PATH=/nonexistent ");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("gnuplot"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir));
+  EXPECT_EQ(RunVtolsim("sweep " + SmallSweepSpec(tmp) + " --no-plots --out " + dir.string(),
+                       "PATH=/nonexistent ")
+                .exit_code,
+            0);
 }
 
 }  // namespace

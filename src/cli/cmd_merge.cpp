@@ -5,6 +5,8 @@
 #include "base/checked_file.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "plot/gnuplot_process.h"
+#include "plot/study_plots.h"
 #include "study/merge.h"
 #include "study/study_results.h"
 
@@ -16,6 +18,7 @@ namespace fs = std::filesystem;
 struct MergeOptions {
   std::string out_dir;
   std::vector<std::string> shard_dirs;
+  bool no_plots = false;
   DataOption data;
   OutputOptions output;
 };
@@ -23,6 +26,7 @@ struct MergeOptions {
 int Merge(const MergeOptions& o) {
   const std::vector<fs::path> shards(o.shard_dirs.begin(), o.shard_dirs.end());
   const study::ShardSet set = study::CheckShards(shards);
+  if (!o.no_plots) plot::CheckGnuplot({});  // before the worst cases are flown again
   const fs::path data_dir = o.data.Resolve();
   const sim::SimModel model = sim::LoadModel(data_dir);
   // The study as the shards flew it: their spec and base scene (the same bytes in each).
@@ -35,6 +39,7 @@ int Merge(const MergeOptions& o) {
                                study.base_text, set.study);
   study::MergeShardRows(set, shards, out.staging());
   study::WriteStudyResults(out.staging(), model, data_dir, study, set.study);
+  if (!o.no_plots) plot::WriteStudyPlots(out.staging(), out.staging());  // as sweep draws them
   out.Commit();
   fmt::print("merged {} shards of {} ({} cases)\n  wrote {}\n", shards.size(), set.study.spec_name,
              set.study.cases, o.out_dir);
@@ -55,6 +60,8 @@ void AddMergeCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("shards", opts->shard_dirs, "The shard directories, all N of them, any order")
       ->required()
       ->check(CLI::ExistingDirectory);
+  cmd->add_flag("--no-plots", opts->no_plots,
+                "Skip the study's figures (as for sweep; they need gnuplot)");
   opts->data.AddTo(cmd);
   opts->output.AddTo(cmd);
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Merge(*opts); }); });

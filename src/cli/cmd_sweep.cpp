@@ -12,6 +12,8 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "io/provenance.h"
+#include "plot/gnuplot_process.h"
+#include "plot/study_plots.h"
 #include "study/case_directory.h"
 #include "study/run_study.h"
 #include "study/study_results.h"
@@ -30,6 +32,7 @@ struct SweepOptions {
   std::uint64_t keep_worst = 0;
   std::string worst_by;
   std::vector<std::string> settings;
+  bool no_plots = false;
   DataOption data;
   OutputOptions output;
 };
@@ -64,6 +67,9 @@ int Sweep(const SweepOptions& o) {
       study::PrepareStudy(model, study::LoadStudySpec(o.spec_path), o.settings);
   if (o.case_index) return FlyOneCase(o, model, data_dir, study);
   const study::Shard shard = o.shard.empty() ? study::Shard{} : study::ParseShard(o.shard);
+  // A whole study is plotted (a shard, by its merge): gnuplot is checked before flying.
+  const bool plots = !o.no_plots && shard == study::Shard{};
+  if (plots) plot::CheckGnuplot({});
   study::StudyRecord record;
   record.spec_name = fs::path(o.spec_path).filename().string();
   record.settings = o.settings;
@@ -109,6 +115,7 @@ int Sweep(const SweepOptions& o) {
   if (shard == study::Shard{}) {
     study::WriteStudyResults(out.staging(), model, data_dir, study, record);
   }
+  if (plots) plot::WriteStudyPlots(out.staging(), out.staging());
   out.Commit();
   for (const std::string& why : counts.refusals) fmt::print(stderr, "vtolsim: warning: {}\n", why);
   std::string statuses;
@@ -150,6 +157,9 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
                   "touchdown.vz_mps, terminal.dh_m)");
   cmd->add_option("--set", opts->settings,
                   "Override a key of the base scene for every case, KEY=VALUE (as for run)");
+  cmd->add_flag("--no-plots", opts->no_plots,
+                "Skip the figures of a whole study (DIR/hist_*, scatter_dh_dvz, envelope, ... "
+                ".png/.svg; docs/STUDIES.md; they need gnuplot)");
   one_case->excludes("--shard")->excludes("--keep-worst");
   opts->data.AddTo(cmd);
   opts->output.AddTo(cmd);
