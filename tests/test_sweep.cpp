@@ -56,7 +56,7 @@ TEST(Sweep, TheSpreadOfTheTerminalErrorIsTheSlopeTimesTheInputSpread) {
                                   "mean = 0, sd = 5 }\n");
   const fs::path out = tmp.path() / "sweep";
   const auto r =
-      RunVtolsim("sweep " + spec.string() + " --set sim.dt_s=0.02 --out " + out.string());
+      RunVtolsim("sweep " + spec.string() + " --no-plots --set sim.dt_s=0.02 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto dh = Column(out / "cases.csv", "terminal.dh_m");
   ASSERT_EQ(dh.size(), static_cast<std::size_t>(kCases));
@@ -80,8 +80,8 @@ TEST(Sweep, RowsDoNotDependOnTheWorkersAndMatchTheCaseFlownAlone) {
                 "low = -10, high = 10 }\n[grid]\n\"initial.vz_offset_mps\" = { values = "
                 "[-1, 1] }\n");
   const fs::path one = tmp.path() / "one", two = tmp.path() / "two";
-  ASSERT_EQ(RunVtolsim("sweep " + spec.string() + " --jobs 1 --out " + one.string()).exit_code, 0);
-  ASSERT_EQ(RunVtolsim("sweep " + spec.string() + " --jobs 2 --out " + two.string()).exit_code, 0);
+  ASSERT_EQ(RunVtolsim("sweep " + spec.string() + " --no-plots --jobs 1 --out " + one.string()).exit_code, 0);
+  ASSERT_EQ(RunVtolsim("sweep " + spec.string() + " --no-plots --jobs 2 --out " + two.string()).exit_code, 0);
   EXPECT_EQ(ReadFile(one / "cases.csv"), ReadFile(two / "cases.csv"));
   EXPECT_EQ(ReadFile(one / "spec.toml"), ReadFile(spec));
   // Case 4 (grid point 1, run 1) flown by hand with its values: the same terminal error.
@@ -108,7 +108,7 @@ TEST(Sweep, ADrawOutsideAKeysRangeIsAnInvalidRowNotAFailure) {
                                   "{ dist = \"normal\", mean = 1, sd = 0.5 }\n");
   const fs::path out = tmp.path() / "out";
   const auto r =
-      RunVtolsim("sweep " + spec.string() + " --set sim.dt_s=0.05 --out " + out.string());
+      RunVtolsim("sweep " + spec.string() + " --no-plots --set sim.dt_s=0.05 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find(" invalid"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("'initial.mass_factor' must lie in [0.5, 1.5]"), std::string::npos);

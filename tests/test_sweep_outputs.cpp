@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kFast = " --set sim.dt_s=0.02";
+constexpr const char* kFast = " --no-plots --set sim.dt_s=0.02";
 
 fs::path WriteSpec(const TempDir& tmp, const std::string& name, int runs, int seed) {
   const fs::path spec = tmp.path() / name;
@@ -169,7 +169,7 @@ TEST_F(SweepOutputs, ShardsMergeIntoTheUnshardedSweep) {
     shards.append(" ").append(shard.string());
   }
   const fs::path merged = tmp_->path() / "merged";
-  const auto r = RunVtolsim("merge " + merged.string() + shards);
+  const auto r = RunVtolsim("merge --no-plots " + merged.string() + shards);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* file : {"cases.csv", "stations.csv", "stats.json", "envelope.csv", "study.json",
                            "spec.toml", "base.toml", "worst/worst.csv"}) {
