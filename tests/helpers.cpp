@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/csv.h"
 #include "io/scene_file.h"
 
 namespace vtol::test {
@@ -72,6 +73,17 @@ std::string ReadFile(const std::filesystem::path& path) {
 
 void WriteFile(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
+}
+
+std::vector<double> CsvColumn(const std::filesystem::path& csv, const std::string& name) {
+  const base::CsvFile file = base::ReadCsv(csv, "CSV file", base::CsvRows::kMayBeNone);
+  const auto column = file.FindColumn(name);
+  if (!column) throw std::runtime_error(csv.string() + ": no column " + name);
+  std::vector<double> values;
+  for (const base::CsvRow& row : file.rows) {
+    if (!row.fields[*column].empty()) values.push_back(base::ParseNumber(file, row, *column));
+  }
+  return values;
 }
 
 }  // namespace vtol::test

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "sim/model.h"
 #include "sim/scene.h"
@@ -41,6 +42,9 @@ class TempDir {
 };
 
 std::string ReadFile(const std::filesystem::path& path);
+// Column `name` of a CSV file as numbers, its empty fields left out (read with the project's
+// one CSV reader, base/csv.h).
+std::vector<double> CsvColumn(const std::filesystem::path& csv, const std::string& name);
 void WriteFile(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace vtol::test

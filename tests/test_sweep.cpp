@@ -7,28 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "base/csv.h"
 #include "helpers.h"
 
 namespace vtol::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Column `name` of a cases.csv, as numbers (empty fields skipped), read with the project's
-// one CSV reader.
-std::vector<double> Column(const fs::path& csv, const std::string& name) {
-  const base::CsvFile file = base::ReadCsv(csv, "cases file");
-  const auto column = file.FindColumn(name);
-  EXPECT_TRUE(column) << name;
-  std::vector<double> values;
-  for (const base::CsvRow& row : file.rows) {
-    if (column && !row.fields[*column].empty()) {
-      values.push_back(base::ParseNumber(file, row, *column));
-    }
-  }
-  return values;
-}
 
 double TerminalDh(const std::string& settings, const TempDir& tmp, const std::string& name) {
   const fs::path out = tmp.path() / name;
@@ -55,10 +39,10 @@ TEST(Sweep, TheSpreadOfTheTerminalErrorIsTheSlopeTimesTheInputSpread) {
                                   "\"initial.altitude_offset_m\" = { dist = \"normal\", "
                                   "mean = 0, sd = 5 }\n");
   const fs::path out = tmp.path() / "sweep";
-  const auto r =
-      RunVtolsim("sweep " + spec.string() + " --no-plots --set sim.dt_s=0.02 --out " + out.string());
+  const auto r = RunVtolsim("sweep " + spec.string() + " --no-plots --set sim.dt_s=0.02 --out " +
+                            out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto dh = Column(out / "cases.csv", "terminal.dh_m");
+  const auto dh = CsvColumn(out / "cases.csv", "terminal.dh_m");
   ASSERT_EQ(dh.size(), static_cast<std::size_t>(kCases));
   double mean = 0, var = 0;
   for (const double x : dh) mean += x / kCases;
@@ -80,13 +64,17 @@ TEST(Sweep, RowsDoNotDependOnTheWorkersAndMatchTheCaseFlownAlone) {
                 "low = -10, high = 10 }\n[grid]\n\"initial.vz_offset_mps\" = { values = "
                 "[-1, 1] }\n");
   const fs::path one = tmp.path() / "one", two = tmp.path() / "two";
-  ASSERT_EQ(RunVtolsim("sweep " + spec.string() + " --no-plots --jobs 1 --out " + one.string()).exit_code, 0);
-  ASSERT_EQ(RunVtolsim("sweep " + spec.string() + " --no-plots --jobs 2 --out " + two.string()).exit_code, 0);
+  ASSERT_EQ(
+      RunVtolsim("sweep " + spec.string() + " --no-plots --jobs 1 --out " + one.string()).exit_code,
+      0);
+  ASSERT_EQ(
+      RunVtolsim("sweep " + spec.string() + " --no-plots --jobs 2 --out " + two.string()).exit_code,
+      0);
   EXPECT_EQ(ReadFile(one / "cases.csv"), ReadFile(two / "cases.csv"));
   EXPECT_EQ(ReadFile(one / "spec.toml"), ReadFile(spec));
   // Case 4 (grid point 1, run 1) flown by hand with its values: the same terminal error.
-  const auto wx = Column(one / "cases.csv", "wind.wx_mps");
-  const auto vz = Column(one / "cases.csv", "initial.vz_offset_mps");
+  const auto wx = CsvColumn(one / "cases.csv", "wind.wx_mps");
+  const auto vz = CsvColumn(one / "cases.csv", "initial.vz_offset_mps");
   ASSERT_EQ(wx.size(), 6u);
   EXPECT_EQ(vz[4], 1.0);
   std::ostringstream settings;
@@ -98,7 +86,7 @@ TEST(Sweep, RowsDoNotDependOnTheWorkersAndMatchTheCaseFlownAlone) {
                 .exit_code,
             0);
   const double dh = nlohmann::json::parse(ReadFile(alone / "summary.json"))["terminal"]["dh_m"];
-  EXPECT_EQ(Column(one / "cases.csv", "terminal.dh_m")[4], dh);
+  EXPECT_EQ(CsvColumn(one / "cases.csv", "terminal.dh_m")[4], dh);
 }
 
 TEST(Sweep, ADrawOutsideAKeysRangeIsAnInvalidRowNotAFailure) {
@@ -107,12 +95,12 @@ TEST(Sweep, ADrawOutsideAKeysRangeIsAnInvalidRowNotAFailure) {
                                   "runs = 30\nseed = 1\n[vary]\n\"initial.mass_factor\" = "
                                   "{ dist = \"normal\", mean = 1, sd = 0.5 }\n");
   const fs::path out = tmp.path() / "out";
-  const auto r =
-      RunVtolsim("sweep " + spec.string() + " --no-plots --set sim.dt_s=0.05 --out " + out.string());
+  const auto r = RunVtolsim("sweep " + spec.string() + " --no-plots --set sim.dt_s=0.05 --out " +
+                            out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find(" invalid"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("'initial.mass_factor' must lie in [0.5, 1.5]"), std::string::npos);
-  EXPECT_EQ(Column(out / "cases.csv", "case").size(), 30u);
+  EXPECT_EQ(CsvColumn(out / "cases.csv", "case").size(), 30u);
 }
 
 TEST(Sweep, ABadSpecExitsTwoAndWritesNothing) {

@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "base/csv.h"
 #include "helpers.h"
 
 namespace vtol::test {
@@ -27,19 +26,6 @@ fs::path WriteSpec(const TempDir& tmp, const std::string& name, int runs, int se
                       "\"initial.altitude_offset_m\" = { dist = \"normal\", mean = 0, sd = 15 }\n"
                       "\"wind.wx_mps\" = { dist = \"uniform\", low = -10, high = 10 }\n");
   return spec;
-}
-
-std::vector<double> Column(const fs::path& csv, const std::string& name) {
-  const base::CsvFile file = base::ReadCsv(csv, "study file");
-  const auto column = file.FindColumn(name);
-  EXPECT_TRUE(column) << name;
-  std::vector<double> values;
-  for (const base::CsvRow& row : file.rows) {
-    if (column && !row.fields[*column].empty()) {
-      values.push_back(base::ParseNumber(file, row, *column));
-    }
-  }
-  return values;
 }
 
 // Line `n` (0 = the header) of a file.
@@ -63,9 +49,8 @@ class SweepOutputs : public ::testing::Test {
     tmp_ = new TempDir;
     spec_ = WriteSpec(*tmp_, "study.toml", 24, 5);
     out_ = tmp_->path() / "whole";
-    const auto r =
-        RunVtolsim("sweep " + spec_.string() + kFast +
-                   " --keep-worst 3 --by terminal.dh_m --out " + out_.string());
+    const auto r = RunVtolsim("sweep " + spec_.string() + kFast +
+                              " --keep-worst 3 --by terminal.dh_m --out " + out_.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   static void TearDownTestSuite() { delete tmp_; }
@@ -84,7 +69,7 @@ TEST_F(SweepOutputs, ACaseFlownAgainGivesItsRowBitForBit) {
   EXPECT_EQ(Line(again / "case.csv", 0), Line(out_ / "cases.csv", 0));
   const auto summary = nlohmann::json::parse(ReadFile(again / "summary.json"));
   EXPECT_EQ(summary["terminal"]["dh_m"].get<double>(),
-            Column(out_ / "cases.csv", "terminal.dh_m")[7]);
+            CsvColumn(out_ / "cases.csv", "terminal.dh_m")[7]);
   EXPECT_TRUE(fs::exists(again / "log.csv"));
   EXPECT_NE(ReadFile(again / "scene.toml").find("altitude_offset_m"), std::string::npos);
   // Out of range: refused, nothing written.
@@ -101,7 +86,7 @@ TEST_F(SweepOutputs, StatsAgreeWithTheRows) {
   EXPECT_EQ(stats["cases"], 24);
   EXPECT_EQ(stats["status"]["reached-stop"], 24);
   for (const char* column : {"terminal.dh_m", "terminal.dvz_mps", "wind.wx_mps"}) {
-    const std::vector<double> v = Column(out_ / "cases.csv", column);
+    const std::vector<double> v = CsvColumn(out_ / "cases.csv", column);
     const double mean = Mean(v);
     double squares = 0;
     for (const double x : v) squares += (x - mean) * (x - mean);
@@ -125,28 +110,30 @@ TEST_F(SweepOutputs, StatsAgreeWithTheRows) {
 // last is the stop range, where it is the terminal error (both to the millimetre it keeps).
 TEST_F(SweepOutputs, TheEnvelopeStartsAtTheDrawnOffsetsAndEndsAtTheTerminalErrors) {
   const fs::path envelope = out_ / "envelope.csv";
-  const std::vector<double> x = Column(envelope, "x_m");
-  const std::vector<double> dh_mean = Column(envelope, "dh_m.mean");
+  const std::vector<double> x = CsvColumn(envelope, "x_m");
+  const std::vector<double> dh_mean = CsvColumn(envelope, "dh_m.mean");
   ASSERT_GE(x.size(), 3u);
   EXPECT_EQ(x.front(), -3500);
   EXPECT_EQ(x.back(), -600);
   EXPECT_EQ(x[1] - x[0], 250);
-  EXPECT_NEAR(dh_mean.front(), Mean(Column(out_ / "cases.csv", "initial.altitude_offset_m")), 1e-3);
-  EXPECT_NEAR(dh_mean.back(), Mean(Column(out_ / "cases.csv", "terminal.dh_m")), 1e-3);
-  EXPECT_NEAR(Column(envelope, "dvz_mps.mean").back(),
-              Mean(Column(out_ / "cases.csv", "terminal.dvz_mps")), 1e-3);
+  EXPECT_NEAR(dh_mean.front(), Mean(CsvColumn(out_ / "cases.csv", "initial.altitude_offset_m")),
+              1e-3);
+  EXPECT_NEAR(dh_mean.back(), Mean(CsvColumn(out_ / "cases.csv", "terminal.dh_m")), 1e-3);
+  EXPECT_NEAR(CsvColumn(envelope, "dvz_mps.mean").back(),
+              Mean(CsvColumn(out_ / "cases.csv", "terminal.dvz_mps")), 1e-3);
   // The bands are ordered.
-  const std::vector<double> p5 = Column(envelope, "dh_m.p5"), p95 = Column(envelope, "dh_m.p95");
+  const std::vector<double> p5 = CsvColumn(envelope, "dh_m.p5"),
+                            p95 = CsvColumn(envelope, "dh_m.p95");
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LE(p5[i], p95[i]) << x[i];
 }
 
 TEST_F(SweepOutputs, TheWorstCasesKeptAreTheLargestAndCarryTheirRows) {
-  std::vector<double> dh = Column(out_ / "cases.csv", "terminal.dh_m");
+  std::vector<double> dh = CsvColumn(out_ / "cases.csv", "terminal.dh_m");
   std::vector<std::size_t> order(dh.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return std::abs(dh[a]) > std::abs(dh[b]); });
-  const std::vector<double> kept = Column(out_ / "worst" / "worst.csv", "case");
+  const std::vector<double> kept = CsvColumn(out_ / "worst" / "worst.csv", "case");
   ASSERT_EQ(kept.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
     EXPECT_EQ(kept[k], static_cast<double>(order[k]));

@@ -3,6 +3,7 @@
 # It links nothing but the standard library.
 add_library(vtolsim_base STATIC
   checked_file.cpp
+  column_table.cpp
   csv.cpp
   data_dir.cpp
   executables.cpp

@@ -33,7 +33,8 @@ const std::vector<EnvelopeQuantity>& Quantities() {
 }
 
 // The stations every needed column has a value at (a station no case reached has none).
-std::vector<std::size_t> DrawnStations(const StudyTable& envelope, const EnvelopeQuantity& q) {
+std::vector<std::size_t> DrawnStations(const base::ColumnTable& envelope,
+                                       const EnvelopeQuantity& q) {
   std::vector<std::size_t> rows;
   for (std::size_t r = 0; r < envelope.rows; ++r) {
     bool ok = std::isfinite(envelope.Numbers("x_m")[r]) &&
@@ -46,8 +47,8 @@ std::vector<std::size_t> DrawnStations(const StudyTable& envelope, const Envelop
   return rows;
 }
 
-Panel QuantityPanel(const StudyTable& envelope, const EnvelopeQuantity& q, EnvelopeAbout about,
-                    const std::vector<std::size_t>& rows) {
+Panel QuantityPanel(const base::ColumnTable& envelope, const EnvelopeQuantity& q,
+                    EnvelopeAbout about, const std::vector<std::size_t>& rows) {
   const auto column = [&](const std::string& name) {
     std::vector<double> v;
     for (const std::size_t r : rows) {
@@ -90,7 +91,7 @@ Panel QuantityPanel(const StudyTable& envelope, const EnvelopeQuantity& q, Envel
 
 // Where the bands are known (linear between), and how many cases reached each station when
 // not all did.
-std::string StationNote(const StudyTable& envelope, std::uint64_t cases) {
+std::string StationNote(const base::ColumnTable& envelope, std::uint64_t cases) {
   const std::vector<double>& x = envelope.Numbers("x_m");
   std::string note =
       x.size() > 1 ? fmt::format("  (stations {:g} m apart", std::abs(x[1] - x[0])) : "  (";
@@ -112,7 +113,7 @@ std::string StationNote(const StudyTable& envelope, std::uint64_t cases) {
 
 std::optional<Figure> EnvelopeFigure(const StudyFiles& study, EnvelopeAbout about) {
   if (!study.envelope || study.envelope->rows == 0) return std::nullopt;
-  const StudyTable& envelope = *study.envelope;
+  const base::ColumnTable& envelope = *study.envelope;
   Figure fig = Page(about == EnvelopeAbout::kNominal ? "envelope" : "envelope_errors",
                     StudyTitle(study), 960, 1280, 3, 1);
   fig.fixed_margins = true;

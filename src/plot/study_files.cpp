@@ -7,38 +7,13 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <set>
 
-#include "base/csv.h"
 #include "base/input_error.h"
 
 namespace vtol::plot {
 namespace {
 
 namespace fs = std::filesystem;
-
-StudyTable ReadTable(const fs::path& path, std::string_view what,
-                     const std::set<std::string>& text_columns) {
-  const base::CsvFile csv = base::ReadCsv(path, what, base::CsvRows::kMayBeNone);
-  StudyTable t;
-  t.rows = csv.rows.size();
-  for (const std::string_view name : csv.header) t.names.emplace_back(name);
-  t.numbers.assign(t.names.size(), std::vector<double>(t.rows, std::nan("")));
-  t.texts.resize(t.names.size());
-  for (std::size_t c = 0; c < t.names.size(); ++c) {
-    const bool text = text_columns.count(t.names[c]) > 0;
-    if (text) t.texts[c].reserve(t.rows);
-    for (std::size_t r = 0; r < t.rows; ++r) {
-      const std::string_view field = csv.rows[r].fields[c];
-      if (text) {
-        t.texts[c].emplace_back(field);
-      } else if (!field.empty()) {
-        t.numbers[c][r] = base::ParseNumberOrNonFinite(csv, csv.rows[r], c);
-      }
-    }
-  }
-  return t;
-}
 
 nlohmann::json ReadJson(const fs::path& path, const char* what) {
   std::ifstream in(path, std::ios::binary);
@@ -91,22 +66,6 @@ void ReadSpec(const fs::path& path, StudyFiles& study) {
 
 }  // namespace
 
-const std::vector<double>& StudyTable::Numbers(const std::string& column) const {
-  const auto it = std::find(names.begin(), names.end(), column);
-  if (it == names.end()) throw InputError("study table: no column '" + column + "'");
-  return numbers[static_cast<std::size_t>(it - names.begin())];
-}
-
-const std::vector<std::string>& StudyTable::Texts(const std::string& column) const {
-  const auto it = std::find(names.begin(), names.end(), column);
-  if (it == names.end()) throw InputError("study table: no column '" + column + "'");
-  return texts[static_cast<std::size_t>(it - names.begin())];
-}
-
-bool StudyTable::Has(const std::string& column) const {
-  return std::find(names.begin(), names.end(), column) != names.end();
-}
-
 bool IsStudyDirectory(const fs::path& dir) {
   return fs::exists(dir / "study.json") && fs::exists(dir / "cases.csv");
 }
@@ -128,10 +87,10 @@ StudyFiles ReadStudyFiles(const fs::path& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError(dir / "study.json", 0, std::string("not a study record: ") + e.what());
   }
-  study.cases_csv = ReadTable(dir / "cases.csv", "study cases", {"status", "touchdown.outcome"});
+  study.cases_csv = base::ReadColumnTable(dir / "cases.csv", {"status", "touchdown.outcome"});
   ReadStats(dir / "stats.json", study);
   if (fs::exists(dir / "envelope.csv")) {
-    study.envelope = ReadTable(dir / "envelope.csv", "study envelope", {});
+    study.envelope = base::ReadColumnTable(dir / "envelope.csv", {});
   }
   ReadSpec(dir / "spec.toml", study);
   return study;

@@ -11,21 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "base/column_table.h"
+
 namespace vtol::plot {
-
-// A CSV file by column: numbers as doubles (NaN for an empty field, "no such output"), the
-// named text columns as text.
-struct StudyTable {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> numbers;     // by column; NaN throughout a text column
-  std::vector<std::vector<std::string>> texts;  // by column; empty for a numeric column
-  std::size_t rows = 0;
-
-  // Throws InputError naming the column when there is none such.
-  const std::vector<double>& Numbers(const std::string& column) const;
-  const std::vector<std::string>& Texts(const std::string& column) const;
-  bool Has(const std::string& column) const;
-};
 
 // One column's entry of stats.json; absent values there are null.
 struct OutputStats {
@@ -43,10 +31,10 @@ struct TouchdownCep {
 struct StudyFiles {
   std::string spec_name;  // study.json's, e.g. "mc1000.toml"
   std::uint64_t cases = 0;
-  StudyTable cases_csv;
+  base::ColumnTable cases_csv;
   std::map<std::string, OutputStats> stats;  // by cases.csv column
   TouchdownCep cep;
-  std::optional<StudyTable> envelope;  // absent when the directory has no envelope.csv
+  std::optional<base::ColumnTable> envelope;  // absent when the directory has no envelope.csv
   // spec.toml's [grid] keys in cases.csv's column order (the last varies fastest), and
   // its `runs`, the Monte Carlo cases at each grid point.
   std::vector<std::string> grid_keys;

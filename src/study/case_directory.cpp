@@ -49,7 +49,7 @@ void CheckWorstColumn(const std::string& column) {
   }
 }
 
-std::vector<std::uint64_t> WorstCases(const ColumnTable& cases, const WorstPolicy& policy) {
+std::vector<std::uint64_t> WorstCases(const base::ColumnTable& cases, const WorstPolicy& policy) {
   const std::vector<double>& ids = cases.numbers[*cases.Find("case")];
   const std::vector<std::string>& status = cases.texts[*cases.Find("status")];
   const std::vector<double>& value = cases.numbers[*cases.Find(policy.by)];
@@ -84,7 +84,7 @@ std::vector<std::uint64_t> WorstCases(const ColumnTable& cases, const WorstPolic
 
 void WriteWorstCases(const fs::path& dir, const sim::SimModel& model, const fs::path& data_dir,
                      const StudyInputs& study, const std::string& spec_name,
-                     const ColumnTable& cases, const WorstPolicy& policy) {
+                     const base::ColumnTable& cases, const WorstPolicy& policy) {
   const std::vector<std::uint64_t> worst = WorstCases(cases, policy);
   const fs::path root = dir / "worst";
   fs::create_directories(root);

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "base/column_table.h"
 #include "sim/model.h"
-#include "study/column_table.h"
 #include "study/study_inputs.h"
 #include "study/study_record.h"
 
@@ -29,13 +29,13 @@ void CheckWorstColumn(const std::string& column);
 // The worst `policy.count` cases of cases.csv by |column|, largest first (ties: lower case
 // first). Cases that failed before they had the figure (no touchdown, say) come before all
 // of them; cases not flown ("invalid", "error") and successful cases without it are never chosen.
-std::vector<std::uint64_t> WorstCases(const ColumnTable& cases, const WorstPolicy& policy);
+std::vector<std::uint64_t> WorstCases(const base::ColumnTable& cases, const WorstPolicy& policy);
 
 // Writes dir/worst/worst.csv (rank, case, status, the column) and dir/worst/case-NNNN/ for
 // each of `worst` (WriteCaseDirectory).
 void WriteWorstCases(const std::filesystem::path& dir, const sim::SimModel& model,
                      const std::filesystem::path& data_dir, const StudyInputs& study,
-                     const std::string& spec_name, const ColumnTable& cases,
+                     const std::string& spec_name, const base::ColumnTable& cases,
                      const WorstPolicy& policy);
 
 // "case-0417": the directory name of a kept case (at least four digits).

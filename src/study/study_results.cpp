@@ -8,7 +8,7 @@ namespace vtol::study {
 void WriteStudyResults(const std::filesystem::path& dir, const sim::SimModel& model,
                        const std::filesystem::path& data_dir, const StudyInputs& study,
                        const StudyRecord& record) {
-  const ColumnTable cases = ReadCases(dir / "cases.csv");
+  const base::ColumnTable cases = ReadCases(dir / "cases.csv");
   WriteStudyStats(dir, cases);
   WriteEnvelope(dir, model, study);
   if (record.keep_worst && record.keep_worst->count > 0) {

@@ -45,11 +45,11 @@ nlohmann::ordered_json Counts(const std::vector<std::string>& values) {
 
 }  // namespace
 
-ColumnTable ReadCases(const std::filesystem::path& cases_csv) {
-  return ReadColumnTable(cases_csv, {"status", kOutcomeColumn});
+base::ColumnTable ReadCases(const std::filesystem::path& cases_csv) {
+  return base::ReadColumnTable(cases_csv, {"status", kOutcomeColumn});
 }
 
-void WriteStudyStats(const std::filesystem::path& dir, const ColumnTable& cases) {
+void WriteStudyStats(const std::filesystem::path& dir, const base::ColumnTable& cases) {
   nlohmann::ordered_json j;
   j["cases"] = cases.rows;
   j["status"] = Counts(cases.texts[*cases.Find("status")]);
@@ -74,7 +74,7 @@ void WriteStudyStats(const std::filesystem::path& dir, const ColumnTable& cases)
 
 void WriteEnvelope(const std::filesystem::path& dir, const sim::SimModel& model,
                    const StudyInputs& study) {
-  const ColumnTable samples = ReadColumnTable(dir / "stations.csv", {});
+  const base::ColumnTable samples = base::ReadColumnTable(dir / "stations.csv", {});
   const guidance::GuidanceSchedule schedule = sim::BuildGuidance(model, study.base).approach;
   std::vector<std::string> header = {"x_m", "hn_m", "vxn_mps", "vzn_mps", "n"};
   for (const char* error : kStationErrors) {

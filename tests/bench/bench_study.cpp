@@ -58,7 +58,7 @@ double FlyStudy(const vtol::study::StudySpec& spec, const std::vector<std::strin
   vtol::study::RunStudy(Model(), study, {}, dir, 0, nullptr);
   vtol::study::WriteStudyResults(dir, Model(), VTOL_BENCH_DATA_DIR, study, {});
   const double seconds = Seconds(start);
-  const vtol::study::ColumnTable cases = vtol::study::ReadCases(dir / "cases.csv");
+  const vtol::base::ColumnTable cases = vtol::study::ReadCases(dir / "cases.csv");
   for (const double s : cases.numbers[*cases.Find("steps")]) steps += static_cast<long>(s);
   fs::remove_all(dir);
   return seconds;

@@ -1,6 +1,4 @@
-#include "study/column_table.h"
-
-#include <fmt/format.h>
+#include "base/column_table.h"
 
 #include <cerrno>
 #include <cmath>
@@ -11,7 +9,7 @@
 
 #include "base/input_error.h"
 
-namespace vtol::study {
+namespace vtol::base {
 namespace {
 
 // Our own files: no quoting, a comma between fields.
@@ -35,6 +33,18 @@ std::optional<std::size_t> ColumnTable::Find(const std::string& name) const {
   return std::nullopt;
 }
 
+const std::vector<double>& ColumnTable::Numbers(const std::string& name) const {
+  const auto c = Find(name);
+  if (!c) throw InputError(path, 0, "no column '" + name + "'");
+  return numbers[*c];
+}
+
+const std::vector<std::string>& ColumnTable::Texts(const std::string& name) const {
+  const auto c = Find(name);
+  if (!c) throw InputError(path, 0, "no column '" + name + "'");
+  return texts[*c];
+}
+
 ColumnTable ReadColumnTable(const std::filesystem::path& path,
                             const std::set<std::string>& text_columns) {
   std::ifstream in(path, std::ios::binary);
@@ -42,6 +52,7 @@ ColumnTable ReadColumnTable(const std::filesystem::path& path,
   std::string line;
   if (!std::getline(in, line)) throw InputError(path, 0, "empty: no header");
   ColumnTable t;
+  t.path = path;
   for (const std::string_view name : Split(line)) t.names.emplace_back(name);
   t.numbers.resize(t.names.size());
   t.texts.resize(t.names.size());
@@ -56,7 +67,8 @@ ColumnTable ReadColumnTable(const std::filesystem::path& path,
     const std::vector<std::string_view> fields = Split(line);
     if (fields.size() != t.names.size()) {
       throw InputError(path, line_number,
-                       fmt::format("{} fields, the header has {}", fields.size(), t.names.size()));
+                       std::to_string(fields.size()) + " fields, the header has " +
+                           std::to_string(t.names.size()));
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
       if (t.is_text[c]) {
@@ -73,7 +85,7 @@ ColumnTable ReadColumnTable(const std::filesystem::path& path,
       const double v = std::strtod(field.c_str(), &end);
       if (end != field.c_str() + field.size() || errno == ERANGE) {
         throw InputError(path, line_number,
-                         fmt::format("column '{}': '{}' is not a number", t.names[c], field));
+                         "column '" + t.names[c] + "': '" + field + "' is not a number");
       }
       t.numbers[c].push_back(v);
     }
@@ -82,4 +94,4 @@ ColumnTable ReadColumnTable(const std::filesystem::path& path,
   return t;
 }
 
-}  // namespace vtol::study
+}  // namespace vtol::base

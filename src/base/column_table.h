@@ -1,6 +1,7 @@
-// A study's CSV files read back by column (cases.csv, stations.csv): numbers as doubles, NaN
-// for an empty field; the text columns kept as text. Read a line at a time, so the memory is
-// that of the values alone.
+// A CSV file of our own read back by column (a study's cases.csv, stations.csv,
+// envelope.csv): numbers as doubles, NaN for an empty field ("no such output"); the named text
+// columns kept as text. Read a line at a time, so the memory is that of the values alone (a
+// 100,000-case study's rows, not its text).
 #pragma once
 
 #include <cstddef>
@@ -10,9 +11,10 @@
 #include <string>
 #include <vector>
 
-namespace vtol::study {
+namespace vtol::base {
 
 struct ColumnTable {
+  std::filesystem::path path;
   std::vector<std::string> names;
   std::vector<std::vector<double>> numbers;     // by column; empty for a text column
   std::vector<std::vector<std::string>> texts;  // by column; empty for a numeric column
@@ -20,6 +22,10 @@ struct ColumnTable {
   std::size_t rows = 0;
 
   std::optional<std::size_t> Find(const std::string& name) const;
+  bool Has(const std::string& name) const { return Find(name).has_value(); }
+  // The column's values; throw InputError naming the file and the column when there is none.
+  const std::vector<double>& Numbers(const std::string& name) const;
+  const std::vector<std::string>& Texts(const std::string& name) const;
 };
 
 // Throws InputError naming the file, the line and the column for a field that is not a
@@ -27,4 +33,4 @@ struct ColumnTable {
 ColumnTable ReadColumnTable(const std::filesystem::path& path,
                             const std::set<std::string>& text_columns);
 
-}  // namespace vtol::study
+}  // namespace vtol::base
