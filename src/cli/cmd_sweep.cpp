@@ -60,16 +60,10 @@ int FlyOneCase(const SweepOptions& o, const sim::SimModel& model, const fs::path
   return kExitOk;
 }
 
-int Sweep(const SweepOptions& o) {
-  const fs::path data_dir = o.data.Resolve();
-  const sim::SimModel model = sim::LoadModel(data_dir);
-  const study::StudyInputs study =
-      study::PrepareStudy(model, study::LoadStudySpec(o.spec_path), o.settings);
-  if (o.case_index) return FlyOneCase(o, model, data_dir, study);
-  const study::Shard shard = o.shard.empty() ? study::Shard{} : study::ParseShard(o.shard);
-  // A whole study is plotted (a shard, by its merge): gnuplot is checked before flying.
-  const bool plots = !o.no_plots && shard == study::Shard{};
-  if (plots) plot::CheckGnuplot({});
+// study.json's record: what makes the study this one, so that its shards can be checked.
+study::StudyRecord DescribeStudy(const SweepOptions& o, const sim::SimModel& model,
+                                 const fs::path& data_dir, const study::StudyInputs& study,
+                                 const study::Shard& shard) {
   study::StudyRecord record;
   record.spec_name = fs::path(o.spec_path).filename().string();
   record.settings = o.settings;
@@ -84,7 +78,20 @@ int Sweep(const SweepOptions& o) {
     record.keep_worst = study::WorstPolicy{o.keep_worst, o.worst_by};
   }
   record.shard = shard;
+  return record;
+}
 
+int Sweep(const SweepOptions& o) {
+  const fs::path data_dir = o.data.Resolve();
+  const sim::SimModel model = sim::LoadModel(data_dir);
+  const study::StudyInputs study =
+      study::PrepareStudy(model, study::LoadStudySpec(o.spec_path), o.settings);
+  if (o.case_index) return FlyOneCase(o, model, data_dir, study);
+  const study::Shard shard = o.shard.empty() ? study::Shard{} : study::ParseShard(o.shard);
+  // A whole study is plotted (a shard, by its merge): gnuplot is checked before flying.
+  const bool plots = !o.no_plots && shard == study::Shard{};
+  if (plots) plot::CheckGnuplot({});
+  const study::StudyRecord record = DescribeStudy(o, model, data_dir, study, shard);
   const std::string stem = fs::path(o.spec_path).stem().string();
   const fs::path out_dir =
       !o.out_dir.empty() ? fs::path(o.out_dir)
@@ -133,8 +140,10 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "sweep",
       "Fly every case of a study spec (a grid and/or a Monte Carlo; docs/STUDIES.md) and write "
-      "DIR/cases.csv (a row per case), stations.csv, stats.json, envelope.csv, spec.toml, "
-      "base.toml and study.json");
+      "DIR/cases.csv (a row per case), stats.json (statistics), envelope.csv (percentile bands "
+      "along range), stations.csv, their figures (PNG, SVG), spec.toml, base.toml and "
+      "study.json; or one shard of the cases (--shard, then vtolsim merge), or one case again "
+      "with its log (--case)");
   cmd->add_option("spec", opts->spec_path, "Study spec (TOML)")
       ->required()
       ->check(CLI::ExistingFile);
