@@ -45,13 +45,8 @@ else
 fi
 out=$SHARD_ROOT/shard-$k
 
-# A task that Slurm requeued (node failure, preemption) finds the partial shard of its
-# previous attempt; vtolsim refuses to write into it, so it goes: it is this task's own.
-if [ "${SLURM_RESTART_COUNT:-0}" -gt 0 ] && [ -e "$out" ]; then
-  echo "sweep.sbatch: restart $SLURM_RESTART_COUNT of shard $k: removing the partial $out" >&2
-  rm -rf -- "$out"
-fi
-
+# A task that Slurm requeued (node failure, preemption) needs nothing removed: a shard
+# appears whole or not at all, and vtolsim replaces a directory it wrote itself.
 echo "sweep.sbatch: shard $k/$n on $(hostname -s) with $SLURM_CPUS_ON_NODE CPUs -> $out" >&2
 read -r -a sweep_args <<<"${SWEEP_ARGS:-}"
 exec "$vtolsim" sweep "$SPEC" --out "$out" --shard "$k/$n" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
