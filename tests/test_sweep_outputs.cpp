@@ -187,6 +187,38 @@ TEST(Merge, RefusesShardsOfAnotherStudyAMissingOneOrOneTwice) {
   EXPECT_EQ(twice.exit_code, 2);
   EXPECT_NE(twice.output.find("shard 1/2 given twice"), std::string::npos) << twice.output;
   EXPECT_FALSE(fs::exists(out));
+  // Into one of its own shards: it would replace what it reads.
+  const std::string a2 = shard(a, "2");
+  const std::string before = ReadFile(fs::path(a1) / "cases.csv");
+  const auto into = RunVtolsim("merge " + a1 + "/merged " + a1 + " " + a2);
+  EXPECT_EQ(into.exit_code, 2);
+  EXPECT_NE(into.output.find("lies inside the shard"), std::string::npos) << into.output;
+  EXPECT_EQ(ReadFile(fs::path(a1) / "cases.csv"), before);
+  // A shard's copy of the base scene edited since: not the study its record describes.
+  WriteFile(fs::path(a2) / "base.toml", ReadFile(fs::path(a2) / "base.toml") + "\n# edited\n");
+  const auto edited = RunVtolsim("merge " + out.string() + " " + a1 + " " + a2);
+  EXPECT_EQ(edited.exit_code, 2);
+  EXPECT_NE(edited.output.find("base.toml: is not the file study.json records"), std::string::npos)
+      << edited.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// `--shard 1/1` is a shard like any other, and merges alone into the whole study.
+TEST(Merge, OneShardOfOneMergesIntoTheWholeStudy) {
+  TempDir tmp;
+  const fs::path spec = WriteSpec(tmp, "one.toml", 3, 4);
+  const fs::path shard = tmp.path() / "shard", whole = tmp.path() / "whole",
+                 merged = tmp.path() / "merged";
+  ASSERT_EQ(RunVtolsim("sweep " + spec.string() + kFast + " --shard 1/1 --out " + shard.string())
+                .exit_code,
+            0);
+  EXPECT_FALSE(fs::exists(shard / "stats.json"));
+  ASSERT_EQ(RunVtolsim("sweep " + spec.string() + kFast + " --out " + whole.string()).exit_code, 0);
+  const auto r = RunVtolsim("merge --no-plots " + merged.string() + " " + shard.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"cases.csv", "stats.json", "envelope.csv", "study.json"}) {
+    EXPECT_EQ(ReadFile(merged / file), ReadFile(whole / file)) << file;
+  }
 }
 
 TEST(Sweep, BadShardsAndWorstOptionsExitTwoAndWriteNothing) {
@@ -200,6 +232,7 @@ TEST(Sweep, BadShardsAndWorstOptionsExitTwoAndWriteNothing) {
       {"--keep-worst 2", "--keep-worst needs --by"},
       {"--keep-worst 2 --by touchdown.outcome", "--by 'touchdown.outcome': not a numeric output"},
       {"--keep-worst 2 --by wind.wx_mps", "--by 'wind.wx_mps': not a numeric output"},
+      {"--by terminal.dh_m", "--by requires --keep-worst"},
   };
   for (const auto& [options, message] : cases) {
     const auto r = RunVtolsim("sweep " + spec.string() + " " + options + " --out " + out.string());

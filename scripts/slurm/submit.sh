@@ -17,6 +17,8 @@
 #                  the jobs' output is in SHARD_ROOT/logs/
 #   SWEEP_ARGS     more options of vtolsim sweep for every shard, split on spaces (e.g.
 #                  "--keep-worst 5 --by touchdown.vz_mps"); the merge keeps what they say
+#   MERGE_ARGS     more options of vtolsim merge (e.g. "--no-plots" where the merge's node
+#                  has no gnuplot)
 #   CPUS_PER_TASK  CPUs of each array task, given to `vtolsim sweep --jobs` (default 1)
 #   MAX_RUNNING    at most this many tasks run at once (--array=1-N%MAX_RUNNING; default: no limit)
 #   SBATCH_EXTRA   more sbatch options for both jobs, split on spaces (e.g. "--time=2:00:00");
@@ -29,7 +31,8 @@
 # may run on any node, in any order, at once. If a task fails, the merge job is cancelled
 # (--kill-on-invalid-dep=yes); rerun that shard alone with
 #   SPEC=... SHARD_ROOT=... SHARDS=N VTOLSIM=... sbatch --array=K --export=ALL sweep.sbatch
-# after removing SHARD_ROOT/shard-K, then submit merge.sbatch the same way.
+# (a failed task leaves no shard-K: a shard appears whole or not at all), then submit
+# merge.sbatch the same way.
 set -euo pipefail
 me=$(basename "${BASH_SOURCE[0]}")
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -62,7 +65,10 @@ for d in "$out" "$shard_root"; do
     die "'$d' exists and is not an empty directory"
   fi
 done
-[ "$out" != "$shard_root" ] || die "OUT and SHARD_ROOT must differ"
+# Neither may hold the other: the merge writes OUT whole, and would not write into a
+# directory holding the shards (nor replace the shards it reads).
+case "$shard_root/" in "$out/"*) die "SHARD_ROOT '$shard_root' must not be OUT or lie inside it" ;; esac
+case "$out/" in "$shard_root/"*) die "OUT '$out' must not lie inside SHARD_ROOT" ;; esac
 mkdir -p -- "$shard_root/logs"
 
 # The jobs get this environment (--export=ALL): exporting here, rather than listing

@@ -46,7 +46,8 @@ const std::vector<std::string>& ColumnTable::Texts(const std::string& name) cons
 }
 
 ColumnTable ReadColumnTable(const std::filesystem::path& path,
-                            const std::set<std::string>& text_columns) {
+                            const std::set<std::string>& text_columns,
+                            std::optional<std::pair<std::size_t, std::size_t>> columns) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open it");
   std::string line;
@@ -71,6 +72,7 @@ ColumnTable ReadColumnTable(const std::filesystem::path& path,
                            std::to_string(t.names.size()));
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
+      if (columns && (c < columns->first || c >= columns->second)) continue;
       if (t.is_text[c]) {
         t.texts[c].emplace_back(fields[c]);
         continue;

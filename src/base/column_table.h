@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vtol::base {
@@ -22,7 +23,6 @@ struct ColumnTable {
   std::size_t rows = 0;
 
   std::optional<std::size_t> Find(const std::string& name) const;
-  bool Has(const std::string& name) const { return Find(name).has_value(); }
   // The column's values; throw InputError naming the file and the column when there is none.
   const std::vector<double>& Numbers(const std::string& name) const;
   const std::vector<std::string>& Texts(const std::string& name) const;
@@ -30,7 +30,10 @@ struct ColumnTable {
 
 // Throws InputError naming the file, the line and the column for a field that is not a
 // number in a numeric column, or a row with another field count than the header.
-ColumnTable ReadColumnTable(const std::filesystem::path& path,
-                            const std::set<std::string>& text_columns);
+// `columns` [first, last), when given, keeps the numbers of those columns alone (the others'
+// vectors stay empty), for a file too wide to hold whole.
+ColumnTable ReadColumnTable(
+    const std::filesystem::path& path, const std::set<std::string>& text_columns,
+    std::optional<std::pair<std::size_t, std::size_t>> columns = std::nullopt);
 
 }  // namespace vtol::base

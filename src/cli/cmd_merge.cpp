@@ -2,9 +2,13 @@
 // of a Slurm job array) put back together into what the unsharded sweep writes.
 #include <fmt/core.h>
 
+#include <map>
+
 #include "base/checked_file.h"
+#include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "io/provenance.h"
 #include "plot/gnuplot_process.h"
 #include "plot/study_plots.h"
 #include "study/merge.h"
@@ -25,19 +29,32 @@ struct MergeOptions {
 
 int Merge(const MergeOptions& o) {
   const std::vector<fs::path> shards(o.shard_dirs.begin(), o.shard_dirs.end());
-  const study::ShardSet set = study::CheckShards(shards);
+  const study::ShardSet set = study::CheckShards(shards, o.out_dir);
   if (!o.no_plots) plot::CheckGnuplot({});  // before the worst cases are flown again
   const fs::path data_dir = o.data.Resolve();
   const sim::SimModel model = sim::LoadModel(data_dir);
+  // The worst cases are flown again and the envelope's nominal built here: by the build and
+  // from the tables that flew the shards, or the merge would not be the sweep.
+  const io::Provenance here = io::MakeProvenance(model, data_dir, sim::SceneDef{});
+  std::map<std::string, std::string> tables(here.file_sha256.begin(), here.file_sha256.end());
+  if (here.version != set.study.version || here.commit != set.study.commit) {
+    throw InputError(fmt::format("merge: the shards were flown by vtolsim {} {}, this is {} {}",
+                                 set.study.version, set.study.commit, here.version, here.commit));
+  }
+  if (tables != set.study.table_sha256) {
+    throw InputError("merge: the shards were flown with other tables than " + data_dir.string() +
+                     "'s (--data)");
+  }
   // The study as the shards flew it: their spec and base scene (the same bytes in each).
-  study::StudySpec spec = study::LoadStudySpec(set.first / "spec.toml");
-  spec.base = set.first / "base.toml";
+  const fs::path& first = set.by_index.front();
+  study::StudySpec spec = study::LoadStudySpec(first / "spec.toml");
+  spec.base = first / "base.toml";
   const study::StudyInputs study = study::PrepareStudy(model, spec, set.study.settings);
   base::OutputSet out(o.out_dir, "merge", base::Placement::kOwnDirectory, o.output.policy());
   study::WriteStudyDescription(out.staging(),
-                               base::ReadWholeFile(set.first / "spec.toml", "study spec"),
+                               base::ReadWholeFile(first / "spec.toml", "study spec"),
                                study.base_text, set.study);
-  study::MergeShardRows(set, shards, out.staging());
+  study::MergeShardRows(set, out.staging());
   study::WriteStudyResults(out.staging(), model, data_dir, study, set.study);
   if (!o.no_plots) plot::WriteStudyPlots(out.staging(), out.staging());  // as sweep draws them
   out.Commit();

@@ -63,7 +63,7 @@ int FlyOneCase(const SweepOptions& o, const sim::SimModel& model, const fs::path
 // study.json's record: what makes the study this one, so that its shards can be checked.
 study::StudyRecord DescribeStudy(const SweepOptions& o, const sim::SimModel& model,
                                  const fs::path& data_dir, const study::StudyInputs& study,
-                                 const study::Shard& shard) {
+                                 const std::optional<study::Shard>& shard) {
   study::StudyRecord record;
   record.spec_name = fs::path(o.spec_path).filename().string();
   record.settings = o.settings;
@@ -72,9 +72,9 @@ study::StudyRecord DescribeStudy(const SweepOptions& o, const sim::SimModel& mod
   record.commit = provenance.commit;
   for (const auto& [file, sha] : provenance.file_sha256) record.table_sha256[file] = sha;
   record.cases = study::CaseCount(study.spec);
+  if (!o.worst_by.empty()) study::CheckWorstColumn(o.worst_by);
   if (o.keep_worst > 0) {
     if (o.worst_by.empty()) throw InputError("--keep-worst needs --by COLUMN (a cases.csv output)");
-    study::CheckWorstColumn(o.worst_by);
     record.keep_worst = study::WorstPolicy{o.keep_worst, o.worst_by};
   }
   record.shard = shard;
@@ -87,22 +87,22 @@ int Sweep(const SweepOptions& o) {
   const study::StudyInputs study =
       study::PrepareStudy(model, study::LoadStudySpec(o.spec_path), o.settings);
   if (o.case_index) return FlyOneCase(o, model, data_dir, study);
-  const study::Shard shard = o.shard.empty() ? study::Shard{} : study::ParseShard(o.shard);
+  std::optional<study::Shard> shard;
+  if (!o.shard.empty()) shard = study::ParseShard(o.shard);
   // A whole study is plotted (a shard, by its merge): gnuplot is checked before flying.
-  const bool plots = !o.no_plots && shard == study::Shard{};
+  const bool plots = !o.no_plots && !shard;
   if (plots) plot::CheckGnuplot({});
   const study::StudyRecord record = DescribeStudy(o, model, data_dir, study, shard);
   const std::string stem = fs::path(o.spec_path).stem().string();
-  const fs::path out_dir =
-      !o.out_dir.empty() ? fs::path(o.out_dir)
-      : shard == study::Shard{}
-          ? fs::path("runs") / stem
-          : fs::path("runs") / fmt::format("{}-shard-{}-of-{}", stem, shard.index, shard.count);
+  const fs::path out_dir = !o.out_dir.empty() ? fs::path(o.out_dir)
+                           : !shard           ? fs::path("runs") / stem
+                                    : fs::path("runs") / fmt::format("{}-shard-{}-of-{}", stem,
+                                                                     shard->index, shard->count);
   base::OutputSet out(out_dir, "sweep", base::Placement::kOwnDirectory, o.output.policy());
   study::WriteStudyDescription(out.staging(), base::ReadWholeFile(o.spec_path, "study spec"),
                                study.base_text, record);
   fmt::print("{}: {} cases of {}{}\n", record.spec_name, record.cases, study.spec.base.string(),
-             shard == study::Shard{} ? "" : fmt::format(", shard {}", o.shard));
+             shard ? fmt::format(", shard {}", o.shard) : "");
   // A progress line on a terminal, nothing otherwise (logs and CI stay quiet).
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();
@@ -117,9 +117,9 @@ int Sweep(const SweepOptions& o) {
                so_far.failed);
     if (done == so_far.cases) fmt::print(stderr, "\n");
   };
-  const study::StudyCounts counts =
-      study::RunStudy(model, study, shard, out.staging(), o.jobs, progress);
-  if (shard == study::Shard{}) {
+  const study::StudyCounts counts = study::RunStudy(model, study, shard.value_or(study::Shard{}),
+                                                    out.staging(), o.jobs, progress);
+  if (!shard) {
     study::WriteStudyResults(out.staging(), model, data_dir, study, record);
   }
   if (plots) plot::WriteStudyPlots(out.staging(), out.staging());
@@ -169,7 +169,8 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--no-plots", opts->no_plots,
                 "Skip the figures of a whole study (DIR/hist_*, scatter_dh_dvz, envelope, ... "
                 ".png/.svg; docs/STUDIES.md; they need gnuplot)");
-  one_case->excludes("--shard")->excludes("--keep-worst");
+  one_case->excludes("--shard")->excludes("--keep-worst")->excludes("--by");
+  cmd->get_option("--by")->needs("--keep-worst");
   opts->data.AddTo(cmd);
   opts->output.AddTo(cmd);
   cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Sweep(*opts); }); });

@@ -76,6 +76,7 @@ std::optional<Figure> GridFigure(const StudyFiles& study, const std::vector<Stud
   Figure fig = Page(stem, StudyTitle(study), 960, 80 + 400 * rows, rows, 1);
   fig.fixed_margins = true;
   const bool lines_per_value = study.grid_keys.size() > 1;
+  bool any = false;  // a case with one of the outputs: without, there is nothing to draw
   for (const StudyOutput& output : outputs) {
     Panel p;
     p.title = fmt::format("{} {}: {}", output.name, output.symbol, PointNote(study));
@@ -93,6 +94,7 @@ std::optional<Figure> GridFigure(const StudyFiles& study, const std::vector<Stud
       for (const auto& [x, mean] : by_first) {
         s.x.push_back(x);
         s.y.push_back(mean.n > 0 ? mean.sum / static_cast<double>(mean.n) : std::nan(""));
+        any = any || mean.n > 0;
       }
       p.series.push_back(std::move(s));
     }
@@ -100,6 +102,7 @@ std::optional<Figure> GridFigure(const StudyFiles& study, const std::vector<Stud
     p.x.range = PaddedRange(study.cases_csv.Numbers(study.grid_keys[0]));
     fig.panels.push_back(std::move(p));
   }
+  if (!any) return std::nullopt;
   if (lines_per_value) {
     for (const Series& s : fig.panels.front().series) {
       fig.legend.push_back({s.title, {}, {}, s.style, true});

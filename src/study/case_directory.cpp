@@ -50,9 +50,9 @@ void CheckWorstColumn(const std::string& column) {
 }
 
 std::vector<std::uint64_t> WorstCases(const base::ColumnTable& cases, const WorstPolicy& policy) {
-  const std::vector<double>& ids = cases.numbers[*cases.Find("case")];
-  const std::vector<std::string>& status = cases.texts[*cases.Find("status")];
-  const std::vector<double>& value = cases.numbers[*cases.Find(policy.by)];
+  const std::vector<double>& ids = cases.Numbers("case");
+  const std::vector<std::string>& status = cases.Texts("status");
+  const std::vector<double>& value = cases.Numbers(policy.by);
   struct Ranked {
     bool failed_first;
     double magnitude;
@@ -88,13 +88,13 @@ void WriteWorstCases(const fs::path& dir, const sim::SimModel& model, const fs::
   const std::vector<std::uint64_t> worst = WorstCases(cases, policy);
   const fs::path root = dir / "worst";
   fs::create_directories(root);
-  const std::size_t by = *cases.Find(policy.by);
-  const std::vector<std::string>& status = cases.texts[*cases.Find("status")];
+  const std::vector<double>& by = cases.Numbers(policy.by);
+  const std::vector<std::string>& status = cases.Texts("status");
   std::string index = fmt::format("rank,case,status,{}\n", policy.by);
   for (std::size_t k = 0; k < worst.size(); ++k) {
     // Rows are in case order in a whole study's cases.csv: row i is case i.
     const auto row = static_cast<std::size_t>(worst[k]);
-    const double v = cases.numbers[by][row];
+    const double v = by[row];
     index += fmt::format("{},{},{},{}\n", k + 1, worst[k], status[row],
                          std::isfinite(v) ? fmt::format("{}", v) : "");
     WriteCaseDirectory(root / CaseDirectoryName(worst[k]), model, data_dir, study, spec_name,

@@ -22,8 +22,8 @@ const std::vector<std::string>& OutputColumns();
 inline constexpr const char* kOutcomeColumn = "touchdown.outcome";
 
 // The case's row, newline-terminated; `result` is null for a case that was not flown
-// (status "invalid"). Numbers in shortest round-trip form; empty where the case has no such
-// output (no terminal state, no touchdown).
+// (status "invalid" or "error"). Numbers in shortest round-trip form; empty where the case has no
+// such output (no terminal state, no touchdown).
 std::string CaseRow(std::uint64_t case_index, const std::vector<CaseValue>& values,
                     const std::string& status, const sim::RunResult* result);
 

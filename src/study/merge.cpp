@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -36,13 +38,18 @@ void Interleave(const std::vector<fs::path>& by_shard, const std::string& file, 
   std::vector<int> line_numbers(by_shard.size(), 1);
   std::string header, line;
   for (const fs::path& dir : by_shard) {
+    errno = 0;
     in.push_back(std::make_unique<std::ifstream>(dir / file, std::ios::binary));
     if (!*in.back() || !std::getline(*in.back(), line)) {
-      throw InputError(dir / file, 0, "cannot read it");
+      // Every shard's file is open at once: many shards may meet the open-file limit.
+      throw InputError(
+          dir / file, 0,
+          "cannot read it" + (errno ? " (" + base::SystemMessage(errno) + "; ulimit -n?)" : ""));
     }
     if (header.empty()) header = line;
     if (line != header) throw InputError(dir / file, 1, "another header than the other shards'");
   }
+  const auto fields = static_cast<std::size_t>(std::count(header.begin(), header.end(), ','));
   base::CheckedFile out(out_path);
   std::string block = header + "\n";
   for (std::uint64_t i = 0; i < cases; ++i) {
@@ -55,6 +62,9 @@ void Interleave(const std::vector<fs::path>& by_shard, const std::string& file, 
     const std::string id = fmt::format("{},", i);
     if (line.compare(0, id.size(), id) != 0) {
       throw InputError(path, line_numbers[s], fmt::format("expected case {} here", i));
+    }
+    if (static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) != fields) {
+      throw InputError(path, line_numbers[s], "another field count than the header's");
     }
     block += line + "\n";
     if (block.size() >= (1 << 16)) {
@@ -73,11 +83,23 @@ void Interleave(const std::vector<fs::path>& by_shard, const std::string& file, 
 
 }  // namespace
 
-ShardSet CheckShards(const std::vector<fs::path>& shard_dirs) {
+ShardSet CheckShards(const std::vector<fs::path>& shard_dirs, const fs::path& out) {
   if (shard_dirs.empty()) throw InputError("merge: no shard directories given");
   std::map<std::uint64_t, fs::path> seen;
   ShardSet set;
+  const fs::path out_path = fs::weakly_canonical(fs::absolute(out));
+  // a is b or lies below it.
+  const auto within = [](const fs::path& a, const fs::path& b) {
+    const auto [end, _] = std::mismatch(b.begin(), b.end(), a.begin(), a.end());
+    return end == b.end();
+  };
   for (const fs::path& dir : shard_dirs) {
+    const fs::path dir_path = fs::weakly_canonical(fs::absolute(dir));
+    if (within(out_path, dir_path) || within(dir_path, out_path)) {
+      throw InputError(out, 0,
+                       "is, holds or lies inside the shard " + dir.string() +
+                           ": the merge would replace what it reads");
+    }
     const fs::path record_path = dir / "study.json";
     std::error_code error;
     if (!fs::is_regular_file(record_path, error)) {
@@ -85,45 +107,40 @@ ShardSet CheckShards(const std::vector<fs::path>& shard_dirs) {
                        "not a study shard (no study.json): written by vtolsim sweep --shard?");
     }
     const StudyRecord r = ReadStudyRecord(record_path);
-    if (r.shard == Shard{}) {
+    if (!r.shard) {
       throw InputError(dir, 0, "a whole study, not a shard (sweep --shard K/N writes shards)");
     }
+    const Shard shard = *r.shard;
     if (seen.empty()) {
       set.study = r;
-      set.first = dir;
     } else if (!set.study.SameStudy(r)) {
-      throw InputError(
-          dir, 0,
-          fmt::format("a shard of {} than {}", Difference(set.study, r), set.first.string()));
-    } else if (r.shard.count != set.study.shard.count) {
       throw InputError(dir, 0,
-                       fmt::format("shard {}/{}, but {} is one of {}", r.shard.index, r.shard.count,
-                                   set.first.string(), set.study.shard.count));
+                       fmt::format("a shard of {} than {}", Difference(set.study, r),
+                                   seen.begin()->second.string()));
+    } else if (shard.count != set.study.shard->count) {
+      throw InputError(dir, 0,
+                       fmt::format("shard {}/{}, but {} is one of {}", shard.index, shard.count,
+                                   seen.begin()->second.string(), set.study.shard->count));
     }
-    const auto [at, fresh] = seen.emplace(r.shard.index, dir);
+    const auto [at, fresh] = seen.emplace(shard.index, dir);
     if (!fresh) {
       throw InputError(dir, 0,
-                       fmt::format("shard {}/{} given twice (also {})", r.shard.index,
-                                   r.shard.count, at->second.string()));
+                       fmt::format("shard {}/{} given twice (also {})", shard.index, shard.count,
+                                   at->second.string()));
     }
   }
-  for (std::uint64_t k = 1; k <= set.study.shard.count; ++k) {
-    if (!seen.count(k)) {
-      throw InputError(fmt::format("merge: shard {}/{} is missing", k, set.study.shard.count));
-    }
+  const std::uint64_t count = set.study.shard->count;
+  for (std::uint64_t k = 1; k <= count; ++k) {
+    if (!seen.count(k)) throw InputError(fmt::format("merge: shard {}/{} is missing", k, count));
+    set.by_index.push_back(seen.at(k));
   }
-  set.study.shard = {};
+  set.study.shard.reset();
   return set;
 }
 
-void MergeShardRows(const ShardSet& set, const std::vector<fs::path>& shard_dirs,
-                    const fs::path& dir) {
-  std::vector<fs::path> by_shard(shard_dirs.size());
-  for (const fs::path& d : shard_dirs) {
-    by_shard[ReadStudyRecord(d / "study.json").shard.index - 1] = d;
-  }
+void MergeShardRows(const ShardSet& set, const fs::path& dir) {
   for (const char* file : {"cases.csv", "stations.csv"}) {
-    Interleave(by_shard, file, set.study.cases, dir / file);
+    Interleave(set.by_index, file, set.study.cases, dir / file);
   }
 }
 

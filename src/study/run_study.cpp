@@ -18,7 +18,7 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const
                      const std::function<void(std::uint64_t, const StudyCounts&)>& progress) {
   const std::uint64_t all = CaseCount(study.spec);
   StudyCounts counts;
-  counts.cases = all / shard.count + (all % shard.count >= shard.index ? 1 : 0);
+  counts.cases = shard.CasesIn(all);
   base::CheckedFile cases(dir / "cases.csv");
   base::CheckedFile stations(dir / "stations.csv");
   cases.Write(fmt::format("{}\n", fmt::join(CasesCsvColumns(study.spec), ",")));

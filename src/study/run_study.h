@@ -22,12 +22,12 @@ struct StudyCounts {
   // "reached-stop", "crashed", ..., "invalid" (values refused by the scene reader or the
   // guidance: not flown), "error" (the run threw)
   std::map<std::string, std::uint64_t> by_status;
-  std::vector<std::string> refusals;  // why the first few invalid or error cases were
+  std::vector<std::string> refusals;  // why the first few invalid or error cases were not flown
 };
 
-// Writes dir/cases.csv and dir/stations.csv (case_outputs.h) for the cases of `shard`. A
-// case that cannot be flown is a row with status "invalid" or "error", never the end of the
-// study. `progress(done, counts)` is called after each batch.
+// Writes dir/cases.csv and dir/stations.csv (case_outputs.h) for the cases of `shard` (a whole
+// study: Shard{}, 1/1). A case that cannot be flown is a row with status "invalid" or "error",
+// never the end of the study. `progress(done, counts)` is called after each batch.
 StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const Shard& shard,
                      const std::filesystem::path& dir, int jobs,
                      const std::function<void(std::uint64_t, const StudyCounts&)>& progress);

@@ -8,6 +8,7 @@
 #include "base/checked_file.h"
 #include "base/input_error.h"
 #include "io/provenance.h"
+#include "study/case_directory.h"
 
 namespace vtol::study {
 namespace {
@@ -17,6 +18,22 @@ constexpr int kFormat = 1;
 bool ParseWhole(std::string_view text, std::uint64_t& value) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   return error == std::errc() && end == text.data() + text.size() && !text.empty();
+}
+
+std::string RecordText(const StudyRecord& r) {
+  nlohmann::ordered_json j;
+  j["vtolsim_study"] = kFormat;
+  j["spec_name"] = r.spec_name;
+  j["spec_sha256"] = r.spec_sha256;
+  j["base_sha256"] = r.base_sha256;
+  j["settings"] = r.settings;
+  j["version"] = r.version;
+  j["commit"] = r.commit;
+  j["table_sha256"] = r.table_sha256;
+  j["cases"] = r.cases;
+  if (r.keep_worst) j["keep_worst"] = {{"count", r.keep_worst->count}, {"by", r.keep_worst->by}};
+  if (r.shard) j["shard"] = {{"index", r.shard->index}, {"count", r.shard->count}};
+  return j.dump(2) + "\n";
 }
 
 }  // namespace
@@ -40,22 +57,6 @@ bool StudyRecord::SameStudy(const StudyRecord& o) const {
          table_sha256 == o.table_sha256 && cases == o.cases && keep_worst == o.keep_worst;
 }
 
-std::string StudyRecordText(const StudyRecord& r) {
-  nlohmann::ordered_json j;
-  j["vtolsim_study"] = kFormat;
-  j["spec_name"] = r.spec_name;
-  j["spec_sha256"] = r.spec_sha256;
-  j["base_sha256"] = r.base_sha256;
-  j["settings"] = r.settings;
-  j["version"] = r.version;
-  j["commit"] = r.commit;
-  j["table_sha256"] = r.table_sha256;
-  j["cases"] = r.cases;
-  if (r.keep_worst) j["keep_worst"] = {{"count", r.keep_worst->count}, {"by", r.keep_worst->by}};
-  if (r.shard != Shard{}) j["shard"] = {{"index", r.shard.index}, {"count", r.shard.count}};
-  return j.dump(2) + "\n";
-}
-
 StudyRecord ReadStudyRecord(const std::filesystem::path& path) {
   const std::string text = base::ReadWholeFile(path, "study record");
   StudyRecord r;
@@ -77,26 +78,40 @@ StudyRecord ReadStudyRecord(const std::filesystem::path& path) {
                                  j["keep_worst"].at("by").get<std::string>()};
     }
     if (j.contains("shard")) {
-      r.shard = {j["shard"].at("index").get<std::uint64_t>(),
-                 j["shard"].at("count").get<std::uint64_t>()};
-      if (r.shard.count < 1 || r.shard.index < 1 || r.shard.index > r.shard.count) {
+      r.shard = Shard{j["shard"].at("index").get<std::uint64_t>(),
+                      j["shard"].at("count").get<std::uint64_t>()};
+      if (r.shard->count < 1 || r.shard->index < 1 || r.shard->index > r.shard->count) {
         throw InputError(path, 0, "a shard index outside 1..count");
       }
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, 0, std::string("not a study record: ") + e.what());
   }
+  if (r.keep_worst) {
+    try {
+      CheckWorstColumn(r.keep_worst->by);
+    } catch (const InputError& e) {
+      throw InputError(path, 0, e.what());
+    }
+  }
+  // The copies beside it are what it describes: a merge flies from them.
+  const std::filesystem::path dir = path.parent_path();
+  for (const auto& [file, sha] :
+       {std::pair{"spec.toml", r.spec_sha256}, {"base.toml", r.base_sha256}}) {
+    if (io::Sha256Hex(dir / file) != sha) {
+      throw InputError(dir / file, 0, "is not the file study.json records (edited since?)");
+    }
+  }
   return r;
 }
 
-StudyRecord WriteStudyDescription(const std::filesystem::path& dir, const std::string& spec_text,
-                                  const std::string& base_text, StudyRecord record) {
+void WriteStudyDescription(const std::filesystem::path& dir, const std::string& spec_text,
+                           const std::string& base_text, StudyRecord record) {
   base::WriteWholeFile(dir / "spec.toml", spec_text);
   base::WriteWholeFile(dir / "base.toml", base_text);
   record.spec_sha256 = io::Sha256Hex(dir / "spec.toml");
   record.base_sha256 = io::Sha256Hex(dir / "base.toml");
-  base::WriteWholeFile(dir / "study.json", StudyRecordText(record));
-  return record;
+  base::WriteWholeFile(dir / "study.json", RecordText(record));
 }
 
 }  // namespace vtol::study

@@ -12,10 +12,13 @@
 namespace vtol::study {
 
 // Every count-th case, from case index - 1 on: `--shard K/N` (1 <= K <= N), as a Slurm job
-// array's task K of N runs it. The whole study is shard 1/1.
+// array's task K of N runs it. A whole study has none; `--shard 1/1` is a shard of one.
 struct Shard {
   std::uint64_t index = 1, count = 1;
-  bool Contains(std::uint64_t case_index) const { return case_index % count == index - 1; }
+  // How many of a study's `total` cases are this shard's.
+  std::uint64_t CasesIn(std::uint64_t total) const {
+    return total / count + (total % count >= index ? 1 : 0);
+  }
   bool operator==(const Shard&) const = default;
 };
 
@@ -37,19 +40,18 @@ struct StudyRecord {
   std::map<std::string, std::string> table_sha256;  // the data files its model read
   std::uint64_t cases = 0;                          // in the whole study
   std::optional<WorstPolicy> keep_worst;
-  Shard shard;  // written only for a shard
+  std::optional<Shard> shard;  // a shard's; none for a whole study
 
   // Everything but the shard: the shards of one study agree on it.
   bool SameStudy(const StudyRecord& other) const;
 };
 
-std::string StudyRecordText(const StudyRecord& record);
-
 // Writes dir/spec.toml and dir/base.toml (the texts, as read), then dir/study.json: `record`
-// with their digests filled in. Returns the record written.
-StudyRecord WriteStudyDescription(const std::filesystem::path& dir, const std::string& spec_text,
-                                  const std::string& base_text, StudyRecord record);
-// Throws InputError naming the file.
+// with their digests filled in.
+void WriteStudyDescription(const std::filesystem::path& dir, const std::string& spec_text,
+                           const std::string& base_text, StudyRecord record);
+// Throws InputError naming the file, also when spec.toml or base.toml beside it is not the
+// file its digest says.
 StudyRecord ReadStudyRecord(const std::filesystem::path& path);
 
 }  // namespace vtol::study

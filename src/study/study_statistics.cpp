@@ -52,8 +52,8 @@ base::ColumnTable ReadCases(const std::filesystem::path& cases_csv) {
 void WriteStudyStats(const std::filesystem::path& dir, const base::ColumnTable& cases) {
   nlohmann::ordered_json j;
   j["cases"] = cases.rows;
-  j["status"] = Counts(cases.texts[*cases.Find("status")]);
-  j[kOutcomeColumn] = Counts(cases.texts[*cases.Find(kOutcomeColumn)]);
+  j["status"] = Counts(cases.Texts("status"));
+  j[kOutcomeColumn] = Counts(cases.Texts(kOutcomeColumn));
   nlohmann::ordered_json columns;
   for (std::size_t c = 0; c < cases.names.size(); ++c) {
     if (cases.is_text[c] || cases.names[c] == "case") continue;
@@ -61,7 +61,7 @@ void WriteStudyStats(const std::filesystem::path& dir, const base::ColumnTable& 
   }
   j["columns"] = columns;
   // The touchdown point against the aim, x = 0 (the spot the nominal lands on).
-  const std::vector<double>& x = cases.numbers[*cases.Find("touchdown.x_m")];
+  const std::vector<double>& x = cases.Numbers("touchdown.x_m");
   nlohmann::ordered_json cep;
   cep["aim_x_m"] = 0.0;
   const auto cep50 = CircularErrorProbable(x, 0.0, 0.5);
@@ -74,7 +74,6 @@ void WriteStudyStats(const std::filesystem::path& dir, const base::ColumnTable& 
 
 void WriteEnvelope(const std::filesystem::path& dir, const sim::SimModel& model,
                    const StudyInputs& study) {
-  const base::ColumnTable samples = base::ReadColumnTable(dir / "stations.csv", {});
   const guidance::GuidanceSchedule schedule = sim::BuildGuidance(model, study.base).approach;
   std::vector<std::string> header = {"x_m", "hn_m", "vxn_mps", "vzn_mps", "n"};
   for (const char* error : kStationErrors) {
@@ -86,25 +85,33 @@ void WriteEnvelope(const std::filesystem::path& dir, const sim::SimModel& model,
   const auto field = [](std::optional<double> v) {
     return v && std::isfinite(*v) ? fmt::format(",{}", *v) : std::string(",");
   };
-  for (std::size_t s = 0; s < study.stations_m.size(); ++s) {
-    const double x = study.stations_m[s];
-    const guidance::GuidancePoint n = schedule.At(x);
-    std::string row = fmt::format("{},{},{},{}", x, -n.zn_m, n.vxcn_mps, n.vzcn_mps);
-    std::size_t count = 0;
-    std::string bands;
-    for (std::size_t e = 0; e < kStationErrors.size(); ++e) {
-      // stations.csv: case, then three errors per station.
-      const auto stats = Summarize(samples.numbers[1 + 3 * s + e]);
-      count = std::max(count, stats ? stats->n : 0);
-      bands += field(stats ? std::optional(stats->mean) : std::nullopt);
-      bands += field(stats ? stats->sd : std::nullopt);
-      bands += field(stats ? std::optional(stats->min) : std::nullopt);
-      for (std::size_t p = 0; p < kReportedPercentiles.size(); ++p) {
-        bands += field(stats ? std::optional(stats->percentiles[p]) : std::nullopt);
+  // stations.csv is case, then three errors per station: read a few stations' columns at a
+  // time, so that memory stays that of 32 stations however finely they are spaced.
+  constexpr std::size_t kStationsAPass = 32;
+  const std::size_t errors = kStationErrors.size();
+  for (std::size_t first = 0; first < study.stations_m.size(); first += kStationsAPass) {
+    const std::size_t last = std::min(study.stations_m.size(), first + kStationsAPass);
+    const base::ColumnTable samples = base::ReadColumnTable(
+        dir / "stations.csv", {}, std::pair{1 + errors * first, 1 + errors * last});
+    for (std::size_t s = first; s < last; ++s) {
+      const double x = study.stations_m[s];
+      const guidance::GuidancePoint n = schedule.At(x);
+      std::size_t count = 0;
+      std::string bands;
+      for (std::size_t e = 0; e < errors; ++e) {
+        const auto stats = Summarize(samples.numbers[1 + errors * s + e]);
+        count = std::max(count, stats ? stats->n : 0);
+        bands += field(stats ? std::optional(stats->mean) : std::nullopt);
+        bands += field(stats ? stats->sd : std::nullopt);
+        bands += field(stats ? std::optional(stats->min) : std::nullopt);
+        for (std::size_t p = 0; p < kReportedPercentiles.size(); ++p) {
+          bands += field(stats ? std::optional(stats->percentiles[p]) : std::nullopt);
+        }
+        bands += field(stats ? std::optional(stats->max) : std::nullopt);
       }
-      bands += field(stats ? std::optional(stats->max) : std::nullopt);
+      text +=
+          fmt::format("{},{},{},{},{}", x, -n.zn_m, n.vxcn_mps, n.vzcn_mps, count) + bands + "\n";
     }
-    text += row + fmt::format(",{}", count) + bands + "\n";
   }
   base::WriteWholeFile(dir / "envelope.csv", text);
 }

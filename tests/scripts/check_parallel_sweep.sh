@@ -23,8 +23,7 @@ spec=$(realpath -- "$2")
 [ -f "$spec" ] || { echo "$me: no spec '$2'" >&2; exit 2; }
 
 # moreutils also has a 'parallel'; GNU parallel's --version names itself.
-if ! parallel --version >"${TMPDIR:-/tmp}/$me.$$" 2>&1 || ! grep -q 'GNU parallel' "${TMPDIR:-/tmp}/$me.$$"; then
-  rm -f "${TMPDIR:-/tmp}/$me.$$"
+if ! version=$(parallel --version 2>&1) || [[ $version != *"GNU parallel"* ]]; then
   if [ "${CI:-}" = true ]; then
     echo "$me: FAIL: CI=true but GNU parallel is missing (Debian package parallel)"
     exit 1
@@ -32,7 +31,6 @@ if ! parallel --version >"${TMPDIR:-/tmp}/$me.$$" 2>&1 || ! grep -q 'GNU paralle
   echo "$me: SKIP: GNU parallel is missing (Debian package parallel)"
   exit 77
 fi
-rm -f "${TMPDIR:-/tmp}/$me.$$"
 
 now() { echo "$EPOCHREALTIME"; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }

@@ -29,6 +29,8 @@ spec=$(realpath -- "$2")
 parent=${3:-${TMPDIR:-/tmp}}
 shards=${SHARDS:-4}
 timeout=${TIMEOUT:-600}
+# submit.sh's other knobs would put the shards elsewhere or change the jobs: not here.
+unset SHARD_ROOT SBATCH_EXTRA MAX_RUNNING MERGE_ARGS
 [ -x "$vtolsim" ] || { echo "$me: '$1' is not an executable" >&2; exit 2; }
 [ -f "$spec" ] || { echo "$me: no spec '$2'" >&2; exit 2; }
 
