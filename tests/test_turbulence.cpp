@@ -143,7 +143,13 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{TurbulenceForm::kDryden, GustAxis::kLongitudinal, 0.05},
                       Case{TurbulenceForm::kDryden, GustAxis::kVertical, 0.05},
                       Case{TurbulenceForm::kVonKarman, GustAxis::kLongitudinal, 0.05},
-                      Case{TurbulenceForm::kVonKarman, GustAxis::kVertical, 0.05}));
+                      Case{TurbulenceForm::kVonKarman, GustAxis::kVertical, 0.05}),
+    [](const ::testing::TestParamInfo<Case>& param) {
+      const Case& c = param.param;
+      return std::string(c.form == TurbulenceForm::kDryden ? "Dryden" : "VonKarman") +
+             (c.axis == GustAxis::kLongitudinal ? "U" : "W") + "_dt" +
+             std::to_string(static_cast<int>(std::lround(c.dt_s * 1000))) + "ms";
+    });
 
 }  // namespace
 }  // namespace vtol::test
