@@ -151,5 +151,44 @@ INSTANTIATE_TEST_SUITE_P(
              std::to_string(static_cast<int>(std::lround(c.dt_s * 1000))) + "ms";
     });
 
+// MIL-F-8785C's low-altitude figures, worked by hand in its units (ft, ft/s): at 100 ft
+// k = 0.177 + 0.0823 = 0.2593, L_u = 100 / k^1.2 = 505.17 ft, sigma_u / sigma_w = k^-0.4 =
+// 1.71585; at 1,000 ft and above, L_u = L_w = 1,000 ft and sigma_u = sigma_w.
+TEST(TurbulenceScales, LowAltitudeModelAsMilF8785CGivesIt) {
+  const double w20 = 30 * 1852.0 / 3600.0;  // moderate
+  EXPECT_NEAR(sim::Wind20Of(sim::TurbulenceIntensity::kModerate), w20, 1e-12);
+  const sim::TurbulenceScales low = sim::LowAltitudeScales(100 * 0.3048, w20);
+  EXPECT_NEAR(low.scale_w_m, 30.48, 1e-9);
+  EXPECT_NEAR(low.scale_u_m / 0.3048, 100 / std::pow(0.2593, 1.2), 1e-9);
+  EXPECT_NEAR(low.scale_u_m / 0.3048, 505.17, 0.01);
+  EXPECT_NEAR(low.sigma_w_mps, 0.1 * w20, 1e-12);
+  EXPECT_NEAR(low.sigma_u_mps / low.sigma_w_mps, 1.71585, 1e-5);
+  const sim::TurbulenceScales top = sim::LowAltitudeScales(2000, w20);  // held at 1,000 ft
+  EXPECT_NEAR(top.scale_u_m, 304.8, 1e-9);
+  EXPECT_NEAR(top.scale_w_m, 304.8, 1e-9);
+  EXPECT_NEAR(top.sigma_u_mps, top.sigma_w_mps, 1e-12);
+  EXPECT_NEAR(sim::LowAltitudeScales(0, w20).scale_w_m, 3.048, 1e-12);  // held at 10 ft
+}
+
+// The 1-cosine gust against its closed form: zero at both ends, A/2 at a quarter, A at the
+// middle, and A L / 2 in all (the integral, by the trapezoid rule on a fine grid).
+TEST(TurbulenceScales, OneMinusCosineGustIsItsClosedForm) {
+  constexpr double kA = 4, kL = 120;
+  EXPECT_EQ(sim::OneMinusCosineGust(kA, kL, -1), 0);
+  EXPECT_NEAR(sim::OneMinusCosineGust(kA, kL, 0), 0, 1e-15);
+  EXPECT_NEAR(sim::OneMinusCosineGust(kA, kL, kL / 4), kA / 2, 1e-12);
+  EXPECT_NEAR(sim::OneMinusCosineGust(kA, kL, kL / 2), kA, 1e-12);
+  EXPECT_NEAR(sim::OneMinusCosineGust(kA, kL, kL), 0, 1e-12);
+  EXPECT_EQ(sim::OneMinusCosineGust(kA, kL, kL + 1), 0);
+  constexpr int kSteps = 12000;
+  double area = 0;
+  for (int i = 0; i < kSteps; ++i) {
+    const double a = kL * i / kSteps, b = kL * (i + 1) / kSteps;
+    area +=
+        0.5 * (b - a) * (sim::OneMinusCosineGust(kA, kL, a) + sim::OneMinusCosineGust(kA, kL, b));
+  }
+  EXPECT_NEAR(area, kA * kL / 2, 1e-9);
+}
+
 }  // namespace
 }  // namespace vtol::test

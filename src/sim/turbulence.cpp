@@ -1,5 +1,6 @@
 #include "sim/turbulence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -224,6 +225,36 @@ double GustOf(const GustFilter& f, const GustState& x) {
   for (int i = 0; i < f.order; ++i)
     y += f.c[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)];
   return y;
+}
+
+TurbulenceScales LowAltitudeScales(double altitude_m, double w20_mps) {
+  constexpr double kFtPerM = 1 / 0.3048;
+  const double h_ft = std::clamp(altitude_m * kFtPerM, 10.0, 1000.0);
+  const double k = 0.177 + 0.000823 * h_ft;
+  TurbulenceScales s;
+  s.scale_w_m = h_ft / kFtPerM;
+  s.scale_u_m = h_ft / std::pow(k, 1.2) / kFtPerM;
+  s.sigma_w_mps = 0.1 * w20_mps;
+  s.sigma_u_mps = s.sigma_w_mps / std::pow(k, 0.4);
+  return s;
+}
+
+double Wind20Of(TurbulenceIntensity intensity) {
+  constexpr double kMpsPerKt = 1852.0 / 3600.0;
+  switch (intensity) {
+    case TurbulenceIntensity::kLight:
+      return 15 * kMpsPerKt;
+    case TurbulenceIntensity::kModerate:
+      return 30 * kMpsPerKt;
+    case TurbulenceIntensity::kSevere:
+      return 45 * kMpsPerKt;
+  }
+  return 0;
+}
+
+double OneMinusCosineGust(double amplitude_mps, double length_m, double s_m) {
+  if (!(s_m >= 0 && s_m <= length_m)) return 0;
+  return 0.5 * amplitude_mps * (1 - std::cos(2 * M_PI * s_m / length_m));
 }
 
 }  // namespace vtol::sim

@@ -47,4 +47,24 @@ GustState AdvanceGust(const GustFilter& f, const GustState& x, const GustNormals
 GustState StationaryGust(const GustFilter& f, const GustNormals& n);
 double GustOf(const GustFilter& f, const GustState& x);
 
+// MIL-F-8785C's low-altitude model (below 1,000 ft): the scale lengths and intensities at
+// altitude h from the wind speed W20 at 20 ft (6.1 m):
+//   L_w = h,  L_u = h / (0.177 + 0.000823 h)^1.2        (h in ft)
+//   sigma_w = 0.1 W20,  sigma_u = sigma_w / (0.177 + 0.000823 h)^0.4
+// h is held within [10 ft, 1000 ft], where the model is defined.
+struct TurbulenceScales {
+  double sigma_u_mps = 0, sigma_w_mps = 0;
+  double scale_u_m = 0, scale_w_m = 0;
+};
+TurbulenceScales LowAltitudeScales(double altitude_m, double w20_mps);
+
+// MIL-F-8785C's W20 for light, moderate and severe turbulence: 15, 30 and 45 kt.
+enum class TurbulenceIntensity { kLight, kModerate, kSevere };
+double Wind20Of(TurbulenceIntensity intensity);
+
+// A discrete "1-cosine" gust of amplitude A over the distance L flown through it:
+// A/2 (1 - cos(2 pi s / L)) for 0 <= s <= L, 0 elsewhere (peak A at s = L/2; the gust
+// gradient distance of CS-25.341 is L/2).
+double OneMinusCosineGust(double amplitude_mps, double length_m, double s_m);
+
 }  // namespace vtol::sim
