@@ -9,11 +9,15 @@
 #include <vector>
 
 #include "base/input_error.h"
+#include "base/philox.h"
 #include "study/distribution.h"
 #include "study/random_stream.h"
 
 namespace vtol::study {
 namespace {
+
+using base::Philox4x64;
+using base::PhiloxBlock;
 
 // numpy 1.24.2: Philox(key=np.array([k0, k1], dtype=np.uint64), counter=c).random_raw(4)
 // encrypts c + 1 (numpy increments first), so its counter 0 is our (1, 0, 0, 0).

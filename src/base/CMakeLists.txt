@@ -9,6 +9,7 @@ add_library(vtolsim_base STATIC
   executables.cpp
   manifest.cpp
   output_set.cpp
+  philox.cpp
   protected_paths.cpp
   temporaries.cpp
   version.cpp

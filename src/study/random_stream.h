@@ -1,20 +1,14 @@
 // The random numbers of a study, counter-based: draw j of varied key k in case i is a pure
 // function of (seed, i, k, j), so a case's values do not depend on how many threads, shards
-// or other cases there are, nor on their order. The generator is Philox4x64-10 (Salmon et
-// al., "Parallel random numbers: as easy as 1, 2, 3", SC11), the bit generator numpy offers
-// as numpy.random.Philox: key (seed, i), counter (j, k, 0, 0).
+// or other cases there are, nor on their order: Philox4x64-10 (base/philox.h) with key
+// (seed, i) and counter (j, k, 0, 0).
 #pragma once
 
-#include <array>
 #include <cstdint>
 
+#include "base/philox.h"
+
 namespace vtol::study {
-
-using PhiloxBlock = std::array<std::uint64_t, 4>;
-using PhiloxKey = std::array<std::uint64_t, 2>;
-
-// Philox4x64 with 10 rounds: the 256-bit counter encrypted under the 128-bit key.
-PhiloxBlock Philox4x64(PhiloxBlock counter, PhiloxKey key);
 
 // The draws of one case: for each varied key (by its index in the spec) a stream of
 // doubles.
@@ -28,7 +22,7 @@ class CaseStream {
   double UniformOpenZero(std::uint64_t key_index, std::uint64_t j) const;
 
  private:
-  PhiloxKey key_;
+  base::PhiloxKey key_;
 };
 
 }  // namespace vtol::study
