@@ -2,13 +2,10 @@
 // of a Slurm job array) put back together into what the unsharded sweep writes.
 #include <fmt/core.h>
 
-#include <map>
-
 #include "base/checked_file.h"
 #include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/common.h"
-#include "io/provenance.h"
 #include "plot/gnuplot_process.h"
 #include "plot/study_plots.h"
 #include "study/merge.h"
@@ -35,13 +32,12 @@ int Merge(const MergeOptions& o) {
   const sim::SimModel model = sim::LoadModel(data_dir);
   // The worst cases are flown again and the envelope's nominal built here: by the build and
   // from the tables that flew the shards, or the merge would not be the sweep.
-  const io::Provenance here = io::MakeProvenance(model, data_dir, sim::SceneDef{});
-  std::map<std::string, std::string> tables(here.file_sha256.begin(), here.file_sha256.end());
+  const study::StudyRecord here = study::ThisBuild(model, data_dir);
   if (here.version != set.study.version || here.commit != set.study.commit) {
     throw InputError(fmt::format("merge: the shards were flown by vtolsim {} {}, this is {} {}",
                                  set.study.version, set.study.commit, here.version, here.commit));
   }
-  if (tables != set.study.table_sha256) {
+  if (here.table_sha256 != set.study.table_sha256) {
     throw InputError("merge: the shards were flown with other tables than " + data_dir.string() +
                      "'s (--data)");
   }

@@ -11,7 +11,6 @@
 #include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/common.h"
-#include "io/provenance.h"
 #include "plot/gnuplot_process.h"
 #include "plot/study_plots.h"
 #include "study/case_directory.h"
@@ -50,13 +49,11 @@ int FlyOneCase(const SweepOptions& o, const sim::SimModel& model, const fs::path
                                                      study::CaseDirectoryName(i))
                                : fs::path(o.out_dir);
   base::OutputSet out(out_dir, "case", base::Placement::kOwnDirectory, o.output.policy());
-  study::WriteCaseDirectory(out.staging(), model, data_dir, study,
-                            fs::path(o.spec_path).filename().string(), i);
-  const std::string row = base::ReadWholeFile(out.staging() / "case.csv", "case row");
+  const std::string row = study::WriteCaseDirectory(out.staging(), model, data_dir, study,
+                                                    fs::path(o.spec_path).filename().string(), i);
   out.Commit();
   fmt::print("case {} of {}: its row of cases.csv is\n{}  wrote {}\n", i,
-             fs::path(o.spec_path).filename().string(), row.substr(row.find('\n') + 1),
-             out_dir.string());
+             fs::path(o.spec_path).filename().string(), row, out_dir.string());
   return kExitOk;
 }
 
@@ -64,13 +61,9 @@ int FlyOneCase(const SweepOptions& o, const sim::SimModel& model, const fs::path
 study::StudyRecord DescribeStudy(const SweepOptions& o, const sim::SimModel& model,
                                  const fs::path& data_dir, const study::StudyInputs& study,
                                  const std::optional<study::Shard>& shard) {
-  study::StudyRecord record;
+  study::StudyRecord record = study::ThisBuild(model, data_dir);
   record.spec_name = fs::path(o.spec_path).filename().string();
   record.settings = o.settings;
-  const io::Provenance provenance = io::MakeProvenance(model, data_dir, study.base);
-  record.version = provenance.version;
-  record.commit = provenance.commit;
-  for (const auto& [file, sha] : provenance.file_sha256) record.table_sha256[file] = sha;
   record.cases = study::CaseCount(study.spec);
   if (!o.worst_by.empty()) study::CheckWorstColumn(o.worst_by);
   if (o.keep_worst > 0) {

@@ -20,10 +20,11 @@ std::string CaseDirectoryName(std::uint64_t case_index) {
   return fmt::format("case-{:04}", case_index);
 }
 
-void WriteCaseDirectory(const fs::path& dir, const sim::SimModel& model, const fs::path& data_dir,
-                        const StudyInputs& study, const std::string& spec_name,
-                        std::uint64_t case_index) {
-  const sim::SceneDef scene = CaseScene(study, case_index);
+std::string WriteCaseDirectory(const fs::path& dir, const sim::SimModel& model,
+                               const fs::path& data_dir, const StudyInputs& study,
+                               const std::string& spec_name, std::uint64_t case_index) {
+  const std::vector<CaseValue> values = CaseValues(study.spec, case_index);
+  const sim::SceneDef scene = CaseScene(study, values);
   const sim::RunResult result = sim::RunScene(model, scene);
   io::Provenance provenance = io::MakeProvenance(model, data_dir, scene);
   // The command that flies this case again, the same whether a sweep or a merge kept it.
@@ -31,10 +32,10 @@ void WriteCaseDirectory(const fs::path& dir, const sim::SimModel& model, const f
   for (const std::string& s : study.settings) provenance.command += " --set " + s;
   fs::create_directories(dir);
   io::WriteRunFiles(dir, model, scene, result, 1, provenance);
+  const std::string row = CaseRow(case_index, values, sim::ToString(result.status), &result);
   base::WriteWholeFile(dir / "case.csv",
-                       fmt::format("{}\n", fmt::join(CasesCsvColumns(study.spec), ",")) +
-                           CaseRow(case_index, CaseValues(study.spec, case_index),
-                                   sim::ToString(result.status), &result));
+                       fmt::format("{}\n", fmt::join(CasesCsvColumns(study.spec), ",")) + row);
+  return row;
 }
 
 void CheckWorstColumn(const std::string& column) {

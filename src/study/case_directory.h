@@ -17,11 +17,12 @@ namespace vtol::study {
 
 // Flies case i and writes dir/log.csv, summary.json, scene.toml (the case's resolved scene)
 // and schedule.csv, as `vtolsim run` does, and dir/case.csv: cases.csv's header and the
-// case's row, the same bytes. summary.json's command is the one that flies it again. Throws
-// InputError when the case is invalid (its values refused by the scene reader).
-void WriteCaseDirectory(const std::filesystem::path& dir, const sim::SimModel& model,
-                        const std::filesystem::path& data_dir, const StudyInputs& study,
-                        const std::string& spec_name, std::uint64_t case_index);
+// case's row, the same bytes; returns that row. summary.json's command is the one that flies
+// it again. Throws InputError when the case is invalid (its values refused by the scene
+// reader).
+std::string WriteCaseDirectory(const std::filesystem::path& dir, const sim::SimModel& model,
+                               const std::filesystem::path& data_dir, const StudyInputs& study,
+                               const std::string& spec_name, std::uint64_t case_index);
 
 // Throws InputError unless `column` is a numeric output column of cases.csv.
 void CheckWorstColumn(const std::string& column);

@@ -4,8 +4,6 @@
 
 #include <cmath>
 
-#include "sim/guidance_setup.h"
-
 namespace vtol::study {
 
 const std::vector<std::string>& OutputColumns() {
@@ -64,9 +62,8 @@ std::string CaseRow(std::uint64_t case_index, const std::vector<CaseValue>& valu
   return row + "\n";
 }
 
-std::vector<double> EnvelopeStations(const sim::SimModel& model, const sim::SceneDef& base,
-                                     double step_m) {
-  const guidance::GuidanceSchedule schedule = sim::BuildGuidance(model, base).approach;
+std::vector<double> EnvelopeStations(const guidance::GuidanceSchedule& schedule,
+                                     const sim::SceneDef& base, double step_m) {
   const double end = base.sim.stop == sim::SceneDef::Sim::Stop::kStartFlare
                          ? std::min(base.sim.stop_x_m, schedule.last_x_m())
                          : schedule.last_x_m();

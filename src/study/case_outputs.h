@@ -30,8 +30,8 @@ std::string CaseRow(std::uint64_t case_index, const std::vector<CaseValue>& valu
 // The range stations of the envelope: every spec.envelope_step_m from the schedule's first
 // point to the end of the approach it guides (the stop range of a start-flare run, the
 // schedule's last point for one flown to touchdown), that end included.
-std::vector<double> EnvelopeStations(const sim::SimModel& model, const sim::SceneDef& base,
-                                     double step_m);
+std::vector<double> EnvelopeStations(const guidance::GuidanceSchedule& schedule,
+                                     const sim::SceneDef& base, double step_m);
 
 // The errors to the nominal sampled at each station, in this order.
 inline constexpr std::array<const char*, 3> kStationErrors = {"dh_m", "dvx_mps", "dvz_mps"};

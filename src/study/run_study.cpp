@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <optional>
 #include <thread>
 
 #include "base/checked_file.h"
@@ -33,19 +32,21 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const
     for (std::uint64_t i = first; i < all && ids.size() < batch; i += shard.count) {
       ids.push_back(i);
     }
-    // A case the scene reader refuses, or whose run throws, is a row all the same.
-    std::vector<std::optional<std::string>> refused;
+    // A case the scene reader refuses, or whose run throws, is a row all the same: its
+    // status says why it was not flown ("invalid", "error"), empty while it may be.
+    std::vector<std::vector<CaseValue>> values;
+    std::vector<std::string> not_flown(ids.size());
     std::vector<sim::SceneDef> scenes;
     const auto note = [&](std::uint64_t i, const std::string& why) {
       if (counts.refusals.size() < 5) counts.refusals.push_back(fmt::format("case {}: {}", i, why));
     };
-    for (const std::uint64_t i : ids) {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      values.push_back(CaseValues(study.spec, ids[k]));
       try {
-        scenes.push_back(CaseScene(study, i));
-        refused.emplace_back();
+        scenes.push_back(CaseScene(study, values.back()));
       } catch (const InputError& e) {
-        refused.emplace_back("invalid");
-        note(i, e.what());
+        not_flown[k] = "invalid";
+        note(ids[k], e.what());
       }
     }
     const std::vector<sim::TriedRun> runs =
@@ -53,16 +54,16 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const
     std::string case_rows, station_rows;
     std::size_t flown = 0;
     for (std::size_t k = 0; k < ids.size(); ++k) {
-      const sim::TriedRun* run = refused[k] ? nullptr : &runs[flown++];
+      const sim::TriedRun* run = not_flown[k].empty() ? &runs[flown++] : nullptr;
       if (run && !run->result) {
-        refused[k] = run->bad_input ? "invalid" : "error";
+        not_flown[k] = run->bad_input ? "invalid" : "error";
         note(ids[k], run->error);
       }
-      const sim::RunResult* r = refused[k] ? nullptr : &*run->result;
-      const std::string status = r ? sim::ToString(r->status) : *refused[k];
+      const sim::RunResult* r = not_flown[k].empty() ? &*run->result : nullptr;
+      const std::string status = r ? sim::ToString(r->status) : not_flown[k];
       ++counts.by_status[status];
       if (!r || !sim::Succeeded(r->status)) ++counts.failed;
-      case_rows += CaseRow(ids[k], CaseValues(study.spec, ids[k]), status, r);
+      case_rows += CaseRow(ids[k], values[k], status, r);
       station_rows += StationsRow(ids[k], study.stations_m, r);
     }
     cases.Write(case_rows);

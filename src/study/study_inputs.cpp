@@ -2,6 +2,7 @@
 
 #include "base/checked_file.h"
 #include "io/scene_file.h"
+#include "sim/guidance_setup.h"
 #include "study/case_outputs.h"
 
 namespace vtol::study {
@@ -11,15 +12,16 @@ StudyInputs PrepareStudy(const sim::SimModel& model, StudySpec spec,
   StudyInputs s;
   s.base_text = base::ReadWholeFile(spec.base, "base scene");
   s.base = io::ParseScene(s.base_text, spec.base, settings);
-  s.stations_m = EnvelopeStations(model, s.base, spec.envelope_step_m);
+  s.base_schedule = sim::BuildGuidance(model, s.base).approach;
+  s.stations_m = EnvelopeStations(s.base_schedule, s.base, spec.envelope_step_m);
   s.spec = std::move(spec);
   s.settings = std::move(settings);
   return s;
 }
 
-sim::SceneDef CaseScene(const StudyInputs& study, std::uint64_t case_index) {
+sim::SceneDef CaseScene(const StudyInputs& study, const std::vector<CaseValue>& values) {
   std::vector<std::string> all = study.settings;
-  for (const std::string& s : CaseSettings(CaseValues(study.spec, case_index))) all.push_back(s);
+  for (const std::string& s : CaseSettings(values)) all.push_back(s);
   return io::ParseScene(study.base_text, study.spec.base, all);
 }
 

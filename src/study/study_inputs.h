@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "guidance/schedule.h"
 #include "sim/model.h"
 #include "sim/scene.h"
 #include "study/spec.h"
@@ -14,10 +15,11 @@ namespace vtol::study {
 
 struct StudyInputs {
   StudySpec spec;
-  std::string base_text;              // the base scene file, as read
-  std::vector<std::string> settings;  // --set, applied to the base before a case's values
-  sim::SceneDef base;                 // base_text with the settings
-  std::vector<double> stations_m;     // envelope stations (case_outputs.h)
+  std::string base_text;                     // the base scene file, as read
+  std::vector<std::string> settings;         // --set, applied to the base before a case's values
+  sim::SceneDef base;                        // base_text with the settings
+  guidance::GuidanceSchedule base_schedule;  // the base's approach: the envelope's nominal
+  std::vector<double> stations_m;            // envelope stations (case_outputs.h)
 };
 
 // Reads spec.base and checks it with `settings`: a bad base is the study's error (InputError),
@@ -25,8 +27,8 @@ struct StudyInputs {
 StudyInputs PrepareStudy(const sim::SimModel& model, StudySpec spec,
                          std::vector<std::string> settings);
 
-// Case i's scene: the base with the settings, then the case's values. Throws InputError when
-// the scene reader refuses them (a draw outside its key's range).
-sim::SceneDef CaseScene(const StudyInputs& study, std::uint64_t case_index);
+// A case's scene: the base with the settings, then the case's values (CaseValues). Throws
+// InputError when the scene reader refuses them (a draw outside its key's range).
+sim::SceneDef CaseScene(const StudyInputs& study, const std::vector<CaseValue>& values);
 
 }  // namespace vtol::study

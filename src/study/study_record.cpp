@@ -105,6 +105,15 @@ StudyRecord ReadStudyRecord(const std::filesystem::path& path) {
   return r;
 }
 
+StudyRecord ThisBuild(const sim::SimModel& model, const std::filesystem::path& data_dir) {
+  const io::Provenance provenance = io::MakeProvenance(model, data_dir, sim::SceneDef{});
+  StudyRecord r;
+  r.version = provenance.version;
+  r.commit = provenance.commit;
+  r.table_sha256.insert(provenance.file_sha256.begin(), provenance.file_sha256.end());
+  return r;
+}
+
 void WriteStudyDescription(const std::filesystem::path& dir, const std::string& spec_text,
                            const std::string& base_text, StudyRecord record) {
   base::WriteWholeFile(dir / "spec.toml", spec_text);

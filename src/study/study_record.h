@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/model.h"
+
 namespace vtol::study {
 
 // Every count-th case, from case index - 1 on: `--shard K/N` (1 <= K <= N), as a Slurm job
@@ -45,6 +47,10 @@ struct StudyRecord {
   // Everything but the shard: the shards of one study agree on it.
   bool SameStudy(const StudyRecord& other) const;
 };
+
+// The vtolsim and the tables flying now, as a record holds them: version, commit and
+// table_sha256 filled in, the rest empty.
+StudyRecord ThisBuild(const sim::SimModel& model, const std::filesystem::path& data_dir);
 
 // Writes dir/spec.toml and dir/base.toml (the texts, as read), then dir/study.json: `record`
 // with their digests filled in.

@@ -10,7 +10,7 @@ void WriteStudyResults(const std::filesystem::path& dir, const sim::SimModel& mo
                        const StudyRecord& record) {
   const base::ColumnTable cases = ReadCases(dir / "cases.csv");
   WriteStudyStats(dir, cases);
-  WriteEnvelope(dir, model, study);
+  WriteEnvelope(dir, study);
   if (record.keep_worst && record.keep_worst->count > 0) {
     WriteWorstCases(dir, model, data_dir, study, record.spec_name, cases, *record.keep_worst);
   }

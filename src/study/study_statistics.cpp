@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "base/checked_file.h"
-#include "sim/guidance_setup.h"
 #include "study/case_outputs.h"
 #include "study/statistics.h"
 
@@ -72,9 +71,8 @@ void WriteStudyStats(const std::filesystem::path& dir, const base::ColumnTable& 
   base::WriteWholeFile(dir / "stats.json", j.dump(2) + "\n");
 }
 
-void WriteEnvelope(const std::filesystem::path& dir, const sim::SimModel& model,
-                   const StudyInputs& study) {
-  const guidance::GuidanceSchedule schedule = sim::BuildGuidance(model, study.base).approach;
+void WriteEnvelope(const std::filesystem::path& dir, const StudyInputs& study) {
+  const guidance::GuidanceSchedule& schedule = study.base_schedule;
   std::vector<std::string> header = {"x_m", "hn_m", "vxn_mps", "vzn_mps", "n"};
   for (const char* error : kStationErrors) {
     for (const char* s : {"mean", "sd", "min"}) header.push_back(fmt::format("{}.{}", error, s));

@@ -6,7 +6,6 @@
 #include <filesystem>
 
 #include "base/column_table.h"
-#include "sim/model.h"
 #include "study/study_inputs.h"
 
 namespace vtol::study {
@@ -21,7 +20,6 @@ void WriteStudyStats(const std::filesystem::path& dir, const base::ColumnTable& 
 
 // dir/envelope.csv: a row per range station, the base's nominal there, and for each of
 // h - h_n, V_x - V_xn, V_z - V_zn the n, mean, sd, min, percentiles and max over the cases.
-void WriteEnvelope(const std::filesystem::path& dir, const sim::SimModel& model,
-                   const StudyInputs& study);
+void WriteEnvelope(const std::filesystem::path& dir, const StudyInputs& study);
 
 }  // namespace vtol::study
