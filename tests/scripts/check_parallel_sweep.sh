@@ -32,8 +32,8 @@ if ! version=$(parallel --version 2>&1) || [[ $version != *"GNU parallel"* ]]; t
   exit 77
 fi
 
-now() { echo "$EPOCHREALTIME"; }
-since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
+# shellcheck source-path=SCRIPTDIR
+source "$here/sweep_check_lib.sh"
 
 work=$(mktemp -d)
 ok=0
@@ -48,10 +48,7 @@ finish() {
   exit $rc
 }
 trap finish EXIT
-# A signal (a test runner's timeout, ^C) ends the script through the EXIT trap too.
-trap 'exit 129' HUP
-trap 'exit 130' INT
-trap 'exit 143' TERM
+exit_on_signals
 mkdir "$work/shards"
 read -r -a sweep_args <<<"${SWEEP_ARGS:-}"  # more sweep options, the same for every run
 

@@ -44,8 +44,8 @@ if ! why=$(bash "$here/slurm_cluster.sh" check 2>&1); then
   exit 77
 fi
 
-now() { echo "$EPOCHREALTIME"; }
-since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
+# shellcheck source-path=SCRIPTDIR
+source "$here/sweep_check_lib.sh"
 
 mkdir -p -- "$parent"
 work=$(mktemp -d "$(realpath -- "$parent")/vtolsim-slurm-sweep.XXXXXX")
@@ -64,10 +64,7 @@ finish() {
   exit $rc
 }
 trap finish EXIT
-# A signal (a test runner's timeout, ^C) ends the script through the EXIT trap too.
-trap 'exit 129' HUP
-trap 'exit 130' INT
-trap 'exit 143' TERM
+exit_on_signals
 
 t0=$(now)
 env_line=$(bash "$here/slurm_cluster.sh" start "$cluster")

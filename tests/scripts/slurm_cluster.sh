@@ -95,21 +95,24 @@ alive() {
   [ "${stat%% *}" != Z ]
 }
 
+# Sends SIGNAL to PID and waits up to TENTHS tenths of a second for it to go; 1 if it stays.
+signal_and_wait() {
+  local signal=$1 pid=$2 tenths=$3
+  kill "-$signal" "$pid" 2>/dev/null || true
+  for _ in $(seq 1 "$tenths"); do
+    alive "$pid" || return 0
+    sleep 0.1
+  done
+  return 1
+}
+
 # Stops daemon NAME of DIR: TERM, wait up to 15 s, then KILL and wait up to 5 s more.
 stop_daemon() {
   local dir=$1 name=$2 pid
   pid=$(live_pid "$dir" "$name") || return 0
-  kill -TERM "$pid" 2>/dev/null || true
-  for _ in $(seq 1 150); do
-    alive "$pid" || return 0
-    sleep 0.1
-  done
+  signal_and_wait TERM "$pid" 150 && return 0
   say "$name (pid $pid) did not exit on TERM within 15 s; sending KILL"
-  kill -KILL "$pid" 2>/dev/null || true
-  for _ in $(seq 1 50); do
-    alive "$pid" || return 0
-    sleep 0.1
-  done
+  signal_and_wait KILL "$pid" 50 && return 0
   say "$name (pid $pid) is still there after KILL"
   return 1
 }
