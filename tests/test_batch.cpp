@@ -50,5 +50,17 @@ TEST(Batch, ARunWithoutItsLogHasTheSameFiguresAndStationRows) {
   EXPECT_NEAR(bare.at_stations[1].x_m, -2000.5, 1e-9);
 }
 
+// A study reads its rows' statuses back by the names runs print.
+TEST(Batch, EveryRunStatusIsNamedBackAndAStudysOwnAreNot) {
+  for (const sim::RunStatus s :
+       {sim::RunStatus::kReachedStop, sim::RunStatus::kLanded, sim::RunStatus::kHardLanding,
+        sim::RunStatus::kCrashed, sim::RunStatus::kDiverged, sim::RunStatus::kGroundImpact,
+        sim::RunStatus::kLeftEnvelope, sim::RunStatus::kTimeout}) {
+    EXPECT_EQ(sim::RunStatusNamed(sim::ToString(s)), s) << sim::ToString(s);
+  }
+  EXPECT_FALSE(sim::RunStatusNamed("invalid"));
+  EXPECT_FALSE(sim::RunStatusNamed("error"));
+}
+
 }  // namespace
 }  // namespace vtol::test

@@ -114,6 +114,15 @@ const char* ToString(RunStatus status) {
   return "?";
 }
 
+std::optional<RunStatus> RunStatusNamed(std::string_view name) {
+  for (const RunStatus s : {RunStatus::kReachedStop, RunStatus::kLanded, RunStatus::kHardLanding,
+                            RunStatus::kCrashed, RunStatus::kDiverged, RunStatus::kGroundImpact,
+                            RunStatus::kLeftEnvelope, RunStatus::kTimeout}) {
+    if (name == ToString(s)) return s;
+  }
+  return std::nullopt;
+}
+
 bool Succeeded(RunStatus status) {
   return status == RunStatus::kReachedStop || status == RunStatus::kLanded;
 }

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "base/log_schema.h"
@@ -96,5 +97,7 @@ struct RunResult {
 RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOptions& options = {});
 
 const char* ToString(RunStatus status);
+// The status ToString names so; none for any other text (a study's "invalid", "error").
+std::optional<RunStatus> RunStatusNamed(std::string_view name);
 
 }  // namespace vtol::sim

@@ -61,8 +61,9 @@ std::vector<std::uint64_t> WorstCases(const base::ColumnTable& cases, const Wors
   };
   std::vector<Ranked> ranked;
   for (std::size_t r = 0; r < cases.rows; ++r) {
-    if (status[r] == "invalid" || status[r] == "error") continue;  // not flown
-    const bool succeeded = status[r] == "reached-stop" || status[r] == "landed";
+    const std::optional<sim::RunStatus> flown = sim::RunStatusNamed(status[r]);
+    if (!flown) continue;  // "invalid", "error": not flown
+    const bool succeeded = sim::Succeeded(*flown);
     const auto id = static_cast<std::uint64_t>(ids[r]);
     if (std::isfinite(value[r])) {
       ranked.push_back({false, std::abs(value[r]), id});
