@@ -60,14 +60,29 @@ TEST(Provenance, TheResolvedSceneReadsBackAsItself) {
   scene.wind.wx_shear_per_s = 0.1 / 3;  // a number with no short decimal
   scene.guidance.dz_0_m = 2.5;
   scene.expect = sim::TerminalErrors{0.4, -0.05, 0.26};
+  // The disturbances' optional keys, a profile over range and altitude, and gusts of both
+  // kinds.
+  scene.turbulence.model = sim::TurbulenceDef::Model::kVonKarman;
+  scene.turbulence.w20_mps = 0.1 / 7;
+  scene.turbulence.sigma_u_mps = scene.turbulence.sigma_w_mps = 1.5;
+  scene.turbulence.scale_u_m = scene.turbulence.scale_w_m = 300;
+  scene.wind.profile = {{0, 100, 250}, {-3000, 0}, {1, 2, 3, 4, 5, 6.5}, {0, 0, 0, 0.1, 0.2, 0.3}};
+  scene.gusts = {{sim::DiscreteGust::Axis::kZ, sim::DiscreteGust::Start::kRange, -2000, 120, 3},
+                 {sim::DiscreteGust::Axis::kX, sim::DiscreteGust::Start::kTime, 30, 4.5, -2}};
   const std::string text = io::FormatResolvedScene(scene, Model().weights);
   const sim::SceneDef back = io::ParseScene(text, "scene.toml");
   EXPECT_EQ(back.description, scene.description);
   EXPECT_EQ(back.wind.wx_shear_per_s, scene.wind.wx_shear_per_s);
+  EXPECT_EQ(back.wind.profile.wx_mps, scene.wind.profile.wx_mps);
+  EXPECT_EQ(back.wind.profile.x_m, scene.wind.profile.x_m);
+  ASSERT_EQ(back.gusts.size(), 2u);
+  EXPECT_EQ(back.gusts[1].start, sim::DiscreteGust::Start::kTime);
+  EXPECT_EQ(back.gusts[1].length, 4.5);
+  EXPECT_EQ(back.turbulence.w20_mps, scene.turbulence.w20_mps);
   EXPECT_EQ(io::FormatResolvedScene(back, Model().weights), text);
-  // Every numeric key the reader knows is written.
+  // Every numeric key the reader knows is written (a gust's, in its [[gust]]).
   for (const io::SceneKey& key : io::SceneKeys()) {
-    const std::string name = key.name.substr(key.name.find('.') + 1);
+    const std::string name = key.name.substr(key.name.rfind('.') + 1);
     EXPECT_NE(text.find("\n" + name + " = "), std::string::npos) << key.name;
   }
 }

@@ -1,5 +1,7 @@
 #include "base/philox.h"
 
+#include <cmath>
+
 namespace vtol::base {
 namespace {
 
@@ -41,6 +43,18 @@ double UnitInterval(std::uint64_t word) {
 
 double UnitIntervalOpenZero(std::uint64_t word) {
   return static_cast<double>((word >> 11) + 1) * kTwoToMinus53;
+}
+
+std::array<double, 4> StandardNormals(PhiloxBlock counter, PhiloxKey key) {
+  const PhiloxBlock w = Philox4x64(counter, key);
+  std::array<double, 4> n{};
+  for (std::size_t i = 0; i < 4; i += 2) {
+    const double r = std::sqrt(-2 * std::log(UnitIntervalOpenZero(w[i])));
+    const double angle = 2 * M_PI * UnitInterval(w[i + 1]);
+    n[i] = r * std::cos(angle);
+    n[i + 1] = r * std::sin(angle);
+  }
+  return n;
 }
 
 }  // namespace vtol::base

@@ -19,4 +19,8 @@ PhiloxBlock Philox4x64(PhiloxBlock counter, PhiloxKey key);
 double UnitInterval(std::uint64_t word);
 double UnitIntervalOpenZero(std::uint64_t word);
 
+// Four independent standard normal draws from one block (Box-Muller on its words in pairs):
+// a pure function of (counter, key), as the block is.
+std::array<double, 4> StandardNormals(PhiloxBlock counter, PhiloxKey key);
+
 }  // namespace vtol::base

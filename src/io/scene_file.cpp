@@ -97,6 +97,63 @@ class TableReader {
     return v;
   }
 
+  bool Has(const std::string& key) const { return table_.contains(key); }
+
+  // A list of numbers, `[1, 2.5]`, as rows of one; or a list of such lists, `[[1, 2], [3, 4]]`,
+  // a row each. Empty if absent.
+  std::vector<std::vector<double>> NumberRows(const std::string& key) {
+    const toml::node* n = Take(key);
+    std::vector<std::vector<double>> rows;
+    if (!n) return rows;
+    const toml::array* a = n->as_array();
+    if (!a) Fail(*n, key, "must be a list of numbers, [a, b, ...]");
+    const auto number = [&](const toml::node& e) {
+      double v = 0;
+      if (auto i = e.as_integer()) {
+        v = static_cast<double>(i->get());
+      } else if (auto f = e.as_floating_point()) {
+        v = f->get();
+      } else {
+        Fail(e, key, "must hold numbers only");
+      }
+      if (!std::isfinite(v)) Fail(e, key, "must hold finite numbers");
+      return v;
+    };
+    if (!a->empty() && a->front().is_array()) {
+      for (const toml::node& row : *a) {
+        const toml::array* r = row.as_array();
+        if (!r) Fail(row, key, "must be a list of numbers or a list of such lists, not both");
+        rows.emplace_back();
+        for (const toml::node& e : *r) rows.back().push_back(number(e));
+      }
+    } else {
+      rows.emplace_back();
+      for (const toml::node& e : *a) rows.back().push_back(number(e));
+    }
+    return rows;
+  }
+
+  // The tables of an array of tables, [[key]]; none if absent.
+  std::vector<const toml::table*> Tables(const std::string& key) {
+    const toml::node* n = Take(key);
+    std::vector<const toml::table*> tables;
+    if (!n) return tables;
+    const toml::array* a = n->as_array();
+    if (!a) Fail(*n, key, "must be an array of tables, [[" + key + "]]");
+    for (const toml::node& e : *a) {
+      if (!e.as_table()) Fail(e, key, "must be an array of tables, [[" + key + "]]");
+      tables.push_back(e.as_table());
+    }
+    return tables;
+  }
+
+  // Fails at `key`'s line (or its setting), or without a line if the table lacks it.
+  [[noreturn]] void FailKey(const std::string& key, const std::string& reason) const {
+    const toml::node* n = table_.get(key);
+    if (n) Fail(*n, key, reason);
+    throw InputError(file_, 0, "'" + prefix_ + key + "' " + reason);
+  }
+
   // A sub-table, or an empty one if absent.
   const toml::table& Table(const std::string& key) {
     const toml::node* n = Take(key);
@@ -173,7 +230,23 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& 
     }
     toml::table* table = &root;
     std::string leaf = key;
-    if (const auto dot = key.find('.'); dot != std::string::npos) {
+    if (key.rfind("gust.", 0) == 0 && IsNumericSceneKey(key)) {
+      // A gust's key, gust.N.key: gust N of the file's [[gust]] list, or one more.
+      const auto dot = key.find('.', 5);
+      const std::size_t n = std::stoul(key.substr(5, dot - 5));
+      if (!root.contains("gust")) root.insert("gust", toml::array{});
+      toml::array* gusts = root.get("gust")->as_array();
+      if (!gusts || n > gusts->size() + 1) {
+        throw InputError(origin + fmt::format(": the scene has {} gusts: '{}' may name gust 1 "
+                                              "to {}",
+                                              gusts ? gusts->size() : 0, key,
+                                              gusts ? gusts->size() + 1 : 1));
+      }
+      if (n == gusts->size() + 1) gusts->push_back(toml::table{});
+      table = (*gusts)[n - 1].as_table();
+      leaf = key.substr(dot + 1);
+      if (!table) throw InputError(origin + ": [[gust]] must be an array of tables");
+    } else if (const auto dot = key.find('.'); dot != std::string::npos) {
       const std::string section = key.substr(0, dot);
       leaf = key.substr(dot + 1);
       if (!root.contains(section)) root.insert(section, toml::table{});
@@ -196,10 +269,94 @@ void ReadNumbers(TableReader& table, std::string_view section, sim::SceneDef& d)
     if (k.value) {
       double& v = *k.value(d);
       v = table.Number(std::string(k.key), v, k.range);
+      if (k.whole && v != std::floor(v))
+        table.FailKey(std::string(k.key), "must be a whole number");
     } else {
       *k.optional(d) = table.OptionalNumber(std::string(k.key), k.range);
     }
   }
+}
+
+sim::TurbulenceIntensity ParseIntensity(std::string_view text) {
+  if (text == "light") return sim::TurbulenceIntensity::kLight;
+  if (text == "moderate") return sim::TurbulenceIntensity::kModerate;
+  return sim::TurbulenceIntensity::kSevere;
+}
+
+// [wind]'s profile_h_m, profile_x_m, profile_wx_mps and profile_wz_mps (sim/wind.h).
+void ReadProfile(TableReader& wind, sim::WindProfile& p) {
+  const auto h = wind.NumberRows("profile_h_m"), x = wind.NumberRows("profile_x_m");
+  const auto wx = wind.NumberRows("profile_wx_mps"), wz = wind.NumberRows("profile_wz_mps");
+  if (h.empty() && x.empty() && wx.empty() && wz.empty()) return;
+  if (h.empty()) {
+    wind.FailKey(!wx.empty()   ? "profile_wx_mps"
+                 : !wz.empty() ? "profile_wz_mps"
+                               : "profile_x_m",
+                 "needs profile_h_m, the altitudes the profile is given at");
+  }
+  const auto breaks = [&](const std::vector<std::vector<double>>& rows, const std::string& key) {
+    if (rows.size() != 1 || rows[0].empty()) wind.FailKey(key, "must be one list of numbers");
+    for (std::size_t i = 1; i < rows[0].size(); ++i) {
+      if (!(rows[0][i] > rows[0][i - 1])) wind.FailKey(key, "must increase strictly");
+    }
+    return rows[0];
+  };
+  p.h_m = breaks(h, "profile_h_m");
+  if (!x.empty()) p.x_m = breaks(x, "profile_x_m");
+  const std::size_t ranges = p.x_m.empty() ? 1 : p.x_m.size();
+  const auto grid = [&](const std::vector<std::vector<double>>& rows, const std::string& key) {
+    std::vector<double> values;
+    if (rows.empty()) return std::vector<double>(ranges * p.h_m.size(), 0.0);
+    const bool shaped = rows.size() == ranges;
+    for (const auto& row : rows) {
+      if (!shaped || row.size() != p.h_m.size()) {
+        wind.FailKey(key, p.x_m.empty()
+                              ? fmt::format("must have one value per altitude of profile_h_m ({})",
+                                            p.h_m.size())
+                              : fmt::format("must have one list per range of profile_x_m ({}), "
+                                            "each of one value per altitude ({})",
+                                            ranges, p.h_m.size()));
+      }
+      values.insert(values.end(), row.begin(), row.end());
+    }
+    return values;
+  };
+  p.wx_mps = grid(wx, "profile_wx_mps");
+  p.wz_mps = grid(wz, "profile_wz_mps");
+}
+
+// One [[gust]]: axis, start_x_m with length_m or start_t_s with duration_s, amplitude_mps.
+sim::DiscreteGust ReadGust(TableReader& t) {
+  const auto number = [&](const char* key) -> std::optional<double> {
+    for (const GustNumber& g : GustNumbers()) {
+      if (g.key == key) return t.OptionalNumber(key, g.range);
+    }
+    return std::nullopt;
+  };
+  sim::DiscreteGust g;
+  g.axis = t.Choice("axis", "x", {"x", "z"}) == "z" ? sim::DiscreteGust::Axis::kZ
+                                                    : sim::DiscreteGust::Axis::kX;
+  const auto start_x = number("start_x_m"), start_t = number("start_t_s");
+  const auto length = number("length_m"), duration = number("duration_s");
+  const auto amplitude = number("amplitude_mps");
+  t.RejectUnknownKeys();
+  if (start_x.has_value() == start_t.has_value()) {
+    t.FailKey(start_x ? "start_x_m" : "start_t_s",
+              "a gust starts at a range (start_x_m, with length_m) or at a time (start_t_s, "
+              "with duration_s): give one");
+  }
+  if (start_x && (!length || duration)) {
+    t.FailKey("start_x_m", "a gust that starts at a range needs length_m (not duration_s)");
+  }
+  if (start_t && (!duration || length)) {
+    t.FailKey("start_t_s", "a gust that starts at a time needs duration_s (not length_m)");
+  }
+  if (!amplitude) t.FailKey("amplitude_mps", "is required: the gust's peak, m/s");
+  g.start = start_x ? sim::DiscreteGust::Start::kRange : sim::DiscreteGust::Start::kTime;
+  g.start_at = start_x ? *start_x : *start_t;
+  g.length = start_x ? *length : *duration;
+  g.amplitude_mps = *amplitude;
+  return g;
 }
 
 sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& file,
@@ -217,7 +374,30 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
 
   TableReader wind(top.Table("wind"), file, "wind.", keys, origins);
   ReadNumbers(wind, "wind", d);
+  ReadProfile(wind, d.wind.profile);
   wind.RejectUnknownKeys();
+
+  std::size_t gust_number = 0;
+  for (const toml::table* g : top.Tables("gust")) {
+    TableReader gust(*g, file, fmt::format("gust.{}.", ++gust_number), nullptr, origins);
+    d.gusts.push_back(ReadGust(gust));
+  }
+
+  TableReader turb(top.Table("turbulence"), file, "turbulence.", keys, origins);
+  const std::string model = turb.Choice("model", "off", {"off", "dryden", "von-karman"});
+  d.turbulence.model = model == "off"      ? sim::TurbulenceDef::Model::kOff
+                       : model == "dryden" ? sim::TurbulenceDef::Model::kDryden
+                                           : sim::TurbulenceDef::Model::kVonKarman;
+  if (turb.Has("intensity")) {
+    d.turbulence.intensity =
+        ParseIntensity(turb.Choice("intensity", "", {"light", "moderate", "severe"}));
+  }
+  ReadNumbers(turb, "turbulence", d);
+  turb.RejectUnknownKeys();
+
+  TableReader nav(top.Table("navigation"), file, "navigation.", keys, origins);
+  ReadNumbers(nav, "navigation", d);
+  nav.RejectUnknownKeys();
 
   TableReader aero(top.Table("aero"), file, "aero.", keys, origins);
   d.aero.trim_velocity = ParseTrimVelocity(
@@ -253,11 +433,9 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
   // Each value is in its range; together they may still not be flyable. Name the keys at
   // fault that this file (or a --set) set, at the first one's line (or setting).
   if (const auto problem = FindConsistencyProblem(d)) {
-    const std::map<std::string, const TableReader*> readers = {{"initial", &initial},
-                                                               {"wind", &wind},
-                                                               {"guidance", &guid},
-                                                               {"nominal", &nom},
-                                                               {"sim", &simt}};
+    const std::map<std::string, const TableReader*> readers = {
+        {"initial", &initial}, {"wind", &wind},   {"turbulence", &turb}, {"navigation", &nav},
+        {"guidance", &guid},   {"nominal", &nom}, {"sim", &simt}};
     std::string set, setting;
     int line = 0;
     for (const std::string& key : problem->keys) {
@@ -299,6 +477,10 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
 std::vector<SceneKey> SceneKeys() {
   std::vector<SceneKey> keys;
   ReadScene(toml::table{}, "", &keys);
+  for (const GustNumber& g : GustNumbers()) {
+    keys.push_back({"gust.N." + std::string(g.key), std::nullopt, g.range.lo, g.range.hi,
+                    g.range.lo_open, g.range.hi_open});
+  }
   return keys;
 }
 

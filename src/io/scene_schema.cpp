@@ -48,6 +48,43 @@ const std::vector<SceneNumber>& SceneNumbers() {
       {"wind", "wx_mps", Closed(-40, 40), [](S& d) { return &d.wind.wx_mps; }},
       {"wind", "wz_mps", Closed(-20, 20), [](S& d) { return &d.wind.wz_mps; }},
       {"wind", "wx_shear_per_s", Closed(-0.1, 0.1), [](S& d) { return &d.wind.wx_shear_per_s; }},
+      {"turbulence", "w20_mps", Closed(0, 60), nullptr, [](S& d) { return &d.turbulence.w20_mps; }},
+      {"turbulence", "sigma_u_mps", Closed(0, 20), nullptr,
+       [](S& d) { return &d.turbulence.sigma_u_mps; }},
+      {"turbulence", "sigma_w_mps", Closed(0, 20), nullptr,
+       [](S& d) { return &d.turbulence.sigma_w_mps; }},
+      {"turbulence", "scale_u_m", OpenClosed(0, 1e4), nullptr,
+       [](S& d) { return &d.turbulence.scale_u_m; }},
+      {"turbulence", "scale_w_m", OpenClosed(0, 1e4), nullptr,
+       [](S& d) { return &d.turbulence.scale_w_m; }},
+      {"turbulence", "min_speed_mps", OpenClosed(0, 50),
+       [](S& d) { return &d.turbulence.min_speed_mps; }},
+      {"turbulence", "seed", Closed(0, kMaxSeed), [](S& d) { return &d.turbulence.seed; }, nullptr,
+       true},
+      {"navigation", "x_bias_m", Closed(-1000, 1000), [](S& d) { return &d.navigation.x.bias; }},
+      {"navigation", "x_noise_m", Closed(0, 1000), [](S& d) { return &d.navigation.x.noise_sd; }},
+      {"navigation", "x_drift_m", Closed(0, 1000), [](S& d) { return &d.navigation.x.drift_sd; }},
+      {"navigation", "x_drift_tau_s", OpenClosed(0, 1e5),
+       [](S& d) { return &d.navigation.x.drift_tau_s; }},
+      {"navigation", "h_bias_m", Closed(-100, 100), [](S& d) { return &d.navigation.h.bias; }},
+      {"navigation", "h_noise_m", Closed(0, 100), [](S& d) { return &d.navigation.h.noise_sd; }},
+      {"navigation", "h_drift_m", Closed(0, 100), [](S& d) { return &d.navigation.h.drift_sd; }},
+      {"navigation", "h_drift_tau_s", OpenClosed(0, 1e5),
+       [](S& d) { return &d.navigation.h.drift_tau_s; }},
+      {"navigation", "vx_bias_mps", Closed(-10, 10), [](S& d) { return &d.navigation.vx.bias; }},
+      {"navigation", "vx_noise_mps", Closed(0, 10), [](S& d) { return &d.navigation.vx.noise_sd; }},
+      {"navigation", "vx_drift_mps", Closed(0, 10), [](S& d) { return &d.navigation.vx.drift_sd; }},
+      {"navigation", "vx_drift_tau_s", OpenClosed(0, 1e5),
+       [](S& d) { return &d.navigation.vx.drift_tau_s; }},
+      {"navigation", "vz_bias_mps", Closed(-10, 10), [](S& d) { return &d.navigation.vz.bias; }},
+      {"navigation", "vz_noise_mps", Closed(0, 10), [](S& d) { return &d.navigation.vz.noise_sd; }},
+      {"navigation", "vz_drift_mps", Closed(0, 10), [](S& d) { return &d.navigation.vz.drift_sd; }},
+      {"navigation", "vz_drift_tau_s", OpenClosed(0, 1e5),
+       [](S& d) { return &d.navigation.vz.drift_tau_s; }},
+      {"navigation", "noise_hz", OpenClosed(0, 1000), [](S& d) { return &d.navigation.noise_hz; }},
+      {"navigation", "delay_s", Closed(0, 5), [](S& d) { return &d.navigation.delay_s; }},
+      {"navigation", "seed", Closed(0, kMaxSeed), [](S& d) { return &d.navigation.seed; }, nullptr,
+       true},
       {"guidance", "dz_f_m", OpenClosed(0, 1e3), nullptr, [](S& d) { return &d.guidance.dz_f_m; }},
       {"guidance", "dz_0_m", OpenClosed(0, 1e12), nullptr, [](S& d) { return &d.guidance.dz_0_m; }},
       {"guidance", "dvxc_0_mps", OpenClosed(0, 100), nullptr,
@@ -89,6 +126,35 @@ const std::vector<SceneNumber>& SceneNumbers() {
   return keys;
 }
 
+const std::vector<GustNumber>& GustNumbers() {
+  static const std::vector<GustNumber> keys = {
+      {"start_x_m", Closed(-1e5, 1e5)},   {"start_t_s", Closed(0, 3600)},
+      {"length_m", OpenClosed(0, 1e5)},   {"duration_s", OpenClosed(0, 3600)},
+      {"amplitude_mps", Closed(-30, 30)},
+  };
+  return keys;
+}
+
+bool IsNumericSceneKey(std::string_view name) {
+  for (const SceneNumber& k : SceneNumbers()) {
+    if (k.Name() == name) return true;
+  }
+  // gust.N.key, N a number from 1 without leading zeros.
+  constexpr std::string_view kGust = "gust.";
+  if (name.substr(0, kGust.size()) != kGust) return false;
+  const std::string_view rest = name.substr(kGust.size());
+  const auto dot = rest.find('.');
+  if (dot == std::string_view::npos || dot == 0 || rest[0] == '0') return false;
+  for (const char c : rest.substr(0, dot)) {
+    if (c < '0' || c > '9') return false;
+  }
+  const std::string_view key = rest.substr(dot + 1);
+  for (const GustNumber& g : GustNumbers()) {
+    if (g.key == key) return true;
+  }
+  return false;
+}
+
 std::optional<SceneProblem> FindConsistencyProblem(const sim::SceneDef& scene) {
   try {
     guidance::NominalTrajectory check(scene.nominal);
@@ -97,6 +163,29 @@ std::optional<SceneProblem> FindConsistencyProblem(const sim::SceneDef& scene) {
     return SceneProblem{
         {"nominal.hold_s", "nominal.hover_s", "nominal.descent_vz_mps", "nominal.flare_end_h_m"},
         e.what()};
+  }
+  const sim::TurbulenceDef& t = scene.turbulence;
+  if (t.intensity && t.w20_mps) {
+    return SceneProblem{{"turbulence.intensity", "turbulence.w20_mps"},
+                        "give the turbulence's W20 by name or in m/s, not both"};
+  }
+  if (t.On() && !t.intensity && !t.w20_mps && !(t.sigma_u_mps && t.sigma_w_mps)) {
+    return SceneProblem{{"turbulence.model", "turbulence.intensity", "turbulence.w20_mps"},
+                        "turbulence needs its intensity: intensity = \"light\", \"moderate\" "
+                        "or \"severe\", or w20_mps, or both sigma_u_mps and sigma_w_mps"};
+  }
+  const sim::NavigationDef& n = scene.navigation;
+  const double dt = scene.sim.dt_s;
+  if (n.noise_hz * dt > 1 + 1e-9) {
+    return SceneProblem{{"navigation.noise_hz", "sim.dt_s"},
+                        fmt::format("noise_hz = {} samples more than once a step of {} s; at "
+                                    "most 1 / dt_s = {}",
+                                    n.noise_hz, dt, 1 / dt)};
+  }
+  if (std::abs(n.delay_s / dt - std::round(n.delay_s / dt)) > 1e-6) {
+    return SceneProblem{
+        {"navigation.delay_s", "sim.dt_s"},
+        fmt::format("delay_s = {} s is not a whole number of steps of {} s", n.delay_s, dt)};
   }
   const double rows = scene.sim.max_time_s / scene.sim.dt_s;
   if (rows > sim::kMaxLogRows) {
@@ -116,6 +205,9 @@ void ValidateScene(const sim::SceneDef& scene, const std::string& origin) {
     if (!k.range.Contains(*v)) {
       throw InputError(origin, 0,
                        fmt::format("'{}' = {} must lie in {}", k.Name(), *v, k.range.Text()));
+    }
+    if (k.whole && *v != std::floor(*v)) {
+      throw InputError(origin, 0, fmt::format("'{}' = {} must be a whole number", k.Name(), *v));
     }
   }
   if (const auto problem = FindConsistencyProblem(scene)) {

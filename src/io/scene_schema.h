@@ -24,13 +24,14 @@ struct Range {
 };
 
 struct SceneNumber {
-  std::string_view section;  // "initial", "wind", "guidance", "nominal", "sim"
+  std::string_view section;  // "initial", "wind", "turbulence", ..., "sim"
   std::string_view key;      // "mass_factor"
   Range range;
   // The value in a scene: exactly one of the two is set. Optional keys (the overrides of
   // Table 2's weights) have no default of their own.
   double* (*value)(sim::SceneDef&) = nullptr;
   std::optional<double>* (*optional)(sim::SceneDef&) = nullptr;
+  bool whole = false;  // a whole number (the seeds)
 
   std::string Name() const;  // "initial.mass_factor"
   std::optional<double> Get(const sim::SceneDef& scene) const;
@@ -38,6 +39,20 @@ struct SceneNumber {
 
 // Every real-valued key of the scene sections, in file order ([expect] is not a setting).
 const std::vector<SceneNumber>& SceneNumbers();
+
+// The numeric keys of each [[gust]] (docs/SCENES.md), and their ranges; a gust's key is
+// "gust.N.key", N from 1.
+struct GustNumber {
+  std::string_view key;
+  Range range;
+};
+const std::vector<GustNumber>& GustNumbers();
+
+// Whether `name` is a numeric scene key: one of SceneNumbers(), or a gust's ("gust.2.length_m").
+bool IsNumericSceneKey(std::string_view name);
+
+// The largest seed: every whole number up to it a double holds exactly.
+inline constexpr double kMaxSeed = 9007199254740991.0;  // 2^53 - 1
 
 // What makes a scene unflyable beyond one key's range: a nominal that admits no path, or
 // more steps than a run may log. `keys` are the keys at fault; the message is

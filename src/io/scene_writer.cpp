@@ -15,7 +15,8 @@ namespace {
 // shortest-round-trip, so that reading them back gives the same doubles.
 class TomlSection {
  public:
-  explicit TomlSection(std::string header) : header_(std::move(header)) {}
+  explicit TomlSection(std::string header, bool array_entry = false)
+      : header_(std::move(header)), array_entry_(array_entry) {}
   TomlSection& Add(const std::string& key, double v) { return Line(key, fmt::format("{}", v)); }
   TomlSection& Add(const std::string& key, const std::string& v) {
     // A TOML basic string on one line: any text reads back as it was (a multi-line or
@@ -34,7 +35,23 @@ class TomlSection {
     return Line(key, quoted + "\"");
   }
   TomlSection& Add(const std::string& key, const char* v) { return Add(key, std::string(v)); }
-  std::string Text() const { return (header_.empty() ? "" : "\n[" + header_ + "]\n") + lines_; }
+  // A list of numbers, or (rows > 1) a list of `rows` lists.
+  TomlSection& Add(const std::string& key, const std::vector<double>& v, std::size_t rows = 1) {
+    const std::size_t per_row = rows ? v.size() / rows : 0;
+    std::string text = rows > 1 ? "[" : "";
+    for (std::size_t r = 0; r < rows; ++r) {
+      std::string row = "[";
+      for (std::size_t i = 0; i < per_row; ++i) {
+        row += fmt::format("{}{}", i ? ", " : "", v[r * per_row + i]);
+      }
+      text += (r ? ", " : "") + row + "]";
+    }
+    return Line(key, rows > 1 ? text + "]" : text);
+  }
+  std::string Text() const {
+    if (header_.empty()) return lines_;
+    return (array_entry_ ? "\n[[" + header_ + "]]\n" : "\n[" + header_ + "]\n") + lines_;
+  }
 
  private:
   TomlSection& Line(const std::string& key, const std::string& value) {
@@ -42,14 +59,59 @@ class TomlSection {
     return *this;
   }
   std::string header_, lines_;
+  bool array_entry_ = false;
 };
 
-// The numeric keys of `section`, in the order of scene_schema.h.
+// The numeric keys of `section` the scene has a value for, in the order of scene_schema.h.
 TomlSection Numbers(TomlSection section, std::string_view name, const sim::SceneDef& d) {
   for (const SceneNumber& k : SceneNumbers()) {
-    if (k.section == name) section.Add(std::string(k.key), *k.Get(d));
+    if (k.section != name) continue;
+    if (const std::optional<double> v = k.Get(d)) section.Add(std::string(k.key), *v);
   }
   return section;
+}
+
+const char* ToString(sim::TurbulenceDef::Model m) {
+  switch (m) {
+    case sim::TurbulenceDef::Model::kDryden:
+      return "dryden";
+    case sim::TurbulenceDef::Model::kVonKarman:
+      return "von-karman";
+    case sim::TurbulenceDef::Model::kOff:
+      break;
+  }
+  return "off";
+}
+
+const char* ToString(sim::TurbulenceIntensity i) {
+  switch (i) {
+    case sim::TurbulenceIntensity::kLight:
+      return "light";
+    case sim::TurbulenceIntensity::kModerate:
+      return "moderate";
+    case sim::TurbulenceIntensity::kSevere:
+      break;
+  }
+  return "severe";
+}
+
+TomlSection WindSection(const sim::SceneDef& d) {
+  TomlSection wind = Numbers(TomlSection("wind"), "wind", d);
+  const sim::WindProfile& p = d.wind.profile;
+  if (p.h_m.empty()) return wind;
+  const std::size_t rows = p.x_m.empty() ? 1 : p.x_m.size();
+  wind.Add("profile_h_m", p.h_m);
+  if (!p.x_m.empty()) wind.Add("profile_x_m", p.x_m);
+  return wind.Add("profile_wx_mps", p.wx_mps, rows).Add("profile_wz_mps", p.wz_mps, rows);
+}
+
+TomlSection GustSection(const sim::DiscreteGust& g) {
+  TomlSection t("gust", true);
+  t.Add("axis", g.axis == sim::DiscreteGust::Axis::kZ ? "z" : "x");
+  const bool range = g.start == sim::DiscreteGust::Start::kRange;
+  t.Add(range ? "start_x_m" : "start_t_s", g.start_at);
+  t.Add(range ? "length_m" : "duration_s", g.length);
+  return t.Add("amplitude_mps", g.amplitude_mps);
 }
 
 }  // namespace
@@ -69,7 +131,13 @@ std::string FormatResolvedScene(const sim::SceneDef& scene,
                          .Add("description", d.description)
                          .Add("run", d.report_run));
   sections.push_back(Numbers(TomlSection("initial"), "initial", d));
-  sections.push_back(Numbers(TomlSection("wind"), "wind", d));
+  sections.push_back(WindSection(d));
+  for (const sim::DiscreteGust& gust : d.gusts) sections.push_back(GustSection(gust));
+  TomlSection turbulence("turbulence");
+  turbulence.Add("model", ToString(d.turbulence.model));
+  if (d.turbulence.intensity) turbulence.Add("intensity", ToString(*d.turbulence.intensity));
+  sections.push_back(Numbers(turbulence, "turbulence", d));
+  sections.push_back(Numbers(TomlSection("navigation"), "navigation", d));
   sections.push_back(TomlSection("aero")
                          .Add("trim_velocity", ToString(d.aero.trim_velocity))
                          .Add("trim_force_mass", ToString(d.aero.trim_force_mass)));

@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kRepresentableMassFraction = 0.2;
 
-LogRow MakeRow(const Simulation& sim) {
+LogRow MakeRow(const Simulation& sim, double windsock_wx_mps) {
   using units::kDegPerRad;
   const SimState& state = sim.state();
   const StepSignals& s = sim.signals();
@@ -37,6 +37,15 @@ LogRow MakeRow(const Simulation& sim) {
           s.v_air_mps.z,
           s.guidance.xn_m,
           state.plant.ground.load_N,
+          s.wind.wx_mps,
+          s.wind.wz_mps,
+          s.gust.wx_mps,
+          s.gust.wz_mps,
+          windsock_wx_mps,
+          s.sensed.x_m,
+          -s.sensed.z_m,
+          s.sensed.vx_mps,
+          s.sensed.vz_mps,
           state.touchdown ? kOnGroundPhase : sim.guidance().nominal.phases().at(phase).name};
 }
 
@@ -223,7 +232,10 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
         scene.initial.mass_factor, kRepresentableMassFraction * 100));
   }
   if (options.keep_log) r.log.reserve(static_cast<std::size_t>(scene.sim.max_time_s / dt * 0.25));
-  LogRow now = MakeRow(sim), before = now;  // the rows of the last step's end and start
+  // The windsock by the runway threshold shows the steady wind at its height.
+  const double windsock_wx_mps = WindAt(scene.wind, 0, kWindsockHeight_m).wx_mps;
+  LogRow now = MakeRow(sim, windsock_wx_mps),
+         before = now;  // the rows of the last step's end and start
   const auto keep = [&] {
     if (options.keep_log) r.log.push_back(now);
     // A station passed: the row there, between the step's ends (the start's own row for a
@@ -256,7 +268,7 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
     }
     ++r.steps;
     before = now;
-    now = MakeRow(sim);
+    now = MakeRow(sim, windsock_wx_mps);
     keep();
     if (!r.passed_stop_x && sim.signals().kin.x_m >= stop_x) {
       r.passed_stop_x = true;

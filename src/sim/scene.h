@@ -4,11 +4,15 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "aero/near_trim.h"
 #include "guidance/nominal_trajectory.h"
 #include "guidance/synthesis.h"
 #include "plant/plant.h"
+#include "sim/gusts.h"
+#include "sim/navigation.h"
+#include "sim/turbulence_field.h"
 #include "sim/wind.h"
 
 namespace vtol::sim {
@@ -38,7 +42,14 @@ struct SceneDef {
     double mass_factor = 1;    // initial mass / Table B-I operating mass
   } initial;
 
+  // The air: the steady wind (TR-64's, and a profile), discrete gusts and continuous
+  // turbulence on top of it.
   WindModel wind;
+  std::vector<DiscreteGust> gusts;
+  TurbulenceDef turbulence;
+
+  // What the guidance and the FCS see of the motion (perfect unless set).
+  NavigationDef navigation;
 
   struct Aero {
     aero::TrimVelocity trim_velocity = aero::TrimVelocity::kInertial;

@@ -35,25 +35,43 @@ std::unique_ptr<plant::Plant> MakePlant(const SimModel& model, const SceneDef& s
                                                  model.aero_constants.gravity_mps2, gear);
 }
 
+// The gusts and turbulence at an instant.
+Wind GustAt(const SceneDef& scene, const SimState& state, double t_s, double x_m) {
+  Wind w = GustsAt(scene.gusts, t_s, x_m);
+  if (scene.turbulence.On()) {
+    w.wx_mps += state.turbulence.gust.wx_mps;
+    w.wz_mps += state.turbulence.gust.wz_mps;
+  }
+  return w;
+}
+
 // The initial state of a scene: trim flight (eqs. 33-35) at the nominal start offset by
-// the scene's initial errors.
+// the scene's initial errors, in the air it meets there (the turbulence already developed).
 SimState MakeInitialState(const SimModel& model, const SceneDef& scene,
-                          const guidance::GuidanceModel& guidance, const plant::Plant& plant) {
+                          const guidance::GuidanceModel& guidance, const plant::Plant& plant,
+                          const GustFilters* gust_filters) {
   const guidance::GuidancePoint start = guidance.approach.At(guidance.approach.first_x_m());
   plant::Kinematics kin;
   kin.x_m = start.x_m;
   kin.z_m = start.zn_m - scene.initial.altitude_offset_m;
   kin.vx_mps = start.vxcn_mps + scene.initial.vx_offset_mps;
   kin.vz_mps = start.vzcn_mps + scene.initial.vz_offset_mps;
-  const Wind wind = WindAt(scene.wind, -kin.z_m);
-  const tables::TrimPoint trim =
-      model.trim.Lookup(kin.vx_mps - wind.wx_mps, kin.vz_mps - wind.wz_mps).trim;
+  SimState state;
+  if (gust_filters) state.turbulence = StartTurbulence(scene.turbulence, *gust_filters, -kin.z_m);
+  const Wind steady = WindAt(scene.wind, kin.x_m, -kin.z_m);
+  const Wind gust = GustAt(scene, state, 0, kin.x_m);
+  const tables::TrimPoint trim = model.trim
+                                     .Lookup(kin.vx_mps - (steady.wx_mps + gust.wx_mps),
+                                             kin.vz_mps - (steady.wz_mps + gust.wz_mps))
+                                     .trim;
   kin.theta_rad = trim.theta_o_rad;
   kin.q_radps = 0;
-  SimState state;
   state.plant = plant.Start(kin);
   state.fcs = fcs::TrimFcsState(model.gains, trim, kin.z_m);
   state.mass_kg = model.vehicle.mass_kg * scene.initial.mass_factor;
+  if (scene.navigation.On()) {
+    state.navigation = StartNavigation(scene.navigation, kin, scene.sim.dt_s);
+  }
   return state;
 }
 
@@ -64,12 +82,17 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
                             const SimState& state) {
   StepSignals s;
   s.kin = kin;
-  // Sense: the wind at this altitude and the air-relative velocity.
-  s.wind = WindAt(scene.wind, -kin.z_m);
+  // Sense: what the navigation system measures; the wind at the aircraft (steady, gusts,
+  // turbulence) and the air-relative velocity.
+  s.sensed = scene.navigation.On() ? Sensed(state.navigation, state.steps, kin) : kin;
+  const Wind steady = WindAt(scene.wind, kin.x_m, -kin.z_m);
+  s.gust = GustAt(scene, state, state.t_s, kin.x_m);
+  s.wind = {steady.wx_mps + s.gust.wx_mps, steady.wz_mps + s.gust.wz_mps};
   s.v_air_mps = {kin.vx_mps - s.wind.wx_mps, kin.vz_mps - s.wind.wz_mps};
-  // Guidance, eqs. (16)-(17): on the schedule at the current range, or on the nominal at
+  // Guidance, eqs. (16)-(17): on the schedule at the (measured) range, or on the nominal at
   // the current time once the terminal law flies.
-  s.guidance = guidance::EvaluateGuidance(guidance, state.guidance, state.t_s, kin.x_m, kin.z_m);
+  s.guidance =
+      guidance::EvaluateGuidance(guidance, state.guidance, state.t_s, s.sensed.x_m, s.sensed.z_m);
   s.command = guidance::LimitCommand(s.guidance.command, scene.guidance.command_limits);
   if (scene.sim.model != plant::PlantModel::kRigid) {
     s.loads.lookup = model.trim.Lookup(s.v_air_mps.x, s.v_air_mps.z);
@@ -79,8 +102,8 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
   }
   // FCS, eqs. (30)-(32), saturated at the travel limits of Table B-I.
   s.controls = fcs::EvaluateFcs(model.gains, model.limits, state.fcs,
-                                {s.command.vxc_mps, s.command.vzc_mps, kin.vx_mps, kin.vz_mps,
-                                 kin.theta_rad, kin.q_radps, kin.z_m});
+                                {s.command.vxc_mps, s.command.vzc_mps, s.sensed.vx_mps,
+                                 s.sensed.vz_mps, kin.theta_rad, kin.q_radps, s.sensed.z_m});
   if (state.touchdown) {
     s.controls = fcs::WeightOnWheelsControls(model.gains, model.limits, *state.touchdown, state.t_s,
                                              kin.theta_rad, kin.q_radps);
@@ -100,7 +123,8 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
 
 Simulation::Simulation(const SimModel& model, const SceneDef& scene)
     : Simulation(model, scene, BuildGuidance(model, scene)) {
-  state_ = MakeInitialState(model_, scene_, guidance_, *plant_);
+  state_ = MakeInitialState(model_, scene_, guidance_, *plant_,
+                            gust_filters_ ? &*gust_filters_ : nullptr);
 }
 
 Simulation::Simulation(const SimModel& model, const SceneDef& scene, const SimState& state)
@@ -113,7 +137,9 @@ Simulation::Simulation(const SimModel& model, const SceneDef& scene,
     : model_(model),
       scene_(scene),
       guidance_(std::move(guidance)),
-      plant_(MakePlant(model_, scene_)) {}
+      plant_(MakePlant(model_, scene_)) {
+  if (scene_.turbulence.On()) gust_filters_.emplace(scene_.turbulence.Form());
+}
 
 plant::Kinematics Simulation::kinematics() const {
   if (!kinematics_) kinematics_ = plant::KinematicsOf(scene_.sim.model, state_.plant);
@@ -138,11 +164,13 @@ bool Simulation::Step() {
        rigid ? &model_.gear : nullptr});
   if (fault_) return false;
   // Plant: the loads (rigid body) or the commands (point masses) of these signals,
-  // integrated over one step.
+  // integrated over one step. The point masses fly their commands exactly - in the velocity
+  // the navigation system measures, as an FCS would - so the truth is off by its error.
   try {
-    plant_->Step({s.loads.force_N, s.loads.moment_Nm, s.command.vxc_mps, s.command.vzc_mps,
-                  s.loads.lookup.trim.theta_o_rad},
-                 state_.mass_kg, dt, state_.plant);
+    plant_->Step(
+        {s.loads.force_N, s.loads.moment_Nm, s.command.vxc_mps - (s.sensed.vx_mps - s.kin.vx_mps),
+         s.command.vzc_mps - (s.sensed.vz_mps - s.kin.vz_mps), s.loads.lookup.trim.theta_o_rad},
+        state_.mass_kg, dt, state_.plant);
   } catch (const plant::PhysicsEngineError& e) {
     // ODE is not exception-safe: after this its world is only fit to be destroyed, and the
     // run ends here.
@@ -168,8 +196,21 @@ bool Simulation::Step() {
                          fmt::format("the state became non-finite at t = {:.2f} s", state_.t_s)};
     return false;
   }
+  // The air and the navigation system at the new state: the turbulence advanced over the
+  // distance the step flew through the air, the drift over its time, and a measurement.
+  if (gust_filters_) {
+    const Wind steady = WindAt(scene_.wind, s.kin.x_m, -s.kin.z_m);
+    state_.turbulence = AdvanceTurbulence(
+        scene_.turbulence, *gust_filters_, state_.turbulence, state_.steps, -kin.z_m,
+        std::hypot(s.kin.vx_mps - steady.wx_mps, s.kin.vz_mps - steady.wz_mps), dt);
+  }
+  double sensed_x_m = kin.x_m;
+  if (scene_.navigation.On()) {
+    AdvanceNavigation(scene_.navigation, state_.steps, kin, dt, state_.navigation);
+    sensed_x_m = Sensed(state_.navigation, state_.steps, kin).x_m;
+  }
   // Touchdown: the first runway contact records what the weight-on-wheels controls start
-  // from; guidance: the terminal law takes over past the approach schedule.
+  // from; guidance: the terminal law takes over past the approach schedule (as measured).
   if (!state_.touchdown && state_.plant.ground.touching) {
     fcs::WeightOnWheels w;
     w.contact_t_s = state_.t_s;
@@ -178,7 +219,7 @@ bool Simulation::Step() {
     w.contact_dc_cm = s.controls.dc_cm;
     state_.touchdown = w;
   }
-  state_.guidance = guidance::AdvanceGuidance(guidance_, state_.guidance, state_.t_s, kin.x_m);
+  state_.guidance = guidance::AdvanceGuidance(guidance_, state_.guidance, state_.t_s, sensed_x_m);
   signals_.reset();  // they were the state's before the step: `s` is gone from here on
   return true;
 }

@@ -16,6 +16,7 @@
 #include "sim/health.h"
 #include "sim/model.h"
 #include "sim/scene.h"
+#include "sim/turbulence_field.h"
 #include "sim/wind.h"
 
 namespace vtol::sim {
@@ -32,15 +33,19 @@ struct SimState {
   guidance::GuidanceState guidance;  // which guidance law is flying
   // Set at the first runway contact: from then on the weight-on-wheels controls fly.
   std::optional<fcs::WeightOnWheels> touchdown;
-  double mass_kg = 0;         // eq. (26)
-  double fuel_burned_kg = 0;  // integral of the fuel flow
+  double mass_kg = 0;          // eq. (26)
+  double fuel_burned_kg = 0;   // integral of the fuel flow
+  TurbulenceState turbulence;  // the gust filters (scene.turbulence on)
+  NavigationState navigation;  // drift and recent measurements (scene.navigation on)
 };
 
 // Everything one step computes from the state before integrating; the log records it.
 struct StepSignals {
   plant::Kinematics kin;
-  Wind wind;
-  aero::EarthVector v_air_mps;        // inertial minus wind
+  plant::Kinematics sensed;     // what the navigation system tells the laws (= kin if perfect)
+  Wind wind;                    // all of it, at the aircraft
+  Wind gust;                    // the part of `wind` that is gusts and turbulence
+  aero::EarthVector v_air_mps;  // inertial minus wind
   guidance::GuidanceOutput guidance;  // the commands and the nominal they steer to
   guidance::VelocityCommand command;
   fcs::FcsOutput controls;
@@ -85,6 +90,7 @@ class Simulation {
   guidance::GuidanceModel guidance_;     // constant per run, built from model and scene
   std::unique_ptr<plant::Plant> plant_;  // a workspace only: the state is state_.plant
   SimState state_;
+  std::optional<GustFilters> gust_filters_;  // scene.turbulence on
   // Derived from state_ when first asked for (each state's kinematics once: for a rigid
   // body they take a quaternion normalisation and an atan2).
   mutable std::optional<plant::Kinematics> kinematics_;

@@ -58,7 +58,16 @@ std::string Field(const FlightLog& log, size_t i, std::string_view name) {
                                                          {column::vx_air_mps, log.vx_mps[i]},
                                                          {column::vz_air_mps, log.vz_mps[i]},
                                                          {column::xn_m, log.x_m[i]},
-                                                         {column::gear_load_N, 0.0}};
+                                                         {column::gear_load_N, 0.0},
+                                                         {column::wx_mps, 0.0},
+                                                         {column::wz_mps, 0.0},
+                                                         {column::gust_x_mps, 0.0},
+                                                         {column::gust_z_mps, 0.0},
+                                                         {column::windsock_wx_mps, 0.0},
+                                                         {column::x_nav_m, log.x_m[i]},
+                                                         {column::h_nav_m, log.h_m[i]},
+                                                         {column::vx_nav_mps, log.vx_mps[i]},
+                                                         {column::vz_nav_mps, log.vz_mps[i]}};
   if (name == column::phase) return log.phase[i];
   for (const auto& [number_name, value] : numbers) {
     if (number_name == name) return fmt::format("{}", value);
