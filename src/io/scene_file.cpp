@@ -230,10 +230,9 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& 
     }
     toml::table* table = &root;
     std::string leaf = key;
-    if (key.rfind("gust.", 0) == 0 && IsNumericSceneKey(key)) {
+    if (const std::size_t n = GustNumberOf(key)) {
       // A gust's key, gust.N.key: gust N of the file's [[gust]] list, or one more.
       const auto dot = key.find('.', 5);
-      const std::size_t n = std::stoul(key.substr(5, dot - 5));
       if (!root.contains("gust")) root.insert("gust", toml::array{});
       toml::array* gusts = root.get("gust")->as_array();
       if (!gusts || n > gusts->size() + 1) {

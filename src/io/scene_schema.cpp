@@ -135,20 +135,27 @@ const std::vector<GustNumber>& GustNumbers() {
   return keys;
 }
 
+std::size_t GustNumberOf(std::string_view key) {
+  if (key.substr(0, 5) != "gust.") return 0;
+  const auto dot = key.find('.', 5);
+  if (dot == std::string_view::npos || dot == 5 || dot > 11 || key[5] == '0' ||
+      dot + 1 == key.size()) {
+    return 0;
+  }
+  std::size_t n = 0;
+  for (std::size_t i = 5; i < dot; ++i) {
+    if (key[i] < '0' || key[i] > '9') return 0;
+    n = n * 10 + static_cast<std::size_t>(key[i] - '0');
+  }
+  return n;
+}
+
 bool IsNumericSceneKey(std::string_view name) {
   for (const SceneNumber& k : SceneNumbers()) {
     if (k.Name() == name) return true;
   }
-  // gust.N.key, N a number from 1 without leading zeros.
-  constexpr std::string_view kGust = "gust.";
-  if (name.substr(0, kGust.size()) != kGust) return false;
-  const std::string_view rest = name.substr(kGust.size());
-  const auto dot = rest.find('.');
-  if (dot == std::string_view::npos || dot == 0 || rest[0] == '0') return false;
-  for (const char c : rest.substr(0, dot)) {
-    if (c < '0' || c > '9') return false;
-  }
-  const std::string_view key = rest.substr(dot + 1);
+  if (!GustNumberOf(name)) return false;
+  const std::string_view key = name.substr(name.find('.', 5) + 1);
   for (const GustNumber& g : GustNumbers()) {
     if (g.key == key) return true;
   }

@@ -48,6 +48,9 @@ struct GustNumber {
 };
 const std::vector<GustNumber>& GustNumbers();
 
+// N of a gust's key, "gust.N.key" (N from 1, at most 6 digits), or 0.
+std::size_t GustNumberOf(std::string_view key);
+
 // Whether `name` is a numeric scene key: one of SceneNumbers(), or a gust's ("gust.2.length_m").
 bool IsNumericSceneKey(std::string_view name);
 

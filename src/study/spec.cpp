@@ -53,10 +53,8 @@ class SpecReader {
 
   // A numeric scene key, not yet used in the spec.
   void CheckKey(const std::string& key, const toml::node& n) {
-    const auto& numbers = io::SceneNumbers();
-    const bool known = std::any_of(numbers.begin(), numbers.end(),
-                                   [&](const io::SceneNumber& k) { return k.Name() == key; });
-    if (!known) Fail(n, "'" + key + "' is not a numeric scene key (see vtolsim scene-keys)");
+    if (!io::IsNumericSceneKey(key))
+      Fail(n, "'" + key + "' is not a numeric scene key (see vtolsim scene-keys)");
     if (!used_.insert(key).second) Fail(n, "'" + key + "' is varied twice");
   }
 
