@@ -37,4 +37,13 @@ inline FcsOutput WeightOnWheelsControls(const FcsGains& g, const ControlLimits& 
   return out;  // rate = 0: the integrators hold
 }
 
+// How much of the collective's travel above its stop is left at t_s: 1 at the contact, 0
+// once it is down (the rotor's thrust, and with it its response to gusts, going with it).
+inline double CollectiveLeft(const ControlLimits& limits, const WeightOnWheels& w, double t_s) {
+  const double travel_cm = w.contact_dc_cm - limits.dc_min_cm;
+  if (!(travel_cm > 0)) return 0;
+  const double lowered_cm = w.collective_lowering_cm_per_s * (t_s - w.contact_t_s);
+  return std::clamp(1 - lowered_cm / travel_cm, 0.0, 1.0);
+}
+
 }  // namespace vtol::fcs

@@ -87,6 +87,13 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
   s.sensed = scene.navigation.On() ? Sensed(state.navigation, state.steps, kin) : kin;
   const Wind steady = WindAt(scene.wind, kin.x_m, -kin.z_m);
   s.gust = GustAt(scene, state, state.t_s, kin.x_m);
+  if (state.touchdown) {
+    // On the runway the near-trim tables know nothing of a rotor lowered to flat pitch:
+    // the gusts act in proportion to the collective left above its stop, fading out as
+    // the weight-on-wheels controls lower it (docs/MODEL.md).
+    const double left = fcs::CollectiveLeft(model.limits, *state.touchdown, state.t_s);
+    s.gust = {s.gust.wx_mps * left, s.gust.wz_mps * left};
+  }
   s.wind = {steady.wx_mps + s.gust.wx_mps, steady.wz_mps + s.gust.wz_mps};
   s.v_air_mps = {kin.vx_mps - s.wind.wx_mps, kin.vz_mps - s.wind.wz_mps};
   // Guidance, eqs. (16)-(17): on the schedule at the (measured) range, or on the nominal at

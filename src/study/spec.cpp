@@ -108,10 +108,11 @@ class SpecReader {
     }
     if (steps > 1 && !(from < to)) Fail(n, "'" + key + "': from must be below to");
     const auto count = static_cast<std::size_t>(steps);
+    // Endpoints exact; the points between evenly spaced, as from + i * spacing, so that a
+    // whole-number spacing gives whole numbers (seeds 1 to 500 are 1, 2, ... 500).
+    const double spacing = count > 1 ? (to - from) / static_cast<double>(count - 1) : 0;
     for (std::size_t i = 0; i < count; ++i) {
-      // Endpoints exact; the points between evenly spaced.
-      const double t_frac = count > 1 ? static_cast<double>(i) / static_cast<double>(count - 1) : 0;
-      values.push_back(i + 1 == count && count > 1 ? to : from + (to - from) * t_frac);
+      values.push_back(i + 1 == count && count > 1 ? to : from + static_cast<double>(i) * spacing);
     }
     return values;
   }
