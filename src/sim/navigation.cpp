@@ -80,6 +80,12 @@ void AdvanceNavigation(const NavigationDef& def, std::int64_t step, const plant:
       Measure(def, state.drift, step, dt_s, truth);
 }
 
+NavAxes ErrorNow(const NavigationState& state, std::int64_t step, const plant::Kinematics& truth) {
+  const NavAxes& m = state.recent[static_cast<std::size_t>(step) % state.recent.size()];
+  const NavAxes t = TruthOf(truth);
+  return {m[0] - t[0], m[1] - t[1], m[2] - t[2], m[3] - t[3]};
+}
+
 plant::Kinematics Sensed(const NavigationState& state, std::int64_t step,
                          const plant::Kinematics& truth) {
   // Slot (step - delay) mod size is (step + 1) mod size: the oldest kept.

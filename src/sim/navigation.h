@@ -52,6 +52,10 @@ NavigationState StartNavigation(const NavigationDef& def, const plant::Kinematic
 void AdvanceNavigation(const NavigationDef& def, std::int64_t step, const plant::Kinematics& truth,
                        double dt_s, NavigationState& state);
 
+// The error of the measurement taken at step `step` (the measurement minus the truth then),
+// as it is before the delay.
+NavAxes ErrorNow(const NavigationState& state, std::int64_t step, const plant::Kinematics& truth);
+
 // What the laws see at step `step`: the truth with x, z, V_x and V_z replaced by the
 // measurement taken delay-steps before.
 plant::Kinematics Sensed(const NavigationState& state, std::int64_t step,

@@ -84,7 +84,12 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
   s.kin = kin;
   // Sense: what the navigation system measures; the wind at the aircraft (steady, gusts,
   // turbulence) and the air-relative velocity.
-  s.sensed = scene.navigation.On() ? Sensed(state.navigation, state.steps, kin) : kin;
+  s.sensed = kin;
+  if (scene.navigation.On()) {
+    s.sensed = Sensed(state.navigation, state.steps, kin);
+    const NavAxes e = ErrorNow(state.navigation, state.steps, kin);
+    s.velocity_error_mps = {e[2], e[3]};
+  }
   const Wind steady = WindAt(scene.wind, kin.x_m, -kin.z_m);
   s.gust = GustAt(scene, state, state.t_s, kin.x_m);
   if (state.touchdown) {
@@ -172,12 +177,12 @@ bool Simulation::Step() {
   if (fault_) return false;
   // Plant: the loads (rigid body) or the commands (point masses) of these signals,
   // integrated over one step. The point masses fly their commands exactly - in the velocity
-  // the navigation system measures, as an FCS would - so the truth is off by its error.
+  // the navigation system measures, as an ideal FCS would - so the truth is off by the
+  // sensor's error (its delay, which no ideal loop could close, left out).
   try {
-    plant_->Step(
-        {s.loads.force_N, s.loads.moment_Nm, s.command.vxc_mps - (s.sensed.vx_mps - s.kin.vx_mps),
-         s.command.vzc_mps - (s.sensed.vz_mps - s.kin.vz_mps), s.loads.lookup.trim.theta_o_rad},
-        state_.mass_kg, dt, state_.plant);
+    plant_->Step({s.loads.force_N, s.loads.moment_Nm, s.command.vxc_mps - s.velocity_error_mps.x,
+                  s.command.vzc_mps - s.velocity_error_mps.z, s.loads.lookup.trim.theta_o_rad},
+                 state_.mass_kg, dt, state_.plant);
   } catch (const plant::PhysicsEngineError& e) {
     // ODE is not exception-safe: after this its world is only fit to be destroyed, and the
     // run ends here.
@@ -223,7 +228,10 @@ bool Simulation::Step() {
     w.contact_t_s = state_.t_s;
     w.contact_theta_rad = kin.theta_rad;
     w.contact_de_cm = s.controls.de_cm;
-    w.contact_dc_cm = s.controls.dc_cm;
+    // Lowered from the collective then, but from no higher than the trim's: a collective
+    // above trim at the contact (a gust's or a noisy sensor's moment) would hold the thrust
+    // that lifts the helicopter off again while it comes down.
+    w.contact_dc_cm = std::min(s.controls.dc_cm, s.loads.lookup.trim.dc_o_cm);
     state_.touchdown = w;
   }
   state_.guidance = guidance::AdvanceGuidance(guidance_, state_.guidance, state_.t_s, sensed_x_m);

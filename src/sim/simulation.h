@@ -42,10 +42,13 @@ struct SimState {
 // Everything one step computes from the state before integrating; the log records it.
 struct StepSignals {
   plant::Kinematics kin;
-  plant::Kinematics sensed;     // what the navigation system tells the laws (= kin if perfect)
-  Wind wind;                    // all of it, at the aircraft
-  Wind gust;                    // the part of `wind` that is gusts and turbulence
-  aero::EarthVector v_air_mps;  // inertial minus wind
+  plant::Kinematics sensed;  // what the navigation system tells the laws (= kin if perfect)
+  // The velocity sensor's error now, before its delay: the point masses, whose FCS is
+  // perfect, fly the command in measured velocity, off from the truth by this.
+  aero::EarthVector velocity_error_mps{0, 0};
+  Wind wind;                          // all of it, at the aircraft
+  Wind gust;                          // the part of `wind` that is gusts and turbulence
+  aero::EarthVector v_air_mps;        // inertial minus wind
   guidance::GuidanceOutput guidance;  // the commands and the nominal they steer to
   guidance::VelocityCommand command;
   fcs::FcsOutput controls;
