@@ -80,7 +80,7 @@ def main():
         runs.append((name, [(v, summary(r)) for v, r in
                             groups(os.path.join(directory, "cases.csv"), args.key)]))
     # The table.
-    header = ["model", args.key, "kt", "n"] + OUTCOMES + [f"3σ {label}" for _, label, _ in COLUMNS]
+    header = ["model", args.key, "kt", "n"] + OUTCOMES + [f"3σ {label.replace('{', '').replace('}', '')}" for _, label, _ in COLUMNS]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     for name, rows in runs:
