@@ -33,6 +33,7 @@ add_library(vtolsim_render STATIC
   strip_chart.cpp
   video.cpp
   video_encoder.cpp
+  windsock.cpp
   ycbcr.cpp
 )
 add_library(vtolsim::render ALIAS vtolsim_render)

@@ -42,6 +42,11 @@ FlightLog ReadLogFile(const std::filesystem::path& file) {
       {column::de_cm, &log.de_cm, false, {}},
       {column::dc_cm, &log.dc_cm, false, {}},
       {column::hn_m, &log.hn_m, false, {}},
+      {column::wx_mps, &log.wx_mps, false, {}},
+      {column::wz_mps, &log.wz_mps, false, {}},
+      {column::gust_x_mps, &log.gust_x_mps, false, {}},
+      {column::gust_z_mps, &log.gust_z_mps, false, {}},
+      {column::windsock_wx_mps, &log.windsock_wx_mps, false, {}},
   };
   for (Channel& channel : channels) {
     channel.column = csv.FindColumn(channel.name);
@@ -98,11 +103,22 @@ void ValidateFlightLog(const FlightLog& log) {
       {"x_m", &log.x_m},       {"h_m", &log.h_m},       {"theta_deg", &log.theta_deg},
       {"vx_mps", &log.vx_mps}, {"vz_mps", &log.vz_mps}, {"de_cm", &log.de_cm},
       {"dc_cm", &log.dc_cm},   {"hn_m", &log.hn_m}};
-  for (const auto& [column, values] : all) {
-    if (values->size() != n) {
-      throw Error(name + ": column '" + column + "' has " + std::to_string(values->size()) +
+  const auto check_rows = [&](const char* column, const std::vector<double>& values) {
+    if (values.size() != n) {
+      throw Error(name + ": column '" + column + "' has " + std::to_string(values.size()) +
                   " rows, t_s has " + std::to_string(n));
     }
+  };
+  for (const auto& [column, values] : all) check_rows(column, *values);
+  // The wind may be left empty by a caller that fills a log in memory without it.
+  const std::pair<const char*, const std::vector<double>*> wind[] = {
+      {"wx_mps", &log.wx_mps},
+      {"wz_mps", &log.wz_mps},
+      {"gust_x_mps", &log.gust_x_mps},
+      {"gust_z_mps", &log.gust_z_mps},
+      {"windsock_wx_mps", &log.windsock_wx_mps}};
+  for (const auto& [column, values] : wind) {
+    if (!values->empty()) check_rows(column, *values);
   }
   if (!log.phase.empty() && log.phase.size() != n) {
     throw Error(name + ": column 'phase' has the wrong number of rows");
@@ -128,6 +144,10 @@ FlightSample SampleAt(const FlightLog& log, double t_s) {
   const double span_s = log.t_s[i + 1] - log.t_s[i];
   const double w = std::clamp((t_s - log.t_s[i]) / span_s, 0.0, 1.0);
   const auto lerp = [&](const std::vector<double>& v) { return v[i] + w * (v[i + 1] - v[i]); };
+  // An optional channel a log in memory may leave empty.
+  const auto lerp_or_nan = [&](const std::vector<double>& v) {
+    return v.size() == n ? lerp(v) : std::numeric_limits<double>::quiet_NaN();
+  };
 
   FlightSample s;
   s.t_s = lerp(log.t_s);
@@ -139,6 +159,11 @@ FlightSample SampleAt(const FlightLog& log, double t_s) {
   s.de_cm = lerp(log.de_cm);
   s.dc_cm = lerp(log.dc_cm);
   s.hn_m = lerp(log.hn_m);
+  s.wx_mps = lerp_or_nan(log.wx_mps);
+  s.wz_mps = lerp_or_nan(log.wz_mps);
+  s.gust_x_mps = lerp_or_nan(log.gust_x_mps);
+  s.gust_z_mps = lerp_or_nan(log.gust_z_mps);
+  s.windsock_wx_mps = lerp_or_nan(log.windsock_wx_mps);
   if (!log.phase.empty()) s.phase = log.phase[w < 1.0 ? i : i + 1];
   return s;
 }

@@ -5,11 +5,13 @@
 // are ignored. Required: t_s, x_m, theta_deg and h_m (or z_m, altitude = -z_m). Optional
 // columns missing from the file are NaN, and a missing phase is "", all shown as "--" in
 // the overlay. Frames (report frame): x downrange, negative before touchdown;
-// altitude h up; V_z positive in descent; theta nose-up positive.
+// altitude h up; V_z positive in descent; theta nose-up positive; the wind's W_x positive
+// toward +x (a tailwind on the approach), W_z positive down.
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,11 +29,20 @@ struct FlightLog {
   std::vector<double> dc_cm;       // collective stick (NaN if absent)
   std::vector<double> hn_m;        // nominal-path altitude at this x (NaN if absent)
   std::vector<std::string> phase;  // phase label per row; empty if the log has none
+  // The wind, logged since vtolsim models disturbances; NaN in older logs, as the other
+  // optional channels. A log filled in memory may leave these empty instead.
+  std::vector<double> wx_mps;           // wind at the aircraft, gusts and turbulence included
+  std::vector<double> wz_mps;           //   (its W_z, positive down)
+  std::vector<double> gust_x_mps;       // the part of it that is gusts and turbulence
+  std::vector<double> gust_z_mps;       //   (positive down)
+  std::vector<double> windsock_wx_mps;  // steady W_x at 6.1 m by the runway: what the sock shows
 
   std::size_t size() const { return t_s.size(); }
 };
 
 struct FlightSample {
+  static constexpr double kNoWind = std::numeric_limits<double>::quiet_NaN();
+
   double t_s = 0.0;
   double x_m = 0.0;
   double h_m = 0.0;
@@ -41,6 +52,13 @@ struct FlightSample {
   double de_cm = 0.0;
   double dc_cm = 0.0;
   double hn_m = 0.0;
+  // NaN when the log has no wind: the overlay leaves its wind lines out and the windsock
+  // hangs limp.
+  double wx_mps = kNoWind;
+  double wz_mps = kNoWind;
+  double gust_x_mps = kNoWind;
+  double gust_z_mps = kNoWind;
+  double windsock_wx_mps = kNoWind;
   std::string phase;  // "" when the log has no phase column
 };
 
@@ -50,8 +68,9 @@ struct FlightSample {
 // than two rows.
 FlightLog ReadFlightLog(const std::filesystem::path& path);
 
-// Checks an in-memory log as ReadFlightLog checks a file (equal lengths, finite required
-// channels, increasing time, at least two rows). Throws Error.
+// Checks an in-memory log as ReadFlightLog checks a file (equal lengths, or none for the
+// wind's channels; finite required channels, increasing time, at least two rows). Throws
+// Error.
 void ValidateFlightLog(const FlightLog& log);
 
 // The state at t_s, linearly interpolated between the bracketing rows (clamped at the

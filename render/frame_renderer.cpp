@@ -21,6 +21,7 @@
 #include "render/scene_programs.h"
 #include "render/shader_program.h"
 #include "render/shaders.h"
+#include "render/windsock.h"
 
 namespace vtol::render {
 namespace {
@@ -104,11 +105,12 @@ struct FrameRenderer::Impl {
       : config(c),
         helicopter_data(LoadAsset(c.asset_dir, "helicopter.glb")),
         airfield_data(LoadAsset(c.asset_dir, "airfield.glb")),
+        windsock(airfield_data),
         font(c.font_file, OverlayTextPx(c.height_px)),
         sky_program("sky", shaders::kSkyVertex, shaders::kSkyFragment),
         shadow_program("shadow", shaders::kShadowVertex, shaders::kShadowFragment),
         helicopter(helicopter_data, kRotorNodes),
-        airfield(airfield_data, {}),
+        airfield(airfield_data, WindsockRig::MovingNodes()),
         scene_programs(SceneVariants(helicopter, airfield)),
         target(c.width_px, c.height_px, c.samples),
         painter(font) {}
@@ -117,6 +119,7 @@ struct FrameRenderer::Impl {
   // CPU-side loads come first: a missing asset fails before any GL work.
   ModelData helicopter_data;
   ModelData airfield_data;
+  WindsockRig windsock;
   Font font;
   GlContext context;  // must outlive every GL object below (declared after it)
   ShaderProgram sky_program;
@@ -215,7 +218,10 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   } else {
     r.helicopter.Draw(scene, aircraft_to_world, rotors, DrawPass::kOpaque);
   }
-  r.airfield.Draw(scene, Mat4f::Identity(), {}, DrawPass::kOpaque, &view_projection);
+  // The windsock, part of the airfield, hangs in the steady wind the log gives for it.
+  r.airfield.Draw(scene, Mat4f::Identity(),
+                  r.windsock.NodeTransforms(WindsockShapeIn(sample.windsock_wx_mps)),
+                  DrawPass::kOpaque, &view_projection);
 
   // Sky where nothing opaque was drawn: its depth, 0, equals only the cleared value.
   glDepthFunc(GL_EQUAL);

@@ -1,6 +1,7 @@
-// FrameRenderer: draws one frame of the approach (sky, airfield, helicopter posed from the
-// log, its shadow, the overlay) into an Image. It owns the GL context and every GL object,
-// so it must be created, used and destroyed on one thread.
+// FrameRenderer: draws one frame of the approach (sky, airfield with its windsock in the
+// logged wind, helicopter posed from the log, its shadow, the overlay) into an Image. It
+// owns the GL context and every GL object, so it must be created, used and destroyed on
+// one thread.
 #pragma once
 
 #include <filesystem>

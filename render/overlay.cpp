@@ -20,6 +20,10 @@ const Rgba kLabel{0.7f, 0.75f, 0.82f, 1.0f};
 const Rgba kValue{1.0f, 1.0f, 1.0f, 1.0f};
 const Rgba kPhase{1.0f, 0.78f, 0.2f, 1.0f};
 
+// The wind lines' labels: x and z as the log's W_x, W_z, z positive down.
+constexpr const char* kWindLabel = "wind x, z (down +)";
+constexpr const char* kGustLabel = "gust x, z (down +)";
+
 }  // namespace
 
 std::string PhaseLabel(std::string phase) {
@@ -48,18 +52,8 @@ float OverlayTextPx(int height_px) {
   return std::max(10.0f, std::round(20.0f * static_cast<float>(height_px) / 720.0f));
 }
 
-void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const StripChart* chart,
-                 const std::string& camera_name, int width_px, int height_px,
-                 std::vector<SkipRect>* covered) {
-  const auto cover = [&](float x0, float y0, float x1, float y1) {
-    if (covered == nullptr) return;
-    covered->push_back(SkipRect{static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0)),
-                                static_cast<int>(std::ceil(x1)), static_cast<int>(std::ceil(y1))});
-  };
-  const Font& font = painter->font();
-  const float text_px = font.pixel_height();
-  const float margin = 0.8f * text_px, line = 1.3f * text_px;
-  const std::vector<std::pair<std::string, std::string>> rows = {
+std::vector<OverlayRow> OverlayRows(const FlightSample& sample, const std::string& camera_name) {
+  std::vector<OverlayRow> rows = {
       {"time", FormatReading(sample.t_s, "{:.2f} s")},
       {"range", FormatReading(-sample.x_m, "{:.0f} m")},
       {"altitude", FormatReading(sample.h_m, "{:.1f} m")},
@@ -71,13 +65,51 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
                      "{:+.2f} m")},
       {"Vx", FormatReading(sample.vx_mps, "{:.2f} m/s")},
       {"Vz (descent +)", FormatReading(sample.vz_mps, "{:+.2f} m/s")},
-      {"\u03B8", FormatReading(sample.theta_deg, "{:+.2f}\u00B0")},
-      {"\u03B4c collective", FormatReading(sample.dc_cm, "{:+.2f} cm")},
-      {"\u03B4e longitudinal", FormatReading(sample.de_cm, "{:+.2f} cm")},
-      {"camera", camera_name},
   };
-  const float label_w = font.Width("\u03B4e longitudinal") + text_px;
-  const float value_w = font.Width("-0000.00 m/s");
+  const auto add_wind = [&](const char* label, double x_mps, double z_mps) {
+    if (!std::isfinite(x_mps) && !std::isfinite(z_mps)) return;
+    // z with the unit at the panel's edge, x in the column before it.
+    rows.push_back({label, FormatReading(z_mps, "{:+.1f} m/s"), FormatReading(x_mps, "{:+.1f}")});
+  };
+  add_wind(kWindLabel, sample.wx_mps, sample.wz_mps);
+  add_wind(kGustLabel, sample.gust_x_mps, sample.gust_z_mps);
+  rows.insert(rows.end(), {
+                              {"\u03B8", FormatReading(sample.theta_deg, "{:+.2f}\u00B0")},
+                              {"\u03B4c collective", FormatReading(sample.dc_cm, "{:+.2f} cm")},
+                              {"\u03B4e longitudinal", FormatReading(sample.de_cm, "{:+.2f} cm")},
+                              {"camera", camera_name},
+                          });
+  return rows;
+}
+
+void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const StripChart* chart,
+                 const std::string& camera_name, int width_px, int height_px,
+                 std::vector<SkipRect>* covered) {
+  const auto cover = [&](float x0, float y0, float x1, float y1) {
+    if (covered == nullptr) return;
+    covered->push_back(SkipRect{static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0)),
+                                static_cast<int>(std::ceil(x1)), static_cast<int>(std::ceil(y1))});
+  };
+  const Font& font = painter->font();
+  const float text_px = font.pixel_height();
+  const float margin = 0.8f * text_px;
+  const std::vector<OverlayRow> rows = OverlayRows(sample, camera_name);
+  // Lines 1.3 text heights apart, closer (down to 1.1) where the panel would run off the
+  // bottom of a small frame: the wind's lines make it two lines longer.
+  const float fit =
+      (static_cast<float>(height_px) - 4.0f * margin) / static_cast<float>(rows.size() + 1);
+  const float line = std::clamp(fit, 1.1f * text_px, 1.3f * text_px);
+  // Columns sized for the widest reading each can hold, not for this frame's, so that the
+  // panel keeps its size through a video ("+" is wider than "-").
+  float label_w = 0.0f, value_w = font.Width("-0000.00 m/s");
+  const float wind_gap = 0.6f * text_px, wind_z_w = font.Width("+00.0 m/s");
+  for (const OverlayRow& row : rows) {
+    label_w = std::max(label_w, font.Width(row.label));
+    if (!row.first_value.empty()) {
+      value_w = std::max(value_w, font.Width("+00.0") + wind_gap + wind_z_w);
+    }
+  }
+  label_w += text_px;
   const float x0 = margin, y0 = margin;
   const float x1 = x0 + 2.0f * margin + label_w + value_w;
   const float y1 = y0 + 2.0f * margin + line * static_cast<float>(rows.size() + 1);
@@ -86,10 +118,14 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
   float y = y0 + margin + text_px;
   // The phase has the header row to itself: "FINAL DECELERATION" fills it.
   painter->Text(x0 + margin, y, PhaseLabel(sample.phase), kPhase);
-  for (const auto& [label, value] : rows) {
+  for (const OverlayRow& row : rows) {
     y += line;
-    painter->Text(x0 + margin, y, label, kLabel);
-    painter->Text(x1 - margin - font.Width(value), y, value, kValue);
+    painter->Text(x0 + margin, y, row.label, kLabel);
+    painter->Text(x1 - margin - font.Width(row.value), y, row.value, kValue);
+    if (!row.first_value.empty()) {
+      const float right = x1 - margin - wind_z_w - wind_gap;
+      painter->Text(right - font.Width(row.first_value), y, row.first_value, kValue);
+    }
   }
   if (chart != nullptr) {
     const float w = std::round(0.36f * static_cast<float>(width_px));

@@ -1,6 +1,6 @@
 // The frame's overlay: a panel of the flight state (time, range, altitude, velocities,
-// pitch, stick positions, phase, camera) at the top left and the strip chart at the bottom
-// right.
+// the wind and its gusts when the log has them, pitch, stick positions, phase, camera) at
+// the top left and the strip chart at the bottom right.
 #pragma once
 
 #include <string>
@@ -12,6 +12,21 @@
 #include "render/strip_chart.h"
 
 namespace vtol::render {
+
+// One line of the panel: a label, and a reading right-aligned at the panel's edge. A wind
+// line has two readings, x and z: the first stands right-aligned in a column of its own,
+// so that neither moves when the other changes sign or width.
+struct OverlayRow {
+  std::string label;
+  std::string value;
+  std::string first_value = "";  // none on one-reading lines
+};
+
+// The panel's lines below its header (the phase). The wind at the aircraft and the part of
+// it that is gusts and turbulence get a line each, x then z, when the sample has them (a
+// log from before vtolsim logged the wind has none): x positive downrange (a tailwind), z
+// positive down, as the log and as "Vz (descent +)" above them.
+std::vector<OverlayRow> OverlayRows(const FlightSample& sample, const std::string& camera_name);
 
 // Batches the overlay into painter (the caller flushes). chart may be null.
 // covered, if given, receives the panels' rectangles (left alone by edge smoothing).

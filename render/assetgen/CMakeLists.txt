@@ -1,5 +1,5 @@
-# make_assets: writes the helicopter and airfield models (binary glTF) that the renderer
-# loads with assimp. Run it after editing the generator and commit its output:
+# make_assets: writes the helicopter and airfield (with its windsock) models (binary glTF)
+# that the renderer loads with assimp. Run it after editing the generator and commit its output:
 #   build/bin/make_assets assets/
 add_executable(make_assets
   main.cpp
@@ -7,6 +7,7 @@ add_executable(make_assets
   glb_writer.cpp
   helicopter.cpp
   airfield.cpp
+  windsock.cpp
 )
 target_link_libraries(make_assets PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(make_assets PRIVATE ${VTOL_WARNINGS})

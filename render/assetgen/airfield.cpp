@@ -2,7 +2,8 @@
 // material), a 45 m x 1590 m runway from the threshold at x = -90 m, marked to ICAO
 // practice (threshold bars, designation "09", centreline, the aiming point centred on the
 // touchdown point x = 0, touchdown-zone bars, side stripes), runway and approach lights,
-// a taxiway and apron, hangars and a tower, farmhouses, roads, and trees for depth cues.
+// a taxiway and apron, hangars and a tower, farmhouses, roads, trees for depth cues, and a
+// windsock (windsock.cpp).
 // Layers sit centimetres apart in height; the renderer's reversed-Z float depth resolves them.
 #include <cmath>
 #include <cstdint>
@@ -20,6 +21,8 @@ constexpr float kRunwayEndX_m = 1500.0f;
 constexpr float kRunwayHalfWidth_m = 22.5f;
 constexpr float kAsphaltY_m = 0.02f;
 constexpr float kPaintY_m = 0.04f;
+constexpr float kWindsockX_m = -40.0f;
+constexpr float kWindsockZ_m = -45.0f;  // 15 m beyond the shoulder
 
 // A horizontal rectangle [x0, x1] x [z0, z1] at height y, facing up.
 void FlatRect(MeshBuilder* b, const std::string& material, float x0, float x1, float z0, float z1,
@@ -335,6 +338,10 @@ Model MakeAirfield() {
     model.root.children.push_back(node);
   }
   AddTrees(&model.root, &rng, 4, 5);
+  // Port of the runway, on the tower's side, between the threshold and the touchdown
+  // point: the side camera sees it over the threshold and at the hover, behind the
+  // aircraft; the chase and tower cameras on the final approach.
+  AddWindsock(&model, Vec3(kWindsockX_m, 0.0f, kWindsockZ_m));
   return model;
 }
 

@@ -9,6 +9,7 @@ add_executable(render_tests
   test_overlay_parts.cpp
   test_render_outputs.cpp
   test_video.cpp
+  test_windsock.cpp
   test_ycbcr.cpp
   synthetic_log.cpp  # the fixture: a nominal-looking approach made without the simulator
 )

@@ -40,34 +40,35 @@ const char* Phase(double x_m) {
 // Row i's field of log.csv's column `name`.
 std::string Field(const FlightLog& log, size_t i, std::string_view name) {
   namespace column = base::log_column;
-  const std::pair<std::string_view, double> numbers[] = {{column::t_s, log.t_s[i]},
-                                                         {column::x_m, log.x_m[i]},
-                                                         {column::z_m, -log.h_m[i]},
-                                                         {column::h_m, log.h_m[i]},
-                                                         {column::vx_mps, log.vx_mps[i]},
-                                                         {column::vz_mps, log.vz_mps[i]},
-                                                         {column::theta_deg, log.theta_deg[i]},
-                                                         {column::q_dps, 0.0},
-                                                         {column::de_cm, log.de_cm[i]},
-                                                         {column::dc_cm, log.dc_cm[i]},
-                                                         {column::mass_kg, 8600.0},
-                                                         {column::vxc_mps, log.vx_mps[i]},
-                                                         {column::vzc_mps, log.vz_mps[i]},
-                                                         {column::zn_m, -log.hn_m[i]},
-                                                         {column::hn_m, log.hn_m[i]},
-                                                         {column::vx_air_mps, log.vx_mps[i]},
-                                                         {column::vz_air_mps, log.vz_mps[i]},
-                                                         {column::xn_m, log.x_m[i]},
-                                                         {column::gear_load_N, 0.0},
-                                                         {column::wx_mps, 0.0},
-                                                         {column::wz_mps, 0.0},
-                                                         {column::gust_x_mps, 0.0},
-                                                         {column::gust_z_mps, 0.0},
-                                                         {column::windsock_wx_mps, 0.0},
-                                                         {column::x_nav_m, log.x_m[i]},
-                                                         {column::h_nav_m, log.h_m[i]},
-                                                         {column::vx_nav_mps, log.vx_mps[i]},
-                                                         {column::vz_nav_mps, log.vz_mps[i]}};
+  const std::pair<std::string_view, double> numbers[] = {
+      {column::t_s, log.t_s[i]},
+      {column::x_m, log.x_m[i]},
+      {column::z_m, -log.h_m[i]},
+      {column::h_m, log.h_m[i]},
+      {column::vx_mps, log.vx_mps[i]},
+      {column::vz_mps, log.vz_mps[i]},
+      {column::theta_deg, log.theta_deg[i]},
+      {column::q_dps, 0.0},
+      {column::de_cm, log.de_cm[i]},
+      {column::dc_cm, log.dc_cm[i]},
+      {column::mass_kg, 8600.0},
+      {column::vxc_mps, log.vx_mps[i]},
+      {column::vzc_mps, log.vz_mps[i]},
+      {column::zn_m, -log.hn_m[i]},
+      {column::hn_m, log.hn_m[i]},
+      {column::vx_air_mps, log.vx_mps[i]},
+      {column::vz_air_mps, log.vz_mps[i]},
+      {column::xn_m, log.x_m[i]},
+      {column::gear_load_N, 0.0},
+      {column::wx_mps, log.wx_mps[i]},
+      {column::wz_mps, log.wz_mps[i]},
+      {column::gust_x_mps, log.gust_x_mps[i]},
+      {column::gust_z_mps, log.gust_z_mps[i]},
+      {column::windsock_wx_mps, log.windsock_wx_mps[i]},
+      {column::x_nav_m, log.x_m[i]},
+      {column::h_nav_m, log.h_m[i]},
+      {column::vx_nav_mps, log.vx_mps[i]},
+      {column::vz_nav_mps, log.vz_mps[i]}};
   if (name == column::phase) return log.phase[i];
   for (const auto& [number_name, value] : numbers) {
     if (number_name == name) return fmt::format("{}", value);
@@ -78,6 +79,7 @@ std::string Field(const FlightLog& log, size_t i, std::string_view name) {
 }  // namespace
 
 FlightLog MakeSyntheticApproach(double end_x_m, double dt_s) {
+  constexpr double kHeadwind_mps = -4.0;  // steady, at every height
   FlightLog log;
   log.source = "synthetic approach";
   double x = -3500.0;
@@ -99,6 +101,12 @@ FlightLog MakeSyntheticApproach(double end_x_m, double dt_s) {
                                        : 1.5 + 6.0 * (x + 600.0) / 600.0);
     log.de_cm.push_back(0.4 * std::sin(t / 4.0 + 0.5));
     log.dc_cm.push_back(-0.8 * std::sin(t / 9.0 + 0.3) + (x > -2600.0 ? -1.0 : 0.0));
+    const double gust_x = 1.5 * std::sin(t / 2.3), gust_z = 0.5 * std::sin(t / 1.7 + 1.0);
+    log.wx_mps.push_back(kHeadwind_mps + gust_x);
+    log.wz_mps.push_back(gust_z);
+    log.gust_x_mps.push_back(gust_x);
+    log.gust_z_mps.push_back(gust_z);
+    log.windsock_wx_mps.push_back(kHeadwind_mps);
     log.phase.emplace_back(Phase(x));
     x = x_next;
   }

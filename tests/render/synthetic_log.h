@@ -3,7 +3,9 @@
 // a transition onto a 0.1 glide slope (2.5 m/s at 25 m/s) to x = -2600 m, the glide slope
 // to x = -600 m (h = 30 m), then, when asked for, a flare to touchdown at x = 0; each row
 // labelled with its segment as vtolsim labels its phases. The flown path wanders a few
-// metres about the nominal so that the strip chart shows an error.
+// metres about the nominal so that the strip chart shows an error, in a steady 4 m/s
+// headwind (W_x = -4 m/s, what the windsock shows) with gusts of 1.5 m/s along x and 0.5 m/s
+// vertically.
 #pragma once
 
 #include <filesystem>

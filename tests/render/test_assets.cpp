@@ -42,7 +42,8 @@ TEST(Assets, MaterialsGetTheShaderVariantTheirLookNeeds) {
   };
   EXPECT_EQ(features(airfield, "grass"), kTerrainDetail);
   EXPECT_EQ(features(airfield, "asphalt"), kPavementDetail);
-  EXPECT_EQ(features(airfield, "paint_white"), 0u);  // matte, plain
+  EXPECT_EQ(features(airfield, "paint_white"), 0u);      // matte, plain
+  EXPECT_EQ(features(airfield, "windsock_orange"), 0u);  // fabric
   EXPECT_EQ(features(airfield, "light_approach"), kEmissive | kGlossy);
   EXPECT_EQ(features(helicopter, "rotor_blur"), kTwoSided);
   EXPECT_EQ(features(helicopter, "paint"), kGlossy);
@@ -81,6 +82,28 @@ TEST(Assets, AirfieldHasRunwayMarkingsLightsAndTerrain) {
     EXPECT_TRUE(found) << name;
   }
   EXPECT_GT(field.nodes.size(), 500u);  // tree instances
+}
+
+// Beside the runway, clear of its shoulder, past the threshold (x = -90 m) and short of the
+// touchdown point: where the side camera sees it over the threshold and at the hover.
+TEST(Assets, AirfieldHasAWindsockBesideTheRunwayNearTheThreshold) {
+  const ModelData field = LoadAssetModel(kAssets / "airfield.glb");
+  const int windsock = field.FindNode("windsock");
+  ASSERT_GE(windsock, 0);
+  EXPECT_EQ(field.nodes[static_cast<size_t>(windsock)].parent, 0);  // placed in the airfield
+  const Vec3f foot = field.nodes[static_cast<size_t>(windsock)].local.block<3, 1>(0, 3);
+  EXPECT_GT(foot.x(), -90.0f);
+  EXPECT_LT(foot.x(), 0.0f);
+  EXPECT_LT(foot.z(), -30.0f);  // port, the tower's side, beyond the shoulder
+  EXPECT_FLOAT_EQ(foot.y(), 0.0f);
+  for (const char* name :
+       {"windsock_swivel", "windsock_band_0", "windsock_band_4", "windsock_tail"}) {
+    const int node = field.FindNode(name);
+    ASSERT_GE(node, 0) << name;
+    EXPECT_EQ(field.nodes[static_cast<size_t>(node)].parent, windsock) << name;
+  }
+  EXPECT_GT(CountMaterialTriangles(field, field.FindNode("windsock_band_0"), "windsock_orange"), 0);
+  EXPECT_GT(CountMaterialTriangles(field, field.FindNode("windsock_band_1"), "windsock_white"), 0);
 }
 
 }  // namespace

@@ -48,6 +48,60 @@ TEST(FlightLog, AltitudeFromZWhenHIsAbsentAndMissingOptionalsAreNaN) {
   EXPECT_TRUE(std::isnan(log.hn_m[1]));
 }
 
+TEST(FlightLog, ReadsTheWindWhenTheLogHasIt) {
+  ScratchDir dir;
+  WriteText(dir / "log.csv",
+            "t_s,x_m,h_m,theta_deg,wx_mps,wz_mps,gust_x_mps,gust_z_mps,windsock_wx_mps\n"
+            "0,-100,30,2,-5.5,0.25,-0.5,0.25,-5\n"
+            "1,-75,28,2,-3.5,-0.75,1.5,-0.75,-5\n");
+  const FlightLog log = ReadFlightLog(dir / "log.csv");
+  EXPECT_DOUBLE_EQ(log.wx_mps[0], -5.5);
+  EXPECT_DOUBLE_EQ(log.wz_mps[1], -0.75);
+  EXPECT_DOUBLE_EQ(log.gust_x_mps[1], 1.5);
+  EXPECT_DOUBLE_EQ(log.gust_z_mps[0], 0.25);
+  EXPECT_DOUBLE_EQ(log.windsock_wx_mps[1], -5.0);
+  const FlightSample mid = SampleAt(log, 0.5);
+  EXPECT_DOUBLE_EQ(mid.wx_mps, -4.5);
+  EXPECT_DOUBLE_EQ(mid.wz_mps, -0.25);
+  EXPECT_DOUBLE_EQ(mid.gust_x_mps, 0.5);
+  EXPECT_DOUBLE_EQ(mid.gust_z_mps, -0.25);
+  EXPECT_DOUBLE_EQ(mid.windsock_wx_mps, -5.0);
+}
+
+// Logs from before vtolsim logged the wind: no wind, not a calm one made up.
+TEST(FlightLog, ALogWithoutTheWindHasNone) {
+  ScratchDir dir;
+  WriteText(dir / "old.csv", "t_s,x_m,h_m,theta_deg\n0,-100,30,2\n1,-75,28,2\n");
+  const FlightLog log = ReadFlightLog(dir / "old.csv");
+  ASSERT_EQ(log.windsock_wx_mps.size(), 2u);
+  EXPECT_TRUE(std::isnan(log.wx_mps[0]));
+  EXPECT_TRUE(std::isnan(log.gust_z_mps[1]));
+  const FlightSample s = SampleAt(log, 0.5);
+  for (const double v : {s.wx_mps, s.wz_mps, s.gust_x_mps, s.gust_z_mps, s.windsock_wx_mps}) {
+    EXPECT_TRUE(std::isnan(v)) << v;
+  }
+  EXPECT_TRUE(std::isnan(FlightSample{}.windsock_wx_mps));
+}
+
+// A log filled in memory by a caller that knows nothing of the wind may leave it empty; a
+// wind channel of the wrong length is still an error.
+TEST(FlightLog, InMemoryLogsMayLeaveTheWindOut) {
+  FlightLog log;
+  log.t_s = {0.0, 1.0};
+  log.x_m = {-100.0, -75.0};
+  log.h_m = {30.0, 28.0};
+  log.theta_deg = log.vx_mps = log.vz_mps = log.de_cm = log.dc_cm = log.hn_m = {1.0, 2.0};
+  EXPECT_NO_THROW(ValidateFlightLog(log));
+  EXPECT_TRUE(std::isnan(SampleAt(log, 0.5).gust_x_mps));
+  log.gust_x_mps = {1.0};
+  try {
+    ValidateFlightLog(log);
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'gust_x_mps' has 1 rows"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FlightLog, RejectsCorruptFilesNamingLineAndColumn) {
   ScratchDir dir;
   const std::string missing = ErrorOf(dir / "missing.csv");

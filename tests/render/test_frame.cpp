@@ -2,12 +2,16 @@
 // projection puts the helicopter and the runway markings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "render/camera.h"
 #include "render/error.h"
 #include "render/frame_renderer.h"
+#include "render/overlay.h"
+#include "render/windsock.h"
 #include "test_util.h"
 
 namespace vtol::render {
@@ -179,6 +183,84 @@ TEST_F(FrameTest, ShadowDarkensEachPixelOnce) {
   }
   EXPECT_GT(once, 300) << "no shadow in the picture";
   EXPECT_EQ(twice, 0) << "pixels darkened twice (of " << once << " darkened once)";
+}
+
+bool IsOrange(const Rgb& c) {
+  return c.r > 100 && c.r > c.g + 40 && c.r > c.b + 60;
+}
+
+// The windsock, seen from 14 m to starboard at its own height, points along the logged
+// wind's W_x and hangs straight down in calm air and in a log without the wind. The middle
+// of its middle band (orange) is where the rig puts it, and the mirror image of that point
+// about the mast is clear.
+TEST_F(FrameTest, WindsockPointsDownwindOrHangsLimp) {
+  const WindsockRig rig(LoadAssetModel(VTOL_ASSET_DIR_FOR_TESTS "/airfield.glb"));
+  const auto middle_band = [&](double wx) {
+    const std::vector<Vec3f> axis = rig.Axis(WindsockShapeIn(wx));
+    return Vec3f(0.5f * (axis[2] + axis[3]));
+  };
+  const Vec3f out = middle_band(9.0), back = middle_band(-9.0), down = middle_band(0.0);
+  const float mast_x =
+      0.5f * (rig.Axis(WindsockShapeIn(9.0))[0].x() + rig.Axis(WindsockShapeIn(-9.0))[0].x());
+  const Vec3f target(mast_x, 4.3f, out.z());
+  const Camera beside = MakeLookAtCamera(target + Vec3f(0.0f, 0.0f, 14.0f), target, DegToRad(45.0f),
+                                         float(kW) / float(kH));
+  FlightSample s = StateAt(-3000.0, 250.0);  // the helicopter out of the picture
+  const auto render_in = [&](double wx) {
+    s.windsock_wx_mps = wx;
+    return Render(s, beside);
+  };
+  const Image tailwind = render_in(9.0), headwind = render_in(-9.0), calm = render_in(0.0);
+  const Image unknown = render_in(std::numeric_limits<double>::quiet_NaN());
+  const auto check = [&](const Image& image, const Vec3f& sock, const Vec3f& clear,
+                         const char* what) {
+    const Rgb on = PixelOf(image, beside, sock), off = PixelOf(image, beside, clear);
+    EXPECT_TRUE(IsOrange(on)) << what << ": " << Describe(on);
+    EXPECT_FALSE(IsOrange(off)) << what << ": " << Describe(off);
+  };
+  check(tailwind, out, back, "W_x = +9 m/s");
+  check(headwind, back, out, "W_x = -9 m/s");
+  check(calm, down, out, "calm");
+  EXPECT_FALSE(IsOrange(PixelOf(calm, beside, back)));
+  EXPECT_TRUE(unknown.rgba == calm.rgba) << "a log without the wind shows the calm sock";
+}
+
+// The overlay's panel gains the wind and gust lines, two lines taller, when the log has
+// them; in a small frame its lines close up so that it still ends a margin above the bottom.
+TEST(FrameOverlay, WindLinesLengthenThePanel) {
+  for (const auto& [width, height] : {std::pair{640, 360}, std::pair{320, 180}}) {
+    RendererConfig config;
+    config.width_px = width;
+    config.height_px = height;
+    FrameRenderer renderer(config);
+    FlightSample s = StateAt(-1000.0, 100.0);
+    Image without, with;
+    renderer.Render(s, CameraKind::kChase, nullptr, &without);
+    s.wx_mps = -5.0;
+    s.wz_mps = 0.4;
+    s.gust_x_mps = 1.2;
+    s.gust_z_mps = -0.4;
+    renderer.Render(s, CameraKind::kChase, nullptr, &with);
+    // The panel's layout (overlay.cpp): margin 0.8 text heights; a header and `rows` lines
+    // 1.3 text heights apart, or as close as 1.1 to end a margin above the frame's bottom.
+    const float text = OverlayTextPx(height), margin = 0.8f * text;
+    const auto bottom = [&](int rows) {
+      const float fit = (static_cast<float>(height) - 4.0f * margin) / static_cast<float>(rows + 1);
+      const float line = std::clamp(fit, 1.1f * text, 1.3f * text);
+      return static_cast<int>(3.0f * margin + line * static_cast<float>(rows + 1));
+    };
+    const int old_bottom = bottom(10), new_bottom = bottom(12);
+    EXPECT_LE(new_bottom, height - static_cast<int>(margin)) << width << "x" << height;
+    const auto sum = [](const Rgb& c) { return c.r + c.g + c.b; };
+    const int x = static_cast<int>(1.5f * margin);  // inside the panel, left of its text
+    const int y = (old_bottom + new_bottom) / 2;
+    EXPECT_LT(sum(PixelAt(with, x, y)), 0.7 * sum(PixelAt(without, x, y)))
+        << width << "x" << height << ": " << Describe(PixelAt(with, x, y)) << " vs "
+        << Describe(PixelAt(without, x, y));
+    const int below = new_bottom + 3;
+    EXPECT_GE(sum(PixelAt(with, x, below)), 0.9 * sum(PixelAt(without, x, below)))
+        << width << "x" << height;
+  }
 }
 
 TEST(FrameRendererErrors, MissingAssetIsAClearError) {

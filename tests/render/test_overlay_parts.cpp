@@ -35,6 +35,50 @@ TEST(Overlay, PhaseIsTheLogsLabelOrNoneAtAll) {
   EXPECT_EQ(PhaseLabel(""), "--");  // a log without a phase column: nothing guessed
 }
 
+// The row labelled `label`, or nullptr.
+const OverlayRow* Row(const std::vector<OverlayRow>& rows, const std::string& label) {
+  for (const OverlayRow& row : rows) {
+    if (row.label == label) return &row;
+  }
+  return nullptr;
+}
+
+TEST(Overlay, ShowsTheWindAndItsGustsXThenZDownPositive) {
+  FlightSample s;
+  s.wx_mps = -5.04;  // a headwind
+  s.wz_mps = 0.36;   // blowing down
+  s.gust_x_mps = 1.23;
+  s.gust_z_mps = -0.42;  // an up-gust
+  const std::vector<OverlayRow> rows = OverlayRows(s, "side");
+  const OverlayRow* wind = Row(rows, "wind x, z (down +)");
+  const OverlayRow* gust = Row(rows, "gust x, z (down +)");
+  ASSERT_NE(wind, nullptr);
+  ASSERT_NE(gust, nullptr);
+  EXPECT_EQ(wind->first_value, "-5.0");
+  EXPECT_EQ(wind->value, "+0.4 m/s");
+  EXPECT_EQ(gust->first_value, "+1.2");
+  EXPECT_EQ(gust->value, "-0.4 m/s");
+  // Below the aircraft's own velocities, whose signs they share.
+  EXPECT_EQ(wind - rows.data(), (Row(rows, "Vz (descent +)") - rows.data()) + 1);
+  EXPECT_EQ(gust, wind + 1);
+  EXPECT_EQ(Row(rows, "Vx")->first_value, "");  // one reading on the other lines
+}
+
+TEST(Overlay, ALogWithoutTheWindHasNoWindLines) {
+  const FlightSample old;  // the wind NaN, as read from a log without its columns
+  const std::vector<OverlayRow> rows = OverlayRows(old, "chase");
+  EXPECT_EQ(rows.size(), 10u);
+  EXPECT_EQ(Row(rows, "wind x, z (down +)"), nullptr);
+  EXPECT_EQ(Row(rows, "gust x, z (down +)"), nullptr);
+  EXPECT_EQ(rows.back().value, "chase");
+  FlightSample calm;
+  calm.gust_x_mps = calm.gust_z_mps = -0.01;  // calm, logged: shown, without a minus sign
+  const std::vector<OverlayRow> calm_rows = OverlayRows(calm, "chase");
+  const OverlayRow* gust = Row(calm_rows, "gust x, z (down +)");
+  ASSERT_NE(gust, nullptr);
+  EXPECT_EQ(gust->first_value, "+0.0");
+}
+
 TEST(Progress, ReportsFramesRateAndTimeLeft) {
   EXPECT_EQ(Progress::Format(100, 400, 10.0, false), "100/400 frames  10.0 fps  ETA 0:30");
   const std::string bar = Progress::Format(200, 400, 10.0, true);
