@@ -147,8 +147,8 @@ TEST(Disturbances, TheSameSeedFliesTheSameTurbulenceBitForBitAndAnotherDoesNot) 
   const sim::RunResult c = sim::RunScene(Model(), Turbulent(12));
   EXPECT_TRUE(SameLogs(a, b));
   EXPECT_FALSE(SameLogs(a, c));
-  // Moderate turbulence at 250 m: sigma_w = 0.1 W20 = 1.54 m/s. Over the flight's two
-  // minutes (about 25 of the vertical scale length's 250 m...), the gusts are of that size.
+  // Moderate turbulence: sigma_w = 0.1 W20 = 1.54 m/s at every altitude. Over two minutes
+  // (12 scale lengths of 250 m) the sample's rms is of that size, within a factor of 3.
   double sum2 = 0;
   for (const sim::LogRow& row : a.log) sum2 += row.gust_z_mps * row.gust_z_mps;
   const double rms = std::sqrt(sum2 / static_cast<double>(a.log.size()));
@@ -301,6 +301,24 @@ TEST(Disturbances, ThePointMassesFlyTheDisturbancesToo) {
     // The point mass flies its commands through the air: turbulence reaches it through
     // the trim look-up only, and its commands (on range and altitude) do not change.
     EXPECT_NE(c.fuel_burned_kg, a.fuel_burned_kg);
+  }
+}
+
+TEST(Disturbances, NoisyNavigationLandsWithoutLiftingOffAgainOnEveryPlant) {
+  // The FCS's collective at the contact rides on the sensor noise; lowered from there, it
+  // once lifted the helicopter off again by metres. And an ideal point-mass loop closed on
+  // a delayed velocity sensor fed back on itself.
+  for (const plant::PlantModel model : {plant::PlantModel::kRigid, plant::PlantModel::kPointMass,
+                                        plant::PlantModel::kPointMassLag}) {
+    for (int seed = 1; seed <= 8; ++seed) {
+      sim::SceneDef scene = LoadSceneNamed("nav-errors.toml");
+      scene.sim.model = model;
+      scene.navigation.seed = seed;
+      const sim::RunResult r = sim::RunScene(Model(), scene, {false, {}});
+      ASSERT_TRUE(r.touchdown) << seed;
+      EXPECT_EQ(r.status, sim::RunStatus::kLanded) << seed << ": " << r.reason;
+      EXPECT_LT(r.touchdown->max_bounce_m, 0.1) << seed;
+    }
   }
 }
 

@@ -32,15 +32,15 @@
   X(vx_air_mps)   /* velocity relative to the air */                                 \
   X(vz_air_mps)                                                                      \
   X(xn_m)         /* the nominal's range (= x_m on the range-indexed law) */         \
-  X(gear_load_N)  /* runway force on the gear (touchdown runs) */            \
-  X(wx_mps)       /* the wind at the aircraft, gusts and turbulence included */ \
-  X(wz_mps)       /*   (W_z positive down) */                                 \
-  X(gust_x_mps)   /* the part of it that is gusts and turbulence */          \
-  X(gust_z_mps)                                                              \
-  X(windsock_wx_mps) /* the steady W_x by the runway at 20 ft (6.1 m) */     \
-  X(x_nav_m)      /* what the navigation system measures of x, h, V_x, V_z */ \
-  X(h_nav_m)                                                                 \
-  X(vx_nav_mps)                                                              \
+  X(gear_load_N)  /* runway force on the gear (touchdown runs) */                    \
+  X(wx_mps)       /* the wind at the aircraft, gusts and turbulence included */      \
+  X(wz_mps)       /*   (W_z positive down) */                                        \
+  X(gust_x_mps)   /* the part of it that is gusts and turbulence */                  \
+  X(gust_z_mps)                                                                      \
+  X(windsock_wx_mps) /* the steady W_x at 20 ft (6.1 m) at x = 0 */                  \
+  X(x_nav_m)      /* what the navigation system measures of x, h, V_x, V_z */        \
+  X(h_nav_m)                                                                         \
+  X(vx_nav_mps)                                                                      \
   X(vz_nav_mps)
 // clang-format on
 

@@ -232,7 +232,7 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
         scene.initial.mass_factor, kRepresentableMassFraction * 100));
   }
   if (options.keep_log) r.log.reserve(static_cast<std::size_t>(scene.sim.max_time_s / dt * 0.25));
-  // The windsock by the runway threshold shows the steady wind at its height.
+  // The windsock by the runway (its wind taken at x = 0) shows the steady wind at its height.
   const double windsock_wx_mps = WindAt(scene.wind, 0, kWindsockHeight_m).wx_mps;
   LogRow now = MakeRow(sim, windsock_wx_mps),
          before = now;  // the rows of the last step's end and start
