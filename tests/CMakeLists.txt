@@ -25,6 +25,11 @@ add_test(NAME SceneRangeSweep
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_scene_ranges.sh" "$<TARGET_FILE:vtolsim>" 2)
 set_tests_properties(SceneRangeSweep PROPERTIES TIMEOUT 1200 LABELS sweep)
 
+# The moderate-turbulence approach flies and films (docs/RENDER.md).
+add_test(NAME TurbulenceApproachVideoRenders
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_turbulence_video.sh" "$<TARGET_FILE:vtolsim>")
+set_tests_properties(TurbulenceApproachVideoRenders PROPERTIES TIMEOUT 300 LABELS render)
+
 # No layer includes one above it (docs/ARCHITECTURE.md, "Layers").
 add_test(NAME LayersIncludeOnlyBelow
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.sh" "${CMAKE_SOURCE_DIR}")

@@ -107,7 +107,9 @@ TEST_P(TurbulenceSpectrum, MatchesTheAnalyticSpectrumOverTwoDecades) {
   for (const double v : y) sum += v;
   const double mean = sum / static_cast<double>(y.size());
   for (const double v : y) squares += (v - mean) * (v - mean);
-  EXPECT_NEAR(squares / static_cast<double>(y.size() - 1), kSigma * kSigma, 0.03 * kSigma * kSigma);
+  const double sample_variance = squares / static_cast<double>(y.size() - 1);
+  EXPECT_NEAR(sample_variance, kSigma * kSigma, 0.03 * kSigma * kSigma);
+  RecordProperty("variance_ratio", std::to_string(sample_variance / (kSigma * kSigma)));
 
   const std::vector<double> psd = Welch(y, n, c.dt_s);
   const double d_omega = 2 * M_PI / (static_cast<double>(n) * c.dt_s);
