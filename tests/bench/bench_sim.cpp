@@ -50,6 +50,24 @@ void BM_NominalApproach(benchmark::State& state) {
 }
 BENCHMARK(BM_NominalApproach)->Unit(benchmark::kMillisecond);
 
+// The approach to touchdown calm (the baseline of the same run), in moderate turbulence,
+// and on noisy navigation: what the disturbances cost a run, as the ratio of the first's
+// time to these.
+void BM_Landing(benchmark::State& state, const char* scene_file) {
+  const auto scene = Scene(scene_file);
+  long steps = 0;
+  for (auto _ : state) {
+    const auto r = vtol::sim::RunScene(Model(), scene, {false, {}});
+    steps = r.steps;
+    benchmark::DoNotOptimize(r.steps);
+  }
+  state.counters["steps"] = static_cast<double>(steps);  // the runs differ in length
+}
+BENCHMARK_CAPTURE(BM_Landing, calm, "landing.toml")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Landing, turbulence, "turbulence-moderate.toml")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Landing, navigation_errors, "nav-errors.toml")->Unit(benchmark::kMillisecond);
+
 // Three runs on one worker thread (wall time).
 void BM_Table4(benchmark::State& state) {
   std::vector<vtol::sim::SceneDef> scenes;
