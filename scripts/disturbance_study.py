@@ -58,7 +58,7 @@ def summary(rows):
         values = [float(r[column]) for r in rows if r.get(column, "") != "" and
                   (not landed_only or r["status"] == "landed")]
         out[column] = 3 * sd(values)
-    out["not landed %"] = 100.0 * (len(rows) - out["landed"]) / len(rows)
+    out["hard or crashed %"] = 100.0 * (out["hard-landing"] + out["crashed"]) / len(rows)
     return out
 
 
@@ -80,12 +80,15 @@ def main():
         runs.append((name, [(v, summary(r)) for v, r in
                             groups(os.path.join(directory, "cases.csv"), args.key)]))
     # The table.
-    header = ["model", args.key, "kt", "n"] + OUTCOMES + [f"3σ {label.replace('{', '').replace('}', '')}" for _, label, _ in COLUMNS]
+    # W20 is shown in knots, as MIL-F-8785C gives it; any other key as it is.
+    knots = args.key == "turbulence.w20_mps"
+    shown = (lambda v: v * KT_PER_MPS) if knots else (lambda v: v)
+    header = ["model", args.key] + (["kt"] if knots else []) + ["n"] + OUTCOMES + [f"3σ {label.replace('{', '').replace('}', '')}" for _, label, _ in COLUMNS]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     for name, rows in runs:
         for v, s in rows:
-            cells = [name, f"{v:g}", f"{v * KT_PER_MPS:.0f}", str(s["n"])]
+            cells = [name, f"{v:g}"] + ([f"{shown(v):.0f}"] if knots else []) + [str(s["n"])]
             cells += [str(s[o]) for o in OUTCOMES]
             cells += [f"{s[c]:.3f}" for c, _, _ in COLUMNS]
             print("| " + " | ".join(cells) + " |")
@@ -97,18 +100,19 @@ def main():
             path = os.path.join(tmp, f"run{i}.dat")
             with open(path, "w") as f:
                 for v, s in rows:
-                    f.write(" ".join([f"{v * KT_PER_MPS:.6g}"] +
+                    f.write(" ".join([f"{shown(v):.9g}"] +
                                      [f"{s[c]:.9g}" for c, _, _ in COLUMNS] +
-                                     [f"{s['not landed %']:.9g}"]) + "\n")
+                                     [f"{s['hard or crashed %']:.9g}"]) + "\n")
             data.append((name, path))
         for terminal, suffix in (("pngcairo size 1200,800 font 'DejaVu Sans,11'", "png"),
                                  ("svg size 1200,800 font 'DejaVu Sans,11' dynamic", "svg")):
             script = [f"set terminal {terminal}",
                       f"set output '{os.path.join(args.out, args.name + '.' + suffix)}'",
                       f"set multiplot layout 2,3 title '{args.title}'",
-                      "set grid", "set key top left", "set xlabel 'W_{20} [kt]'",
-                      "set xrange [10:50]", "set xtics (15, 30, 45)", "set yrange [0:*]",
-                      "set style line 1"]
+                      "set grid", "set key top left", "set yrange [0:*]", "set offsets graph 0.1, graph 0.1, 0, 0",
+                      "set xlabel " + ("'W_{20} [kt]'" if knots else f"'{args.key}'")]
+            if knots:
+                script.append("set xtics (15, 30, 45)")
             titles = [f"3σ {label}" for _, label, _ in COLUMNS]
             titles.append("hard landings and crashes [% of cases]")
             for k, title in enumerate(titles):

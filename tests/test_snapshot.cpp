@@ -35,6 +35,12 @@ std::vector<double> StateValues(const sim::SimState& s) {
                        w.collective_lowering_cm_per_s, w.derotation_radps});
   }
   v.insert(v.end(), {s.mass_kg, s.fuel_burned_kg});
+  v.insert(v.end(), s.turbulence.u.begin(), s.turbulence.u.end());
+  v.insert(v.end(), s.turbulence.w.begin(), s.turbulence.w.end());
+  v.insert(v.end(), {s.turbulence.gust.wx_mps, s.turbulence.gust.wz_mps});
+  v.insert(v.end(), s.navigation.drift.begin(), s.navigation.drift.end());
+  v.insert(v.end(), s.navigation.error.begin(), s.navigation.error.end());
+  for (const sim::NavAxes& m : s.navigation.recent) v.insert(v.end(), m.begin(), m.end());
   return v;
 }
 
@@ -71,7 +77,15 @@ std::vector<double> SignalValues(const sim::StepSignals& s) {
           s.loads.force_N.z,
           s.loads.moment_Nm,
           s.loads.lookup.trim.fuel_flow_kgps,
-          s.loads.lookup.outside ? 1.0 : 0.0};
+          s.loads.lookup.outside ? 1.0 : 0.0,
+          s.gust.wx_mps,
+          s.gust.wz_mps,
+          s.sensed.x_m,
+          s.sensed.z_m,
+          s.sensed.vx_mps,
+          s.sensed.vz_mps,
+          s.velocity_error_mps.x,
+          s.velocity_error_mps.z};
 }
 
 // One value per step: the state and the signals, as bits.
@@ -180,6 +194,16 @@ TEST(Snapshot, OneBitChangedInTheRestoredStateIsSeen) {
   // ... and it does not stay in that bit: the runs part.
   ASSERT_EQ(r.restored.size() + r.snapshot_step, r.uninterrupted.size());
   EXPECT_NE(r.restored.back(), r.uninterrupted.back());
+}
+
+TEST(Snapshot, TurbulenceAndNavigationErrorsResumeBitForBit) {
+  // The gust filters and the navigation system's drift and recent measurements are state.
+  for (const char* name : {"turbulence-moderate.toml", "nav-errors.toml"}) {
+    sim::SceneDef scene = LoadSceneNamed(name);
+    const Resumed r = FlyAndResume(scene, 150.3, 200);
+    EXPECT_GT(r.restored.size(), 4000u) << name;
+    EXPECT_EQ(FirstDifference(r), -1) << name;
+  }
 }
 
 }  // namespace

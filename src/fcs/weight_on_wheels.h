@@ -22,6 +22,12 @@ struct WeightOnWheels {
   double derotation_radps = 0.035;  // 2 deg/s
 };
 
+// The collective lowered at its steady rate from the contact's to its stop.
+inline double LoweredCollective(const ControlLimits& limits, const WeightOnWheels& w, double t_s) {
+  return std::max(limits.dc_min_cm,
+                  w.contact_dc_cm - w.collective_lowering_cm_per_s * (t_s - w.contact_t_s));
+}
+
 inline FcsOutput WeightOnWheelsControls(const FcsGains& g, const ControlLimits& limits,
                                         const WeightOnWheels& w, double t_s, double theta_rad,
                                         double q_radps) {
@@ -32,8 +38,7 @@ inline FcsOutput WeightOnWheelsControls(const FcsGains& g, const ControlLimits& 
   out.theta_error_rad = theta_c_rad - theta_rad - g.t_q_s * q_radps;
   out.de_unsaturated_cm = w.contact_de_cm + g.k_theta_cm_per_rad * out.theta_error_rad;
   out.de_cm = std::clamp(out.de_unsaturated_cm, limits.de_min_cm, limits.de_max_cm);
-  out.dc_cm = out.dc_unsaturated_cm =
-      std::max(limits.dc_min_cm, w.contact_dc_cm - w.collective_lowering_cm_per_s * since_s);
+  out.dc_cm = out.dc_unsaturated_cm = LoweredCollective(limits, w, t_s);
   return out;  // rate = 0: the integrators hold
 }
 
@@ -42,8 +47,7 @@ inline FcsOutput WeightOnWheelsControls(const FcsGains& g, const ControlLimits& 
 inline double CollectiveLeft(const ControlLimits& limits, const WeightOnWheels& w, double t_s) {
   const double travel_cm = w.contact_dc_cm - limits.dc_min_cm;
   if (!(travel_cm > 0)) return 0;
-  const double lowered_cm = w.collective_lowering_cm_per_s * (t_s - w.contact_t_s);
-  return std::clamp(1 - lowered_cm / travel_cm, 0.0, 1.0);
+  return (LoweredCollective(limits, w, t_s) - limits.dc_min_cm) / travel_cm;
 }
 
 }  // namespace vtol::fcs

@@ -36,17 +36,7 @@ class TableReader {
     Describe(key, fallback, range);
     const toml::node* n = Take(key);
     if (!n) return fallback;
-    double v = 0;
-    if (auto i = n->as_integer()) {
-      v = static_cast<double>(i->get());
-    } else if (auto f = n->as_floating_point()) {
-      v = f->get();
-    } else {
-      Fail(*n, key, "must be a number");
-    }
-    if (!std::isfinite(v)) Fail(*n, key, "must be finite");
-    if (!range.Contains(v)) Fail(*n, key, "must lie in " + range.Text());
-    return v;
+    return NumberAt(*n, key, range, "must be a number", "must be finite", "must lie in ");
   }
 
   std::optional<double> OptionalNumber(const std::string& key,
@@ -100,24 +90,16 @@ class TableReader {
   bool Has(const std::string& key) const { return table_.contains(key); }
 
   // A list of numbers, `[1, 2.5]`, as rows of one; or a list of such lists, `[[1, 2], [3, 4]]`,
-  // a row each. Empty if absent.
-  std::vector<std::vector<double>> NumberRows(const std::string& key) {
+  // a row each; every number in `range`. Empty if absent.
+  std::vector<std::vector<double>> NumberRows(const std::string& key, const Range& range) {
     const toml::node* n = Take(key);
     std::vector<std::vector<double>> rows;
     if (!n) return rows;
     const toml::array* a = n->as_array();
     if (!a) Fail(*n, key, "must be a list of numbers, [a, b, ...]");
     const auto number = [&](const toml::node& e) {
-      double v = 0;
-      if (auto i = e.as_integer()) {
-        v = static_cast<double>(i->get());
-      } else if (auto f = e.as_floating_point()) {
-        v = f->get();
-      } else {
-        Fail(e, key, "must hold numbers only");
-      }
-      if (!std::isfinite(v)) Fail(e, key, "must hold finite numbers");
-      return v;
+      return NumberAt(e, key, range, "must hold numbers only", "must hold finite numbers",
+                      "must hold numbers in ");
     };
     if (!a->empty() && a->front().is_array()) {
       for (const toml::node& row : *a) {
@@ -181,6 +163,22 @@ class TableReader {
   }
 
  private:
+  // The number at n, checked: the reasons name what is wrong.
+  double NumberAt(const toml::node& n, const std::string& key, const Range& range,
+                  const char* not_number, const char* not_finite, const char* outside) const {
+    double v = 0;
+    if (auto i = n.as_integer()) {
+      v = static_cast<double>(i->get());
+    } else if (auto f = n.as_floating_point()) {
+      v = f->get();
+    } else {
+      Fail(n, key, not_number);
+    }
+    if (!std::isfinite(v)) Fail(n, key, not_finite);
+    if (!range.Contains(v)) Fail(n, key, outside + range.Text());
+    return v;
+  }
+
   const toml::node* Take(const std::string& key) {
     used_.insert(key);
     return table_.get(key);
@@ -276,16 +274,21 @@ void ReadNumbers(TableReader& table, std::string_view section, sim::SceneDef& d)
   }
 }
 
+// One of the names TableReader::Choice has checked.
 sim::TurbulenceIntensity ParseIntensity(std::string_view text) {
   if (text == "light") return sim::TurbulenceIntensity::kLight;
   if (text == "moderate") return sim::TurbulenceIntensity::kModerate;
-  return sim::TurbulenceIntensity::kSevere;
+  if (text == "severe") return sim::TurbulenceIntensity::kSevere;
+  throw InputError("turbulence intensity must be \"light\", \"moderate\" or \"severe\"");
 }
 
 // [wind]'s profile_h_m, profile_x_m, profile_wx_mps and profile_wz_mps (sim/wind.h).
 void ReadProfile(TableReader& wind, sim::WindProfile& p) {
-  const auto h = wind.NumberRows("profile_h_m"), x = wind.NumberRows("profile_x_m");
-  const auto wx = wind.NumberRows("profile_wx_mps"), wz = wind.NumberRows("profile_wz_mps");
+  // The ranges of wx_mps and wz_mps for the winds; the approach's for the breakpoints.
+  const auto h = wind.NumberRows("profile_h_m", {-1e3, 1e5});
+  const auto x = wind.NumberRows("profile_x_m", {-1e5, 1e5});
+  const auto wx = wind.NumberRows("profile_wx_mps", {-40, 40});
+  const auto wz = wind.NumberRows("profile_wz_mps", {-20, 20});
   if (h.empty() && x.empty() && wx.empty() && wz.empty()) return;
   if (h.empty()) {
     wind.FailKey(!wx.empty()   ? "profile_wx_mps"
@@ -326,11 +329,11 @@ void ReadProfile(TableReader& wind, sim::WindProfile& p) {
 
 // One [[gust]]: axis, start_x_m with length_m or start_t_s with duration_s, amplitude_mps.
 sim::DiscreteGust ReadGust(TableReader& t) {
-  const auto number = [&](const char* key) -> std::optional<double> {
-    for (const GustNumber& g : GustNumbers()) {
-      if (g.key == key) return t.OptionalNumber(key, g.range);
-    }
-    return std::nullopt;
+  const auto number = [&](std::string_view key) {
+    const auto& keys = GustNumbers();
+    const auto g =
+        std::find_if(keys.begin(), keys.end(), [&](const GustNumber& k) { return k.key == key; });
+    return t.OptionalNumber(std::string(key), g->range);
   };
   sim::DiscreteGust g;
   g.axis = t.Choice("axis", "x", {"x", "z"}) == "z" ? sim::DiscreteGust::Axis::kZ

@@ -26,15 +26,19 @@ NavAxes TruthOf(const plant::Kinematics& k) {
   return {k.x_m, -k.z_m, k.vx_mps, k.vz_mps};
 }
 
-// The measurement taken at `step` with the drift of that step.
-NavAxes Measure(const NavigationDef& def, const NavAxes& drift, std::int64_t step, double dt_s,
-                const plant::Kinematics& truth) {
+// The error of the measurement taken at `step`, with the drift of that step.
+NavAxes ErrorAt(const NavigationDef& def, const NavAxes& drift, std::int64_t step, double dt_s) {
   const std::array<double, 4> noise = Normals(def, step / NoiseHoldSteps(def, dt_s), kNoiseDraws);
   const auto axes = Axes(def);
-  NavAxes m = TruthOf(truth);
+  NavAxes e{};
   for (std::size_t i = 0; i < 4; ++i)
-    m[i] += axes[i]->bias + drift[i] + axes[i]->noise_sd * noise[i];
-  return m;
+    e[i] = axes[i]->bias + drift[i] + axes[i]->noise_sd * noise[i];
+  return e;
+}
+
+NavAxes Measured(const NavAxes& error, const plant::Kinematics& truth) {
+  const NavAxes t = TruthOf(truth);
+  return {t[0] + error[0], t[1] + error[1], t[2] + error[2], t[3] + error[3]};
 }
 
 }  // namespace
@@ -51,7 +55,11 @@ std::int64_t DelaySteps(const NavigationDef& def, double dt_s) {
 }
 
 std::int64_t NoiseHoldSteps(const NavigationDef& def, double dt_s) {
-  return std::max<std::int64_t>(1, std::llround(1 / (def.noise_hz * dt_s)));
+  // Held in double until it is known to fit: a rate of one sample a run or less is one.
+  const double steps = std::round(1 / (def.noise_hz * dt_s));
+  return steps < 1      ? 1
+         : steps > 1e15 ? static_cast<std::int64_t>(1e15)
+                        : static_cast<std::int64_t>(steps);
 }
 
 NavigationState StartNavigation(const NavigationDef& def, const plant::Kinematics& truth,
@@ -60,8 +68,8 @@ NavigationState StartNavigation(const NavigationDef& def, const plant::Kinematic
   const std::array<double, 4> n = Normals(def, 0, kDriftDraws);
   const auto axes = Axes(def);
   for (std::size_t i = 0; i < 4; ++i) s.drift[i] = axes[i]->drift_sd * n[i];
-  s.recent.assign(static_cast<std::size_t>(DelaySteps(def, dt_s) + 1),
-                  Measure(def, s.drift, 0, dt_s, truth));
+  s.error = ErrorAt(def, s.drift, 0, dt_s);
+  s.recent.assign(static_cast<std::size_t>(DelaySteps(def, dt_s) + 1), Measured(s.error, truth));
   return s;
 }
 
@@ -76,14 +84,8 @@ void AdvanceNavigation(const NavigationDef& def, std::int64_t step, const plant:
     const double phi = std::exp(-dt_s / axes[i]->drift_tau_s);
     state.drift[i] = phi * state.drift[i] + axes[i]->drift_sd * std::sqrt(1 - phi * phi) * n[i];
   }
-  state.recent[static_cast<std::size_t>(step) % state.recent.size()] =
-      Measure(def, state.drift, step, dt_s, truth);
-}
-
-NavAxes ErrorNow(const NavigationState& state, std::int64_t step, const plant::Kinematics& truth) {
-  const NavAxes& m = state.recent[static_cast<std::size_t>(step) % state.recent.size()];
-  const NavAxes t = TruthOf(truth);
-  return {m[0] - t[0], m[1] - t[1], m[2] - t[2], m[3] - t[3]};
+  state.error = ErrorAt(def, state.drift, step, dt_s);
+  state.recent[static_cast<std::size_t>(step) % state.recent.size()] = Measured(state.error, truth);
 }
 
 plant::Kinematics Sensed(const NavigationState& state, std::int64_t step,

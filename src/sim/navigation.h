@@ -35,11 +35,13 @@ using NavAxes = std::array<double, 4>;
 
 struct NavigationState {
   NavAxes drift{};
+  NavAxes error{};  // of the measurement taken at this step: bias + drift + noise
   // The last delay-steps + 1 measurements, measurement k at k % size().
   std::vector<NavAxes> recent;
 };
 
-// Steps of the delay (delay_s / dt, rounded) and of each white-noise sample (at least one).
+// Steps of the delay (delay_s / dt, rounded) and of each white-noise sample (1 / (noise_hz
+// dt), rounded, at least one).
 std::int64_t DelaySteps(const NavigationDef& def, double dt_s);
 std::int64_t NoiseHoldSteps(const NavigationDef& def, double dt_s);
 
@@ -51,10 +53,6 @@ NavigationState StartNavigation(const NavigationDef& def, const plant::Kinematic
 // noise), and the measurement of the truth at this step recorded.
 void AdvanceNavigation(const NavigationDef& def, std::int64_t step, const plant::Kinematics& truth,
                        double dt_s, NavigationState& state);
-
-// The error of the measurement taken at step `step` (the measurement minus the truth then),
-// as it is before the delay.
-NavAxes ErrorNow(const NavigationState& state, std::int64_t step, const plant::Kinematics& truth);
 
 // What the laws see at step `step`: the truth with x, z, V_x and V_z replaced by the
 // measurement taken delay-steps before.

@@ -67,11 +67,14 @@ SimState MakeInitialState(const SimModel& model, const SceneDef& scene,
   kin.theta_rad = trim.theta_o_rad;
   kin.q_radps = 0;
   state.plant = plant.Start(kin);
-  state.fcs = fcs::TrimFcsState(model.gains, trim, kin.z_m);
-  state.mass_kg = model.vehicle.mass_kg * scene.initial.mass_factor;
+  // The FCS is trimmed on the altitude it will fly on: the measured one.
+  double sensed_z_m = kin.z_m;
   if (scene.navigation.On()) {
     state.navigation = StartNavigation(scene.navigation, kin, scene.sim.dt_s);
+    sensed_z_m = Sensed(state.navigation, 0, kin).z_m;
   }
+  state.fcs = fcs::TrimFcsState(model.gains, trim, sensed_z_m);
+  state.mass_kg = model.vehicle.mass_kg * scene.initial.mass_factor;
   return state;
 }
 
@@ -87,8 +90,7 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
   s.sensed = kin;
   if (scene.navigation.On()) {
     s.sensed = Sensed(state.navigation, state.steps, kin);
-    const NavAxes e = ErrorNow(state.navigation, state.steps, kin);
-    s.velocity_error_mps = {e[2], e[3]};
+    s.velocity_error_mps = {state.navigation.error[2], state.navigation.error[3]};
   }
   const Wind steady = WindAt(scene.wind, kin.x_m, -kin.z_m);
   s.gust = GustAt(scene, state, state.t_s, kin.x_m);

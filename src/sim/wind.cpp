@@ -13,7 +13,7 @@ struct Bracket {
 };
 
 Bracket BracketOf(const std::vector<double>& breaks, double v) {
-  if (breaks.size() < 2 || v <= breaks.front()) return {0, 0};
+  if (breaks.size() < 2 || !(v > breaks.front())) return {0, 0};  // NaN too
   if (v >= breaks.back()) return {breaks.size() - 2, 1};
   const auto upper = std::upper_bound(breaks.begin(), breaks.end(), v);
   const auto i = static_cast<std::size_t>(upper - breaks.begin()) - 1;
