@@ -19,7 +19,7 @@ namespace vtol::test {
 namespace {
 
 // tests/data/table4_terminal_errors.csv: each Table 4 scene's terminal errors as vtolsim
-// flew them before the disturbances existed, to the last digit.
+// flew them before the disturbances existed (commit fbd2c6a), in 17 significant digits.
 struct Terminal {
   std::string scene;
   double dh_m, dvx_mps, dvz_mps;
