@@ -4,6 +4,7 @@
 // the ones `run` drew.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -66,6 +67,11 @@ TEST(Provenance, TheResolvedSceneReadsBackAsItself) {
   scene.turbulence.w20_mps = 0.1 / 7;
   scene.turbulence.sigma_u_mps = scene.turbulence.sigma_w_mps = 1.5;
   scene.turbulence.scale_u_m = scene.turbulence.scale_w_m = 300;
+  // A nominal of its own, with the glide as an angle: the synthesized schedule flies it.
+  scene.glide_path_deg = 6;
+  scene.nominal.glide_vz_mps = scene.nominal.cruise_vx_mps * std::tan(6 * M_PI / 180);
+  scene.guidance.schedule = sim::SceneDef::Guidance::Schedule::kSynthesized;
+  scene.sim.stop_x_m = -710;
   scene.wind.profile = {{0, 100, 250}, {-3000, 0}, {1, 2, 3, 4, 5, 6.5}, {0, 0, 0, 0.1, 0.2, 0.3}};
   scene.gusts = {{sim::DiscreteGust::Axis::kZ, sim::DiscreteGust::Start::kRange, -2000, 120, 3},
                  {sim::DiscreteGust::Axis::kX, sim::DiscreteGust::Start::kTime, 30, 4.5, -2}};
@@ -80,8 +86,10 @@ TEST(Provenance, TheResolvedSceneReadsBackAsItself) {
   EXPECT_EQ(back.gusts[1].length, 4.5);
   EXPECT_EQ(back.turbulence.w20_mps, scene.turbulence.w20_mps);
   EXPECT_EQ(io::FormatResolvedScene(back, Model().weights), text);
-  // Every numeric key the reader knows is written (a gust's, in its [[gust]]).
+  // Every numeric key the reader knows is written (a gust's, in its [[gust]]; the glide
+  // as the angle it was given as).
   for (const io::SceneKey& key : io::SceneKeys()) {
+    if (key.name == "nominal.glide_vz_mps") continue;
     const std::string name = key.name.substr(key.name.rfind('.') + 1);
     EXPECT_NE(text.find("\n" + name + " = "), std::string::npos) << key.name;
   }

@@ -47,6 +47,14 @@ void Require(bool ok, const std::string& what) {
 
 }  // namespace
 
+bool IsReportApproach(const NominalParams& p) {
+  const NominalParams r;
+  return p.start_x_m == r.start_x_m && p.start_h_m == r.start_h_m &&
+         p.cruise_vx_mps == r.cruise_vx_mps && p.transition_start_x_m == r.transition_start_x_m &&
+         p.transition_end_x_m == r.transition_end_x_m && p.glide_vz_mps == r.glide_vz_mps &&
+         p.flare_start_h_m == r.flare_start_h_m;
+}
+
 NominalTrajectory::NominalTrajectory(const NominalParams& p) : params_(p) {
   const double v = p.cruise_vx_mps;
   Require(v > 0 && p.hold_vx_mps > 0 && p.hold_vx_mps < v, "speeds must satisfy 0 < hold < cruise");

@@ -28,6 +28,11 @@ struct NominalParams {
   double descent_onset_accel_mps2 = 0.1;  // our choice: from hover to the descent rate
 };
 
+// Whether the approach part of `p` (start, cruise, transition, glide, flare start: what
+// TR-64's Table 3 was computed along) is the report's. The terminal phases' parameters
+// (flare end, hold, hover, descent) do not enter it.
+bool IsReportApproach(const NominalParams& p);
+
 // One constant-acceleration piece: the state at its start, and its accelerations.
 struct NominalPhase {
   const char* name = "";  // a string literal: logs keep it beyond the trajectory's life
@@ -61,6 +66,8 @@ class NominalTrajectory {
   int PhaseAtRange(double x_m) const;
   // Index of the first phase named `name`; throws std::out_of_range if none.
   int PhaseIndex(const std::string& name) const;
+  // The range where the flare starts (start-flare, where TR-64 takes the terminal errors).
+  double FlareStartX() const { return phases_[static_cast<std::size_t>(PhaseIndex("flare"))].x0_m; }
 
  private:
   NominalParams params_;

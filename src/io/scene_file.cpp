@@ -10,6 +10,7 @@
 
 #include "base/checked_file.h"
 #include "base/input_error.h"
+#include "guidance/nominal_trajectory.h"
 #include "io/scene_schema.h"
 
 namespace vtol::io {
@@ -421,6 +422,25 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
   TableReader nom(top.Table("nominal"), file, "nominal.", keys, origins);
   ReadNumbers(nom, "nominal", d);
   nom.RejectUnknownKeys();
+  if (d.glide_path_deg) {
+    if (nom.Has("glide_vz_mps")) {
+      nom.FailKey("glide_path_deg", "and 'nominal.glide_vz_mps' both give the glide: give one");
+    }
+    d.nominal.glide_vz_mps = d.nominal.cruise_vx_mps * std::tan(*d.glide_path_deg * M_PI / 180);
+    for (const SceneNumber& k : SceneNumbers()) {
+      if (k.Name() != "nominal.glide_vz_mps" || k.range.Contains(d.nominal.glide_vz_mps)) continue;
+      nom.FailKey("glide_path_deg",
+                  fmt::format("gives a descent of {:.3g} m/s at cruise_vx_mps = {} m/s, and "
+                              "glide_vz_mps must lie in {}",
+                              d.nominal.glide_vz_mps, d.nominal.cruise_vx_mps, k.range.Text()));
+    }
+  }
+  // A nominal of its own flies the guidance synthesized along it (Riccati eq. 14), unless
+  // the file asks for a schedule; Table 3 belongs to the report's approach alone.
+  const bool report_approach = guidance::IsReportApproach(d.nominal);
+  if (!guid.Has("schedule") && !report_approach) {
+    d.guidance.schedule = sim::SceneDef::Guidance::Schedule::kSynthesized;
+  }
 
   TableReader simt(top.Table("sim"), file, "sim.", keys, origins);
   d.sim.stop =
@@ -431,6 +451,14 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
       simt.Choice("model", ToString(d.sim.model), {"rigid", "point-mass", "point-mass-lag"}));
   ReadNumbers(simt, "sim", d);
   simt.RejectUnknownKeys();
+  // The terminal errors are taken where the flare starts: the nominal's own start-flare.
+  if (!simt.Has("stop_x_m") && !report_approach) {
+    try {
+      d.sim.stop_x_m = guidance::NominalTrajectory(d.nominal).FlareStartX();
+    } catch (const InputError&) {
+      // No path: FindConsistencyProblem says so, naming the keys.
+    }
+  }
 
   // Each value is in its range; together they may still not be flyable. Name the keys at
   // fault that this file (or a --set) set, at the first one's line (or setting).

@@ -7,7 +7,13 @@
 //   [guidance] schedule = "table3" | "synthesized", dz_f_m, dz_0_m, dvxc_0_mps, dvzc_0_mps,
 //             terminal_dx_0_m, terminal_dvx_0_mps, terminal_dx_f_m, (and dz/dvz likewise),
 //             vxc_min_mps, vxc_max_mps, vzc_min_mps, vzc_max_mps
-//   [nominal] hold_s, hover_s, descent_vz_mps, flare_end_h_m
+//   [wind] profile_h_m, profile_x_m, profile_wx_mps, profile_wz_mps; [[gust]] axis, start_x_m
+//             with length_m or start_t_s with duration_s, amplitude_mps
+//   [turbulence] model, intensity, w20_mps, sigma_u/w_mps, scale_u/w_m, seed, min_speed_mps
+//   [navigation] x/h/vx/vz _bias, _noise, _drift, _drift_tau_s; noise_hz, delay_s, seed
+//   [nominal] start_x_m, start_h_m, cruise_vx_mps, transition_start_x_m, transition_end_x_m,
+//             glide_vz_mps or glide_path_deg, flare_start_h_m, hold_vx_mps, hold_s,
+//             hover_s, descent_vz_mps, flare_end_h_m
 //   [sim]     stop = "start-flare" | "touchdown", model = "rigid" | "point-mass" |
 //   "point-mass-lag", lag_time_constant_s,
 //             dt_s, stop_x_m, max_time_s

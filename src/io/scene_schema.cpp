@@ -111,16 +111,30 @@ const std::vector<SceneNumber>& SceneNumbers() {
        [](S& d) { return &d.guidance.command_limits.vzc_min_mps; }},
       {"guidance", "vzc_max_mps", Closed(0.5, 40),
        [](S& d) { return &d.guidance.command_limits.vzc_max_mps; }},
+      {"nominal", "start_x_m", Closed(-20000, -1000), [](S& d) { return &d.nominal.start_x_m; }},
+      {"nominal", "start_h_m", Closed(20, 1000), [](S& d) { return &d.nominal.start_h_m; }},
+      {"nominal", "cruise_vx_mps", Closed(5, 70), [](S& d) { return &d.nominal.cruise_vx_mps; }},
+      {"nominal", "transition_start_x_m", Closed(-20000, -500),
+       [](S& d) { return &d.nominal.transition_start_x_m; }},
+      {"nominal", "transition_end_x_m", Closed(-20000, -300),
+       [](S& d) { return &d.nominal.transition_end_x_m; }},
+      {"nominal", "glide_vz_mps", OpenClosed(0, 7.62),
+       [](S& d) { return &d.nominal.glide_vz_mps; }},
+      {"nominal", "glide_path_deg", OpenClosed(0, 20), nullptr,
+       [](S& d) { return &d.glide_path_deg; }},
+      {"nominal", "flare_start_h_m", OpenClosed(2, 300),
+       [](S& d) { return &d.nominal.flare_start_h_m; }},
+      {"nominal", "hold_vx_mps", Closed(1, 20), [](S& d) { return &d.nominal.hold_vx_mps; }},
       {"nominal", "hold_s", Closed(0, 60), [](S& d) { return &d.nominal.hold_s; }},
       {"nominal", "hover_s", Closed(0, 600), [](S& d) { return &d.nominal.hover_s; }},
       {"nominal", "descent_vz_mps", Closed(0.05, 1.2),
        [](S& d) { return &d.nominal.descent_vz_mps; }},
-      {"nominal", "flare_end_h_m", OpenClosed(1, 29),
+      {"nominal", "flare_end_h_m", OpenClosed(1, 299),
        [](S& d) { return &d.nominal.flare_end_h_m; }},
       {"sim", "lag_time_constant_s", OpenClosed(0, 10),
        [](S& d) { return &d.sim.lag_time_constant_s; }},
       {"sim", "dt_s", OpenClosed(0, 0.1), [](S& d) { return &d.sim.dt_s; }},
-      {"sim", "stop_x_m", Closed(-3400, -600), [](S& d) { return &d.sim.stop_x_m; }},
+      {"sim", "stop_x_m", Closed(-20000, -100), [](S& d) { return &d.sim.stop_x_m; }},
       {"sim", "max_time_s", OpenClosed(0, 3600), [](S& d) { return &d.sim.max_time_s; }},
   };
   return keys;
@@ -163,13 +177,40 @@ bool IsNumericSceneKey(std::string_view name) {
 }
 
 std::optional<SceneProblem> FindConsistencyProblem(const sim::SceneDef& scene) {
+  std::vector<std::string> nominal_keys;
+  for (const SceneNumber& k : SceneNumbers()) {
+    if (k.section == "nominal") nominal_keys.push_back(k.Name());
+  }
+  std::optional<guidance::NominalTrajectory> nominal;
   try {
-    guidance::NominalTrajectory check(scene.nominal);
+    nominal.emplace(scene.nominal);
   } catch (const InputError& e) {
     // Each value is in range, but together they admit no path.
+    return SceneProblem{nominal_keys, e.what()};
+  }
+  const guidance::NominalParams& p = scene.nominal;
+  if (scene.glide_path_deg &&
+      std::abs(p.glide_vz_mps - p.cruise_vx_mps * std::tan(*scene.glide_path_deg * M_PI / 180)) >
+          1e-9 * p.glide_vz_mps) {
+    return SceneProblem{{"nominal.glide_path_deg", "nominal.glide_vz_mps"},
+                        "give the glide path as an angle or as a descent rate, not both"};
+  }
+  if (scene.guidance.schedule == sim::SceneDef::Guidance::Schedule::kTable3 &&
+      !guidance::IsReportApproach(p)) {
     return SceneProblem{
-        {"nominal.hold_s", "nominal.hover_s", "nominal.descent_vz_mps", "nominal.flare_end_h_m"},
-        e.what()};
+        {"guidance.schedule", "nominal.start_x_m", "nominal.start_h_m", "nominal.cruise_vx_mps",
+         "nominal.transition_start_x_m", "nominal.transition_end_x_m", "nominal.glide_vz_mps",
+         "nominal.glide_path_deg", "nominal.flare_start_h_m"},
+        "TR-64's Table 3 was computed along the report's approach, not this one: "
+        "leave out guidance.schedule (a nominal of its own flies the synthesized "
+        "schedule) or set it to \"synthesized\""};
+  }
+  const double flare_x = nominal->FlareStartX();
+  if (!(scene.sim.stop_x_m > p.start_x_m && scene.sim.stop_x_m <= flare_x)) {
+    return SceneProblem{{"sim.stop_x_m", "nominal.start_x_m"},
+                        fmt::format("stop_x_m = {} m must lie after the nominal's start ({} m) "
+                                    "and no later than its flare start ({:.1f} m)",
+                                    scene.sim.stop_x_m, p.start_x_m, flare_x)};
   }
   const sim::TurbulenceDef& t = scene.turbulence;
   if (t.intensity && t.w20_mps) {

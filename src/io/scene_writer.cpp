@@ -66,6 +66,8 @@ class TomlSection {
 TomlSection Numbers(TomlSection section, std::string_view name, const sim::SceneDef& d) {
   for (const SceneNumber& k : SceneNumbers()) {
     if (k.section != name) continue;
+    // A glide given as an angle is written as the angle (the reader derives the rate).
+    if (k.Name() == "nominal.glide_vz_mps" && d.glide_path_deg) continue;
     if (const std::optional<double> v = k.Get(d)) section.Add(std::string(k.key), *v);
   }
   return section;

@@ -67,6 +67,9 @@ struct SceneDef {
   } guidance;
 
   guidance::NominalParams nominal;  // Figure 5's path (synthesized schedule, terminal phases)
+  // [nominal] glide_path_deg: the glide as a flight-path angle, in place of glide_vz_mps
+  // (which the reader then sets to cruise_vx_mps tan(angle)).
+  std::optional<double> glide_path_deg;
 
   struct Sim {
     enum class Stop { kStartFlare, kTouchdown } stop = Stop::kStartFlare;
