@@ -83,6 +83,38 @@ TEST(Riccati, MatchesTheClosedFormWhenEnRouteErrorsAreFree) {
   EXPECT_LT(worst, 1e-6);
 }
 
+TEST(Riccati, MatchesTheClosedFormAlongAnApproachOfItsOwn) {
+  // The same independent check along a 35-knot approach and a 6-degree glide: the gains a
+  // scene with its own nominal flies (scene_file: the synthesized schedule by default).
+  guidance::NominalParams slow, steep;
+  slow.cruise_vx_mps = 18;
+  steep.glide_vz_mps = 25 * std::tan(6 * M_PI / 180);
+  const guidance::SynthesisWeights w = Model().weights;
+  for (const guidance::NominalParams& p : {slow, steep}) {
+    const NominalTrajectory n(p);
+    const double xi = p.start_x_m, xf = n.FlareStartX(), span = xf - xi;
+    const auto gains = guidance::SynthesizeRangeGains(n, w, xi, xf, 1.0);
+    double worst = 0;
+    for (double frac : {0.0, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 0.99}) {
+      // The samples lie 1 m apart; check the one nearest this fraction of the way, where
+      // it lies.
+      const auto& g = gains[static_cast<std::size_t>(
+          std::lround(frac * static_cast<double>(gains.size() - 1)))];
+      const double x = g.x_m;
+      const int m = static_cast<int>(std::lround((xf - x) / 0.05));
+      const double h = (xf - x) / m;
+      double integral = Gbg(n, w, span, x) + Gbg(n, w, span, xf);
+      for (int k = 1; k < m; ++k) integral += (k % 2 ? 4 : 2) * Gbg(n, w, span, x + k * h);
+      integral *= h / 3;
+      const double s_f = 1 / (w.dz_f_m * w.dz_f_m);  // eq. (9)
+      const double expected = 1 / (1 / s_f + integral);
+      worst = std::max(worst, std::abs(g.s - expected) / expected);
+    }
+    EXPECT_LT(worst, 1e-4) << p.cruise_vx_mps << " m/s, glide " << p.glide_vz_mps << " m/s";
+    RecordProperty(p.cruise_vx_mps < 25 ? "worst_35kt" : "worst_6deg", std::to_string(worst));
+  }
+}
+
 TEST(Riccati, GainsOnTheGlideSlopeMatchTheirAnalyticValues) {
   // On the glide (V_xcn = 25, V_zcn = 2.5 m/s, constant) the closed form is explicit:
   // C_Vz = span dVzc0^2 / (V_x (1/S_f + q (x_f - x))), C_Vx = -(V_z / V_x) (dVxc0/dVzc0)^2 C_Vz.
