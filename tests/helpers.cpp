@@ -64,6 +64,10 @@ TempDir::~TempDir() {
   std::filesystem::remove_all(path_, ignored);
 }
 
+std::string SceneErrorOf(const std::string& text, const std::vector<std::string>& settings) {
+  return InputErrorOf([&] { io::ParseScene(text, "s.toml", settings); });
+}
+
 std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;

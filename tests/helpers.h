@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "base/input_error.h"
 #include "sim/model.h"
 #include "sim/scene.h"
 
@@ -40,6 +41,19 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// The message of the InputError `read` throws, or "" when it throws none.
+template <typename F>
+std::string InputErrorOf(F read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+// The same for a scene read from `text` (named s.toml) with --set `settings`.
+std::string SceneErrorOf(const std::string& text, const std::vector<std::string>& settings = {});
 
 std::string ReadFile(const std::filesystem::path& path);
 // Column `name` of a CSV file as numbers, its empty fields left out (read with the project's

@@ -12,22 +12,11 @@
 namespace vtol::test {
 namespace {
 
-// The thrown message, or "" when nothing is thrown.
-template <typename F>
-std::string ErrorOf(F read) {
-  try {
-    read();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(Csv, FieldsAreTrimmedUnquotedAndBlankLinesSkipped) {
   TempDir tmp;
   WriteFile(tmp.path() / "a.csv", "\n name , \"unit\"\r\n\n  x ,\"m\" ,\r\n+1.5e1, -2,\n");
   // The header's two fields; a trailing comma makes an empty third field.
-  EXPECT_NE(ErrorOf([&] {
+  EXPECT_NE(InputErrorOf([&] {
               base::ReadCsv(tmp.path() / "a.csv", "test file");
             }).find("a.csv:4: expected 2 fields, found 3"),
             std::string::npos);
@@ -51,18 +40,18 @@ TEST(Csv, NumbersAreFiniteUnlessNonFiniteIsAsked) {
   TempDir tmp;
   WriteFile(tmp.path() / "n.csv", "a,b\nnan,inf\n1e999,0x10\n");
   const base::CsvFile csv = base::ReadCsv(tmp.path() / "n.csv", "test file");
-  EXPECT_NE(ErrorOf([&] {
+  EXPECT_NE(InputErrorOf([&] {
               base::ParseNumber(csv, csv.rows[0], 1);
             }).find("n.csv:2: column 'b': 'inf' is not a finite number"),
             std::string::npos);
   EXPECT_TRUE(std::isnan(base::ParseNumberOrNonFinite(csv, csv.rows[0], 0)));
   EXPECT_TRUE(std::isinf(base::ParseNumberOrNonFinite(csv, csv.rows[0], 1)));
   // Out of range and hexadecimal are not numbers of a table or a log.
-  EXPECT_NE(ErrorOf([&] {
+  EXPECT_NE(InputErrorOf([&] {
               base::ParseNumberOrNonFinite(csv, csv.rows[1], 0);
             }).find("n.csv:3: column 'a': '1e999' is not a number"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([&] {
+  EXPECT_NE(InputErrorOf([&] {
               base::ParseNumberOrNonFinite(csv, csv.rows[1], 1);
             }).find("column 'b': '0x10' is not a number"),
             std::string::npos);
@@ -70,17 +59,17 @@ TEST(Csv, NumbersAreFiniteUnlessNonFiniteIsAsked) {
 
 TEST(Csv, EmptyAndMissingFilesNameThemselves) {
   TempDir tmp;
-  EXPECT_NE(ErrorOf([&] {
+  EXPECT_NE(InputErrorOf([&] {
               base::ReadCsv(tmp.path() / "none.csv", "table file");
             }).find("none.csv: cannot open the table file (No such file or directory)"),
             std::string::npos);
   WriteFile(tmp.path() / "empty.csv", " \n\n");
-  EXPECT_NE(ErrorOf([&] {
+  EXPECT_NE(InputErrorOf([&] {
               base::ReadCsv(tmp.path() / "empty.csv", "run log");
             }).find("empty.csv: the run log is empty (no header line)"),
             std::string::npos);
   WriteFile(tmp.path() / "header.csv", "a,b\n");
-  EXPECT_NE(ErrorOf([&] {
+  EXPECT_NE(InputErrorOf([&] {
               base::ReadCsv(tmp.path() / "header.csv", "table file");
             }).find("header.csv: the table file has a header but no rows"),
             std::string::npos);

@@ -322,46 +322,42 @@ TEST(Disturbances, NoisyNavigationLandsWithoutLiftingOffAgainOnEveryPlant) {
   }
 }
 
-std::string ErrorOf(const std::string& text, const std::vector<std::string>& settings = {}) {
-  try {
-    io::ParseScene(text, "s.toml", settings);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(Disturbances, BadDisturbanceKeysAreRefusedNamingTheKey) {
-  EXPECT_NE(ErrorOf("[turbulence]\nmodel = \"dryden\"\n").find("needs its intensity"),
+  EXPECT_NE(SceneErrorOf("[turbulence]\nmodel = \"dryden\"\n").find("needs its intensity"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[turbulence]\nmodel = \"dryden\"\nintensity = \"moderate\"\nw20_mps = 3\n")
-                .find("not both"),
+  EXPECT_NE(
+      SceneErrorOf("[turbulence]\nmodel = \"dryden\"\nintensity = \"moderate\"\nw20_mps = 3\n")
+          .find("not both"),
+      std::string::npos);
+  EXPECT_NE(SceneErrorOf("[turbulence]\nseed = 1.5\n").find("'turbulence.seed' must be a whole"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[turbulence]\nseed = 1.5\n").find("'turbulence.seed' must be a whole"),
+  EXPECT_NE(SceneErrorOf("[turbulence]\nintensity = \"rough\"\n").find("must be one of"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[turbulence]\nintensity = \"rough\"\n").find("must be one of"),
+  EXPECT_NE(SceneErrorOf("[[gust]]\namplitude_mps = 2\nlength_m = 50\n").find("'gust.1.start_t_s'"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[[gust]]\namplitude_mps = 2\nlength_m = 50\n").find("'gust.1.start_t_s'"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf("[[gust]]\nstart_x_m = -2000\nduration_s = 5\namplitude_mps = 2\n")
+  EXPECT_NE(SceneErrorOf("[[gust]]\nstart_x_m = -2000\nduration_s = 5\namplitude_mps = 2\n")
                 .find("needs length_m"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[[gust]]\nstart_x_m = -2000\nlength_m = 50\n").find("'gust.1.amplitude_mps'"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf("[[gust]]\nstart_x_m = -2000\nlength_m = 50\namplitude_mps = 2\nwhat = 1\n")
-                .find("'gust.1.what' unknown key"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf("[wind]\nprofile_h_m = [0, 100]\nprofile_wx_mps = [1, 2, 3]\n")
+  EXPECT_NE(
+      SceneErrorOf("[[gust]]\nstart_x_m = -2000\nlength_m = 50\n").find("'gust.1.amplitude_mps'"),
+      std::string::npos);
+  EXPECT_NE(
+      SceneErrorOf("[[gust]]\nstart_x_m = -2000\nlength_m = 50\namplitude_mps = 2\nwhat = 1\n")
+          .find("'gust.1.what' unknown key"),
+      std::string::npos);
+  EXPECT_NE(SceneErrorOf("[wind]\nprofile_h_m = [0, 100]\nprofile_wx_mps = [1, 2, 3]\n")
                 .find("one value per altitude"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[wind]\nprofile_h_m = [0, 0]\n").find("must increase strictly"),
+  EXPECT_NE(SceneErrorOf("[wind]\nprofile_h_m = [0, 0]\n").find("must increase strictly"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[wind]\nprofile_wx_mps = [1]\n").find("needs profile_h_m"), std::string::npos);
-  EXPECT_NE(ErrorOf("[navigation]\ndelay_s = 0.015\n").find("whole number of steps"),
+  EXPECT_NE(SceneErrorOf("[wind]\nprofile_wx_mps = [1]\n").find("needs profile_h_m"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[navigation]\nnoise_hz = 500\n").find("at most 1 / dt_s"), std::string::npos);
+  EXPECT_NE(SceneErrorOf("[navigation]\ndelay_s = 0.015\n").find("whole number of steps"),
+            std::string::npos);
+  EXPECT_NE(SceneErrorOf("[navigation]\nnoise_hz = 500\n").find("at most 1 / dt_s"),
+            std::string::npos);
   // A gust by --set: gust N of the file's, or one more.
-  EXPECT_NE(ErrorOf("", {"gust.2.amplitude_mps=1"}).find("may name gust 1 to 1"),
+  EXPECT_NE(SceneErrorOf("", {"gust.2.amplitude_mps=1"}).find("may name gust 1 to 1"),
             std::string::npos);
   const sim::SceneDef set =
       io::ParseScene("[[gust]]\nstart_x_m = -2000\nlength_m = 50\namplitude_mps = 2\n", "s.toml",
@@ -370,7 +366,7 @@ TEST(Disturbances, BadDisturbanceKeysAreRefusedNamingTheKey) {
   ASSERT_EQ(set.gusts.size(), 2u);
   EXPECT_EQ(set.gusts[0].amplitude_mps, 3);
   EXPECT_EQ(set.gusts[1].axis, sim::DiscreteGust::Axis::kZ);
-  EXPECT_NE(ErrorOf("", {"gust.1.amplitude_mps=99"}).find("--set gust.1.amplitude_mps=99"),
+  EXPECT_NE(SceneErrorOf("", {"gust.1.amplitude_mps=99"}).find("--set gust.1.amplitude_mps=99"),
             std::string::npos);
 }
 

@@ -17,15 +17,6 @@ namespace {
 
 using Schedule = sim::SceneDef::Guidance::Schedule;
 
-std::string ErrorOf(const std::string& text, const std::vector<std::string>& settings = {}) {
-  try {
-    io::ParseScene(text, "s.toml", settings);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(NominalKeys, TheReportsApproachSpelledOutIsTheDefaultScene) {
   const sim::SceneDef spelled = io::ParseScene(
       "[nominal]\nstart_x_m = -3500\nstart_h_m = 250\ncruise_vx_mps = 25\n"
@@ -54,9 +45,9 @@ TEST(NominalKeys, ANominalOfItsOwnFliesTheSynthesizedScheduleToItsOwnStartFlare)
 TEST(NominalKeys, TheGlideAsAnAngleSetsTheDescentRate) {
   const sim::SceneDef s = io::ParseScene("[nominal]\nglide_path_deg = 6\n", "s.toml");
   EXPECT_NEAR(s.nominal.glide_vz_mps, 25 * std::tan(6 * M_PI / 180), 1e-12);
-  EXPECT_NE(ErrorOf("[nominal]\nglide_path_deg = 6\nglide_vz_mps = 2\n").find("give one"),
+  EXPECT_NE(SceneErrorOf("[nominal]\nglide_path_deg = 6\nglide_vz_mps = 2\n").find("give one"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[nominal]\nglide_path_deg = 20\n")
+  EXPECT_NE(SceneErrorOf("[nominal]\nglide_path_deg = 20\n")
                 .find("'nominal.glide_path_deg' gives a "
                       "descent of 9.1 m/s"),
             std::string::npos);
@@ -64,14 +55,14 @@ TEST(NominalKeys, TheGlideAsAnAngleSetsTheDescentRate) {
 
 TEST(NominalKeys, Table3WithAnotherApproachIsRefusedNamingTheKeys) {
   const std::string e =
-      ErrorOf("[guidance]\nschedule = \"table3\"\n[nominal]\ntransition_start_x_m = -3100\n");
+      SceneErrorOf("[guidance]\nschedule = \"table3\"\n[nominal]\ntransition_start_x_m = -3100\n");
   EXPECT_NE(e.find("s.toml:2: 'guidance.schedule, nominal.transition_start_x_m': TR-64's Table 3"),
             std::string::npos)
       << e;
-  EXPECT_NE(ErrorOf("[nominal]\ncruise_vx_mps = 18\n[sim]\nstop_x_m = -600\n")
+  EXPECT_NE(SceneErrorOf("[nominal]\ncruise_vx_mps = 18\n[sim]\nstop_x_m = -600\n")
                 .find("no later than its flare start (-1216"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[nominal]\nstart_x_m = -5000\n[sim]\nstop_x_m = -6000\n")
+  EXPECT_NE(SceneErrorOf("[nominal]\nstart_x_m = -5000\n[sim]\nstop_x_m = -6000\n")
                 .find("must lie after the nominal's start"),
             std::string::npos);
 }

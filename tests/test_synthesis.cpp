@@ -58,8 +58,21 @@ double Gbg(const NominalTrajectory& n, const guidance::SynthesisWeights& w, doub
   return span * (g1 * g1 * w.dvxc_0_mps * w.dvxc_0_mps + g2 * g2 * w.dvzc_0_mps * w.dvzc_0_mps);
 }
 
+// With dz_0 -> infinity (A ~ 0) the Riccati equation has the closed form
+// 1/S(x) = 1/S_f + integral from x to x_f of G B^-1 G^T, here by composite Simpson on a
+// 0.05 m grid (the integrand is smooth within each phase).
+double ClosedFormS(const NominalTrajectory& n, const guidance::SynthesisWeights& w, double span,
+                   double x, double xf) {
+  const int m = static_cast<int>(std::lround((xf - x) / 0.05));
+  const double h = (xf - x) / m;
+  double integral = Gbg(n, w, span, x) + Gbg(n, w, span, xf);
+  for (int k = 1; k < m; ++k) integral += (k % 2 ? 4 : 2) * Gbg(n, w, span, x + k * h);
+  integral *= h / 3;
+  const double s_f = 1 / (w.dz_f_m * w.dz_f_m);  // eq. (9)
+  return 1 / (1 / s_f + integral);
+}
+
 TEST(Riccati, MatchesTheClosedFormWhenEnRouteErrorsAreFree) {
-  // With dz_0 -> infinity (A ~ 0): 1/S(x) = 1/S_f + integral from x to x_f of G B^-1 G^T.
   const NominalTrajectory n;
   const guidance::SynthesisWeights w = Model().weights;
   ASSERT_EQ(w.dz_0_m, 1e10);
@@ -68,14 +81,7 @@ TEST(Riccati, MatchesTheClosedFormWhenEnRouteErrorsAreFree) {
   double worst = 0;
   for (double x :
        {-3500.0, -3200.0, -3000.0, -2800.0, -2600.0, -2000.0, -1400.0, -900.0, -700.0, -601.0}) {
-    // Composite Simpson on a 0.05 m grid (the integrand is smooth within each phase).
-    const int m = static_cast<int>(std::lround((xf - x) / 0.05));
-    const double h = (xf - x) / m;
-    double integral = Gbg(n, w, span, x) + Gbg(n, w, span, xf);
-    for (int k = 1; k < m; ++k) integral += (k % 2 ? 4 : 2) * Gbg(n, w, span, x + k * h);
-    integral *= h / 3;
-    const double s_f = 1 / (w.dz_f_m * w.dz_f_m);  // eq. (9)
-    const double expected = 1 / (1 / s_f + integral);
+    const double expected = ClosedFormS(n, w, span, x, xf);
     const auto& g = gains[static_cast<std::size_t>(std::lround(x - xi))];
     ASSERT_NEAR(g.x_m, x, 1e-9);
     worst = std::max(worst, std::abs(g.s - expected) / expected);
@@ -100,14 +106,7 @@ TEST(Riccati, MatchesTheClosedFormAlongAnApproachOfItsOwn) {
       // it lies.
       const auto& g = gains[static_cast<std::size_t>(
           std::lround(frac * static_cast<double>(gains.size() - 1)))];
-      const double x = g.x_m;
-      const int m = static_cast<int>(std::lround((xf - x) / 0.05));
-      const double h = (xf - x) / m;
-      double integral = Gbg(n, w, span, x) + Gbg(n, w, span, xf);
-      for (int k = 1; k < m; ++k) integral += (k % 2 ? 4 : 2) * Gbg(n, w, span, x + k * h);
-      integral *= h / 3;
-      const double s_f = 1 / (w.dz_f_m * w.dz_f_m);  // eq. (9)
-      const double expected = 1 / (1 / s_f + integral);
+      const double expected = ClosedFormS(n, w, span, g.x_m, xf);
       worst = std::max(worst, std::abs(g.s - expected) / expected);
     }
     EXPECT_LT(worst, 1e-4) << p.cruise_vx_mps << " m/s, glide " << p.glide_vz_mps << " m/s";

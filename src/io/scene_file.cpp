@@ -275,14 +275,6 @@ void ReadNumbers(TableReader& table, std::string_view section, sim::SceneDef& d)
   }
 }
 
-// One of the names TableReader::Choice has checked.
-sim::TurbulenceIntensity ParseIntensity(std::string_view text) {
-  if (text == "light") return sim::TurbulenceIntensity::kLight;
-  if (text == "moderate") return sim::TurbulenceIntensity::kModerate;
-  if (text == "severe") return sim::TurbulenceIntensity::kSevere;
-  throw InputError("turbulence intensity must be \"light\", \"moderate\" or \"severe\"");
-}
-
 // [wind]'s profile_h_m, profile_x_m, profile_wx_mps and profile_wz_mps (sim/wind.h).
 void ReadProfile(TableReader& wind, sim::WindProfile& p) {
   // The ranges of wx_mps and wz_mps for the winds; the approach's for the breakpoints.
@@ -387,13 +379,11 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
   }
 
   TableReader turb(top.Table("turbulence"), file, "turbulence.", keys, origins);
-  const std::string model = turb.Choice("model", "off", {"off", "dryden", "von-karman"});
-  d.turbulence.model = model == "off"      ? sim::TurbulenceDef::Model::kOff
-                       : model == "dryden" ? sim::TurbulenceDef::Model::kDryden
-                                           : sim::TurbulenceDef::Model::kVonKarman;
+  d.turbulence.model = ParseTurbulenceModel(
+      turb.Choice("model", ToString(d.turbulence.model), {"off", "dryden", "von-karman"}));
   if (turb.Has("intensity")) {
     d.turbulence.intensity =
-        ParseIntensity(turb.Choice("intensity", "", {"light", "moderate", "severe"}));
+        ParseTurbulenceIntensity(turb.Choice("intensity", "", {"light", "moderate", "severe"}));
   }
   ReadNumbers(turb, "turbulence", d);
   turb.RejectUnknownKeys();
@@ -553,6 +543,46 @@ const char* ToString(plant::PlantModel m) {
       return "point-mass";
     case plant::PlantModel::kPointMassLag:
       return "point-mass-lag";
+  }
+  return "?";
+}
+
+sim::TurbulenceDef::Model ParseTurbulenceModel(std::string_view text) {
+  if (text == "off") return sim::TurbulenceDef::Model::kOff;
+  if (text == "dryden") return sim::TurbulenceDef::Model::kDryden;
+  if (text == "von-karman") return sim::TurbulenceDef::Model::kVonKarman;
+  throw InputError("turbulence model must be \"off\", \"dryden\" or \"von-karman\", not \"" +
+                   std::string(text) + "\"");
+}
+
+const char* ToString(sim::TurbulenceDef::Model m) {
+  switch (m) {
+    case sim::TurbulenceDef::Model::kOff:
+      return "off";
+    case sim::TurbulenceDef::Model::kDryden:
+      return "dryden";
+    case sim::TurbulenceDef::Model::kVonKarman:
+      return "von-karman";
+  }
+  return "?";
+}
+
+sim::TurbulenceIntensity ParseTurbulenceIntensity(std::string_view text) {
+  if (text == "light") return sim::TurbulenceIntensity::kLight;
+  if (text == "moderate") return sim::TurbulenceIntensity::kModerate;
+  if (text == "severe") return sim::TurbulenceIntensity::kSevere;
+  throw InputError("turbulence intensity must be \"light\", \"moderate\" or \"severe\", not \"" +
+                   std::string(text) + "\"");
+}
+
+const char* ToString(sim::TurbulenceIntensity i) {
+  switch (i) {
+    case sim::TurbulenceIntensity::kLight:
+      return "light";
+    case sim::TurbulenceIntensity::kModerate:
+      return "moderate";
+    case sim::TurbulenceIntensity::kSevere:
+      return "severe";
   }
   return "?";
 }

@@ -67,6 +67,13 @@ const char* ToString(aero::TrimForceMass m);                // "reference" | "cu
 const char* ToString(sim::SceneDef::Guidance::Schedule s);  // "table3" | "synthesized"
 const char* ToString(sim::SceneDef::Sim::Stop s);           // "start-flare" | "touchdown"
 
+// "off" | "dryden" | "von-karman", and "light" | "moderate" | "severe"; throw InputError
+// otherwise.
+sim::TurbulenceDef::Model ParseTurbulenceModel(std::string_view text);
+const char* ToString(sim::TurbulenceDef::Model m);
+sim::TurbulenceIntensity ParseTurbulenceIntensity(std::string_view text);
+const char* ToString(sim::TurbulenceIntensity i);
+
 // "rigid" | "point-mass" | "point-mass-lag"; throws InputError otherwise.
 plant::PlantModel ParsePlantModel(std::string_view text);
 const char* ToString(plant::PlantModel m);

@@ -73,30 +73,6 @@ TomlSection Numbers(TomlSection section, std::string_view name, const sim::Scene
   return section;
 }
 
-const char* ToString(sim::TurbulenceDef::Model m) {
-  switch (m) {
-    case sim::TurbulenceDef::Model::kDryden:
-      return "dryden";
-    case sim::TurbulenceDef::Model::kVonKarman:
-      return "von-karman";
-    case sim::TurbulenceDef::Model::kOff:
-      break;
-  }
-  return "off";
-}
-
-const char* ToString(sim::TurbulenceIntensity i) {
-  switch (i) {
-    case sim::TurbulenceIntensity::kLight:
-      return "light";
-    case sim::TurbulenceIntensity::kModerate:
-      return "moderate";
-    case sim::TurbulenceIntensity::kSevere:
-      break;
-  }
-  return "severe";
-}
-
 TomlSection WindSection(const sim::SceneDef& d) {
   TomlSection wind = Numbers(TomlSection("wind"), "wind", d);
   const sim::WindProfile& p = d.wind.profile;

@@ -213,10 +213,11 @@ bool Simulation::Step() {
   // The air and the navigation system at the new state: the turbulence advanced over the
   // distance the step flew through the air, the drift over its time, and a measurement.
   if (gust_filters_) {
-    const Wind steady = WindAt(scene_.wind, s.kin.x_m, -s.kin.z_m);
-    state_.turbulence = AdvanceTurbulence(
-        scene_.turbulence, *gust_filters_, state_.turbulence, state_.steps, -kin.z_m,
-        std::hypot(s.kin.vx_mps - steady.wx_mps, s.kin.vz_mps - steady.wz_mps), dt);
+    // The speed relative to the steady air (the gusts left out, lest the filter feed on itself).
+    const double speed_mps =
+        std::hypot(s.v_air_mps.x + s.gust.wx_mps, s.v_air_mps.z + s.gust.wz_mps);
+    state_.turbulence = AdvanceTurbulence(scene_.turbulence, *gust_filters_, state_.turbulence,
+                                          state_.steps, -kin.z_m, speed_mps, dt);
   }
   double sensed_x_m = kin.x_m;
   if (scene_.navigation.On()) {

@@ -21,10 +21,8 @@ GustNormals Normals(const TurbulenceDef& def, std::int64_t step, GustAxis axis) 
   return {n[0], n[1], n[2]};
 }
 
-// The gusts of filter states at an altitude's intensities.
-Wind GustsOf(const TurbulenceDef& def, const GustFilters& filters, const TurbulenceState& t,
-             double altitude_m) {
-  const TurbulenceScales scales = ScalesAt(def, altitude_m);
+// The gusts of filter states at the intensities of `scales`.
+Wind GustsOf(const GustFilters& filters, const TurbulenceState& t, const TurbulenceScales& scales) {
   return {scales.sigma_u_mps * filters.Output(GustAxis::kLongitudinal, t.u),
           scales.sigma_w_mps * filters.Output(GustAxis::kVertical, t.w)};
 }
@@ -72,7 +70,7 @@ TurbulenceState StartTurbulence(const TurbulenceDef& def, const GustFilters& fil
                      Normals(def, 0, GustAxis::kLongitudinal)),
       StationaryGust(filters.Reference(GustAxis::kVertical), Normals(def, 0, GustAxis::kVertical)),
       {}};
-  t.gust = GustsOf(def, filters, t, altitude_m);
+  t.gust = GustsOf(filters, t, ScalesAt(def, altitude_m));
   return t;
 }
 
@@ -86,7 +84,7 @@ TurbulenceState AdvanceTurbulence(const TurbulenceDef& def, GustFilters& filters
                     AdvanceGust(filters.For(GustAxis::kVertical, flown_m / scales.scale_w_m),
                                 state.w, Normals(def, step, GustAxis::kVertical)),
                     {}};
-  t.gust = GustsOf(def, filters, t, altitude_m);
+  t.gust = GustsOf(filters, t, scales);
   return t;
 }
 
