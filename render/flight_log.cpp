@@ -47,6 +47,10 @@ FlightLog ReadLogFile(const std::filesystem::path& file) {
       {column::gust_x_mps, &log.gust_x_mps, false, {}},
       {column::gust_z_mps, &log.gust_z_mps, false, {}},
       {column::windsock_wx_mps, &log.windsock_wx_mps, false, {}},
+      {column::vx_air_mps, &log.vx_air_mps, false, {}},
+      {column::vz_air_mps, &log.vz_air_mps, false, {}},
+      {column::vx_beyond_table_mps, &log.vx_beyond_table_mps, false, {}},
+      {column::vz_beyond_table_mps, &log.vz_beyond_table_mps, false, {}},
   };
   for (Channel& channel : channels) {
     channel.column = csv.FindColumn(channel.name);
@@ -110,14 +114,19 @@ void ValidateFlightLog(const FlightLog& log) {
     }
   };
   for (const auto& [column, values] : all) check_rows(column, *values);
-  // The wind may be left empty by a caller that fills a log in memory without it.
-  const std::pair<const char*, const std::vector<double>*> wind[] = {
+  // The wind and the tables' envelope may be left empty by a caller that fills a log in
+  // memory without them.
+  const std::pair<const char*, const std::vector<double>*> may_be_empty[] = {
       {"wx_mps", &log.wx_mps},
       {"wz_mps", &log.wz_mps},
       {"gust_x_mps", &log.gust_x_mps},
       {"gust_z_mps", &log.gust_z_mps},
-      {"windsock_wx_mps", &log.windsock_wx_mps}};
-  for (const auto& [column, values] : wind) {
+      {"windsock_wx_mps", &log.windsock_wx_mps},
+      {"vx_air_mps", &log.vx_air_mps},
+      {"vz_air_mps", &log.vz_air_mps},
+      {"vx_beyond_table_mps", &log.vx_beyond_table_mps},
+      {"vz_beyond_table_mps", &log.vz_beyond_table_mps}};
+  for (const auto& [column, values] : may_be_empty) {
     if (!values->empty()) check_rows(column, *values);
   }
   if (!log.phase.empty() && log.phase.size() != n) {
@@ -164,6 +173,10 @@ FlightSample SampleAt(const FlightLog& log, double t_s) {
   s.gust_x_mps = lerp_or_nan(log.gust_x_mps);
   s.gust_z_mps = lerp_or_nan(log.gust_z_mps);
   s.windsock_wx_mps = lerp_or_nan(log.windsock_wx_mps);
+  s.vx_air_mps = lerp_or_nan(log.vx_air_mps);
+  s.vz_air_mps = lerp_or_nan(log.vz_air_mps);
+  s.vx_beyond_table_mps = lerp_or_nan(log.vx_beyond_table_mps);
+  s.vz_beyond_table_mps = lerp_or_nan(log.vz_beyond_table_mps);
   if (!log.phase.empty()) s.phase = log.phase[w < 1.0 ? i : i + 1];
   return s;
 }

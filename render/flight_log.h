@@ -36,6 +36,10 @@ struct FlightLog {
   std::vector<double> gust_x_mps;       // the part of it that is gusts and turbulence
   std::vector<double> gust_z_mps;       //   (positive down)
   std::vector<double> windsock_wx_mps;  // steady W_x at 6.1 m by the runway: what the sock shows
+  // The tables' look-up velocity (air-relative) and how far it lies beyond their grid
+  // (< 0 below, > 0 above, 0 within): NaN in older logs, may be empty in memory.
+  std::vector<double> vx_air_mps, vz_air_mps;
+  std::vector<double> vx_beyond_table_mps, vz_beyond_table_mps;
 
   std::size_t size() const { return t_s.size(); }
 };
@@ -59,6 +63,8 @@ struct FlightSample {
   double gust_x_mps = kNoWind;
   double gust_z_mps = kNoWind;
   double windsock_wx_mps = kNoWind;
+  double vx_air_mps = kNoWind, vz_air_mps = kNoWind;  // NaN when the log has no such columns
+  double vx_beyond_table_mps = kNoWind, vz_beyond_table_mps = kNoWind;
   std::string phase;  // "" when the log has no phase column
 };
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "base/log_schema.h"
+#include "base/units.h"
 
 namespace vtol::render {
 namespace {
@@ -19,6 +20,7 @@ const Rgba kPanel{0.02f, 0.03f, 0.05f, 0.62f};
 const Rgba kLabel{0.7f, 0.75f, 0.82f, 1.0f};
 const Rgba kValue{1.0f, 1.0f, 1.0f, 1.0f};
 const Rgba kPhase{1.0f, 0.78f, 0.2f, 1.0f};
+const Rgba kWarning{1.0f, 0.35f, 0.25f, 1.0f};
 
 // The wind lines' labels: x and z as the log's W_x, W_z, z positive down.
 constexpr const char* kWindLabel = "wind x, z (down +)";
@@ -45,6 +47,22 @@ std::string FormatReading(double value, const char* format) {
       text.erase(minus, 1);
     }
   }
+  return text;
+}
+
+std::string OutsideTablesText(const FlightSample& sample) {
+  std::string text;
+  const auto add = [&](const char* name, double value_mps, double beyond_mps, double unit_mps,
+                       const char* unit) {
+    if (!(std::abs(beyond_mps) > base::kTableExcessTolerance_mps) || !std::isfinite(value_mps)) {
+      return;
+    }
+    text += fmt::format("{}{} {:.0f} {} {} {:.0f} {}", text.empty() ? "outside tables: " : ", ",
+                        name, value_mps / unit_mps, unit, beyond_mps < 0 ? "<" : ">",
+                        (value_mps - beyond_mps) / unit_mps, unit);
+  };
+  add("Vx", sample.vx_air_mps, sample.vx_beyond_table_mps, units::kMpsPerKnot, "kt");
+  add("Vz", sample.vz_air_mps, sample.vz_beyond_table_mps, units::kMpsPerFpm, "ft/min");
   return text;
 }
 
@@ -115,6 +133,14 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
   const float y1 = y0 + 2.0f * margin + line * static_cast<float>(rows.size() + 1);
   painter->Rect(x0, y0, x1, y1, kPanel);
   cover(x0, y0, x1, y1);
+  // Below the panel, while the tables are being held at their edge.
+  if (const std::string outside = OutsideTablesText(sample); !outside.empty()) {
+    const float top = y1 + 0.5f * margin;
+    const float right = std::max(x1, x0 + 2.0f * margin + font.Width(outside));
+    painter->Rect(x0, top, right, top + 2.0f * margin + text_px, kPanel);
+    cover(x0, top, right, top + 2.0f * margin + text_px);
+    painter->Text(x0 + margin, top + margin + text_px, outside, kWarning);
+  }
   float y = y0 + margin + text_px;
   // The phase has the header row to itself: "FINAL DECELERATION" fills it.
   painter->Text(x0 + margin, y, PhaseLabel(sample.phase), kPhase);

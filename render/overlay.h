@@ -1,6 +1,7 @@
 // The frame's overlay: a panel of the flight state (time, range, altitude, velocities,
 // the wind and its gusts when the log has them, pitch, stick positions, phase, camera) at
-// the top left and the strip chart at the bottom right.
+// the top left, under it a warning while the flight is outside the aerodynamic tables, and
+// the strip chart at the bottom right.
 #pragma once
 
 #include <string>
@@ -38,6 +39,11 @@ void DrawOverlay(OverlayPainter* painter, const FlightSample& sample, const Stri
 // "--" when it is not finite (the log does not carry it). A value that rounds to zero
 // shows no minus sign: "-0.00" of a helicopter at rest reads as motion.
 std::string FormatReading(double value, const char* format);
+
+// The mark of a sample beyond the grid of Tables B-II..B-IV by more than
+// base::kTableExcessTolerance_mps, in the tables' units: "outside tables: Vx -4.1 kt < 0 kt"
+// (and the rate of descent in ft/min); "" within it, or for a log without the columns.
+std::string OutsideTablesText(const FlightSample& sample);
 
 // The phase as the panel's header shows it: "final-deceleration" -> "FINAL DECELERATION";
 // "--" for a log without phases, as for the other channels a log may lack.

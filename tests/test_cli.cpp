@@ -21,7 +21,8 @@ TEST(Cli, RunWritesLogAndSummary) {
   EXPECT_EQ(log.substr(0, log.find('\n')),
             "t_s,x_m,z_m,h_m,vx_mps,vz_mps,theta_deg,q_dps,de_cm,dc_cm,mass_kg,vxc_mps,vzc_mps,"
             "zn_m,hn_m,vx_air_mps,vz_air_mps,xn_m,gear_load_N,wx_mps,wz_mps,gust_x_mps,"
-            "gust_z_mps,windsock_wx_mps,x_nav_m,h_nav_m,vx_nav_mps,vz_nav_mps,phase");
+            "gust_z_mps,windsock_wx_mps,x_nav_m,h_nav_m,vx_nav_mps,vz_nav_mps,"
+            "vx_beyond_table_mps,vz_beyond_table_mps,phase");
   const std::string first_row =
       log.substr(log.find('\n') + 1, log.find('\n', log.find('\n') + 1) - log.find('\n') - 1);
   EXPECT_EQ(first_row.substr(first_row.rfind(',') + 1), "level");

@@ -78,7 +78,7 @@ TEST(Csv, EmptyAndMissingFilesNameThemselves) {
 }
 
 TEST(LogSchema, ColumnsInTheFilesOrderWithThePhaseLast) {
-  ASSERT_EQ(base::kLogColumns.size(), 29u);
+  ASSERT_EQ(base::kLogColumns.size(), 31u);
   EXPECT_EQ(base::kLogColumns.front(), "t_s");
   EXPECT_EQ(base::log_column::gear_load_N, "gear_load_N");
   EXPECT_EQ(base::kLogColumns.back(), base::log_column::phase);

@@ -41,7 +41,9 @@
   X(x_nav_m)      /* what the navigation system measures of x, h, V_x, V_z */        \
   X(h_nav_m)                                                                         \
   X(vx_nav_mps)                                                                      \
-  X(vz_nav_mps)
+  X(vz_nav_mps)                                                                      \
+  X(vx_beyond_table_mps) /* how far vx_air_mps, vz_air_mps lie beyond the grid of */ \
+  X(vz_beyond_table_mps) /*   Tables B-II..B-IV: < 0 below it, > 0 above, 0 in it */
 // clang-format on
 
 namespace vtol::base {
@@ -60,6 +62,11 @@ inline constexpr std::string_view phase = "phase";
 // The phase column's value once the gear is on the runway, whatever the approach: the
 // renderer stops showing the error to the nominal path there.
 inline constexpr const char* kOnGroundPhase = "on-ground";
+
+// Up to this far beyond the tables' grid a run is not said to leave it (no warning, no
+// mark in the video): a hover holds V_x = 0, the speed table's first breakpoint, to cm/s
+// either way, and 1 kt behind it Table B-II's trim attitude would differ by 0.06 degrees.
+inline constexpr double kTableExcessTolerance_mps = 0.5;
 
 // Every column, in file order.
 inline constexpr std::array kLogColumns = {

@@ -4,6 +4,8 @@
 #include <optional>
 
 #include "base/input_error.h"
+#include "base/log_schema.h"
+#include "base/units.h"
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "io/run_outputs.h"
@@ -33,6 +35,28 @@ struct RunOptions {
   DataOption data;
   OutputOptions output;
 };
+
+// One phase's flying qualities as a row of PrintQualities' table.
+void PrintQualities(const sim::PhaseQualities& p) {
+  const double g = units::kGravity_mps2;
+  const bool on_ground = p.phase == base::kOnGroundPhase;
+  fmt::print(
+      "    {:<18} {:7.2f} {:6.2f} {:6.2f} {:>8} {:6.2f} {:6.3f} ({:5.3f}) {:6.3f} ({:5.3f}) "
+      "{:8.3f}\n",
+      p.phase, p.t0_s, p.theta_min_deg, p.theta_max_deg,
+      on_ground ? "-" : fmt::format("{:.2f}", p.theta_off_trim_max_deg), p.q_max_dps, p.ax_max_mps2,
+      p.ax_max_mps2 / g, p.az_max_mps2, p.az_max_mps2 / g, p.jerk_max_mps3);
+}
+
+void PrintFlyingQualities(const sim::FlyingQualities& fq) {
+  fmt::print(
+      "  flying qualities: theta (deg), its largest distance from the trim attitude theta_o, "
+      "|q| (deg/s), |a_x|, |a_z| (m/s^2, g), |jerk| (m/s^3)\n"
+      "    {:<18} {:>7} {:>6} {:>6} {:>8} {:>6} {:>14} {:>14} {:>8}\n",
+      "phase", "from s", "min", "max", "off trim", "|q|", "|a_x|", "|a_z|", "jerk");
+  for (const sim::PhaseQualities& p : fq.phases) PrintQualities(p);
+  PrintQualities(sim::AirborneQualities(fq));
+}
 
 void PrintResult(const sim::SceneDef& scene, const sim::RunResult& r) {
   fmt::print("{}: {}\n", scene.name, sim::ToString(r.status));
@@ -67,7 +91,8 @@ void PrintResult(const sim::SceneDef& scene, const sim::RunResult& r) {
       "{:.2f} s; outside tables {:.2f} s\n",
       r.fuel_burned_kg, r.limits.collective_min_s, r.limits.collective_max_s,
       r.limits.longitudinal_min_s, r.limits.longitudinal_max_s, r.limits.vxc_min_s,
-      r.limits.vxc_max_s, r.limits.vzc_min_s, r.limits.vzc_max_s, r.outside_table_s);
+      r.limits.vxc_max_s, r.limits.vzc_min_s, r.limits.vzc_max_s, r.envelope.seconds_outside);
+  PrintFlyingQualities(r.flying_qualities);
 }
 
 int Run(const RunOptions& o) {

@@ -7,10 +7,13 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "base/checked_file.h"
 #include "base/log_schema.h"
 #include "base/temporaries.h"
+#include "base/units.h"
 #include "io/scene_file.h"
 #include "io/scene_writer.h"
 #include "io/schedule_csv.h"
@@ -22,6 +25,53 @@ namespace fs = std::filesystem;
 
 nlohmann::json ErrorsJson(const sim::TerminalErrors& e) {
   return {{"dh_m", e.dh_m}, {"dvx_mps", e.dvx_mps}, {"dvz_mps", e.dvz_mps}};
+}
+
+nlohmann::json QualitiesJson(const sim::PhaseQualities& p) {
+  const double g = units::kGravity_mps2;
+  nlohmann::json j = {{"phase", p.phase},
+                      {"t0_s", p.t0_s},
+                      {"duration_s", p.duration_s},
+                      {"theta_max_deg", p.theta_max_deg},
+                      {"theta_min_deg", p.theta_min_deg},
+                      {"theta_off_trim_max_deg", p.theta_off_trim_max_deg},
+                      {"q_max_dps", p.q_max_dps},
+                      {"ax_max_mps2", p.ax_max_mps2},
+                      {"ax_max_g", p.ax_max_mps2 / g},
+                      {"az_max_mps2", p.az_max_mps2},
+                      {"az_max_g", p.az_max_mps2 / g},
+                      {"jerk_max_mps3", p.jerk_max_mps3}};
+  // On the runway the gear, not a trim, sets the attitude.
+  if (p.phase == base::kOnGroundPhase) j["theta_off_trim_max_deg"] = nullptr;
+  return j;
+}
+
+nlohmann::json FlyingQualitiesJson(const sim::FlyingQualities& fq) {
+  nlohmann::json phases = nlohmann::json::array();
+  for (const sim::PhaseQualities& p : fq.phases) phases.push_back(QualitiesJson(p));
+  return {{"airborne", QualitiesJson(sim::AirborneQualities(fq))}, {"phases", phases}};
+}
+
+nlohmann::json EnvelopeJson(const sim::EnvelopeReport& e) {
+  std::vector<const sim::Excursion*> worst;
+  for (const auto& x : {&e.speed, &e.descent_rate}) {
+    if (*x) worst.push_back(&**x);
+  }
+  if (worst.size() == 2 && worst[1]->By() > worst[0]->By()) std::swap(worst[0], worst[1]);
+  nlohmann::json list = nlohmann::json::array();
+  for (const sim::Excursion* x : worst) {
+    list.push_back({{"quantity", x->quantity},
+                    {"value_mps", x->value_mps},
+                    {"limit_mps", x->limit_mps},
+                    {"by_mps", x->By()},
+                    {"t_s", x->t_s},
+                    {"x_m", x->x_m},
+                    {"phase", x->phase}});
+  }
+  return {{"seconds_outside", e.seconds_outside},
+          {"seconds_beyond_tolerance", e.seconds_beyond_tolerance},
+          {"tolerance_mps", base::kTableExcessTolerance_mps},
+          {"worst", list}};
 }
 
 }  // namespace
@@ -107,7 +157,9 @@ nlohmann::json MakeSummary(const sim::SceneDef& scene, const sim::RunResult& r) 
                  {"vzc_min_s", r.limits.vzc_min_s},
                  {"vzc_max_s", r.limits.vzc_max_s}};
   j["fuel_burned_kg"] = r.fuel_burned_kg;
-  j["outside_table_s"] = r.outside_table_s;
+  j["outside_table_s"] = r.envelope.seconds_outside;  // as envelope.seconds_outside
+  j["envelope"] = EnvelopeJson(r.envelope);
+  j["flying_qualities"] = FlyingQualitiesJson(r.flying_qualities);
   j["steps"] = r.steps;
   j["warnings"] = r.warnings;
   return j;

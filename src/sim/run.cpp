@@ -13,11 +13,12 @@ namespace {
 
 constexpr double kRepresentableMassFraction = 0.2;
 
-LogRow MakeRow(const Simulation& sim, double windsock_wx_mps) {
+LogRow MakeRow(const Simulation& sim, const tables::TrimTable& trim, double windsock_wx_mps) {
   using units::kDegPerRad;
   const SimState& state = sim.state();
   const StepSignals& s = sim.signals();
   const auto phase = static_cast<std::size_t>(s.guidance.phase);
+  const TableExcess excess = ExcessBeyond(trim, s.v_air_mps);
   return {state.t_s,
           s.kin.x_m,
           s.kin.z_m,
@@ -46,6 +47,8 @@ LogRow MakeRow(const Simulation& sim, double windsock_wx_mps) {
           -s.sensed.z_m,
           s.sensed.vx_mps,
           s.sensed.vz_mps,
+          excess.vx_mps,
+          excess.vz_mps,
           state.touchdown ? kOnGroundPhase : sim.guidance().nominal.phases().at(phase).name};
 }
 
@@ -61,6 +64,22 @@ void AccumulateLimits(const StepSignals& s, const fcs::ControlLimits& lim,
   if (v.vxc_mps >= cmd.vxc_max_mps) t.vxc_max_s += dt;
   if (v.vzc_mps <= cmd.vzc_min_mps) t.vzc_min_s += dt;
   if (v.vzc_mps >= cmd.vzc_max_mps) t.vzc_max_s += dt;
+}
+
+// The flying-quality sample of a row, and of the step from `before` to it (none if dt_s = 0).
+QualitySample QualitiesOf(const Simulation& sim, const LogRow& row, const LogRow& before,
+                          double dt_s) {
+  return {row.phase,
+          row.t_s,
+          row.theta_deg,
+          row.q_dps,
+          !sim.state().touchdown,
+          sim.signals().loads.lookup.trim.theta_o_rad * units::kDegPerRad,
+          dt_s,
+          before.vx_mps,
+          before.vz_mps,
+          row.vx_mps,
+          row.vz_mps};
 }
 
 // Every column of the row a fraction f of the way from a to b (the phase is a's).
@@ -234,7 +253,7 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
   if (options.keep_log) r.log.reserve(static_cast<std::size_t>(scene.sim.max_time_s / dt * 0.25));
   // The windsock by the runway (its wind taken at x = 0) shows the steady wind at its height.
   const double windsock_wx_mps = WindAt(scene.wind, 0, kWindsockHeight_m).wx_mps;
-  LogRow now = MakeRow(sim, windsock_wx_mps),
+  LogRow now = MakeRow(sim, model.trim, windsock_wx_mps),
          before = now;  // the rows of the last step's end and start
   const auto keep = [&] {
     if (options.keep_log) r.log.push_back(now);
@@ -249,6 +268,7 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
     }
   };
   keep();
+  AccumulateQualities(r.flying_qualities, QualitiesOf(sim, now, before, 0));
   TouchdownWatch watch;
   while (true) {
     if (sim.state().t_s >= scene.sim.max_time_s) {
@@ -260,7 +280,8 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
       break;
     }
     AccumulateLimits(sim.signals(), model.limits, scene.guidance.command_limits, dt, r.limits);
-    if (sim.signals().loads.lookup.outside) r.outside_table_s += dt;
+    AccumulateEnvelope(r.envelope, model.trim,
+                       {now.phase, now.t_s, now.x_m, dt, sim.signals().v_air_mps});
     if (!sim.Step()) {
       r.status = FaultStatus(sim.fault()->kind);
       r.reason = sim.fault()->reason;
@@ -268,8 +289,9 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
     }
     ++r.steps;
     before = now;
-    now = MakeRow(sim, windsock_wx_mps);
+    now = MakeRow(sim, model.trim, windsock_wx_mps);
     keep();
+    AccumulateQualities(r.flying_qualities, QualitiesOf(sim, now, before, dt));
     if (!r.passed_stop_x && sim.signals().kin.x_m >= stop_x) {
       r.passed_stop_x = true;
       r.terminal = Interpolate(before, now, stop_x, sim.guidance().approach.At(stop_x));
@@ -284,6 +306,7 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
   r.schedule = sim.guidance().approach;
   if (r.touchdown) Judge(model.landing, r);
   r.fuel_burned_kg = sim.state().fuel_burned_kg;
+  if (std::string w = EnvelopeWarning(r.envelope); !w.empty()) r.warnings.push_back(std::move(w));
   return r;
 }
 

@@ -9,6 +9,8 @@
 
 #include "base/log_schema.h"
 #include "guidance/schedule.h"
+#include "sim/envelope.h"
+#include "sim/flying_qualities.h"
 #include "sim/landing.h"
 #include "sim/model.h"
 #include "sim/scene.h"
@@ -85,7 +87,8 @@ struct RunResult {
   std::optional<TouchdownReport> touchdown;  // runs flown to touchdown that met the runway
   LimitTimes limits;
   double fuel_burned_kg = 0;
-  double outside_table_s = 0;           // time the look-up velocity lay outside Tables B-II..B-IV
+  EnvelopeReport envelope;              // where the look-up velocity left Tables B-II..B-IV
+  FlyingQualities flying_qualities;     // per phase of the log
   std::vector<std::string> warnings;    // what the run's numbers should be read with
   guidance::GuidanceSchedule schedule;  // the approach schedule flown (Table 3 or synthesized)
   long steps = 0;

@@ -4,24 +4,31 @@
 
 #include <cmath>
 
+#include "base/units.h"
+
 namespace vtol::study {
 
 const std::vector<std::string>& OutputColumns() {
-  static const std::vector<std::string> columns = {"terminal.dh_m",
-                                                   "terminal.dvx_mps",
-                                                   "terminal.dvz_mps",
-                                                   "touchdown.x_m",
-                                                   "touchdown.vz_mps",
-                                                   "touchdown.vx_mps",
-                                                   "touchdown.theta_deg",
-                                                   "touchdown.peak_gear_load_N",
-                                                   kOutcomeColumn,
-                                                   "limits.collective_min_s",
-                                                   "limits.collective_max_s",
-                                                   "limits.longitudinal_min_s",
-                                                   "limits.longitudinal_max_s",
-                                                   "fuel_burned_kg",
-                                                   "steps"};
+  static const std::vector<std::string> columns = {
+      "terminal.dh_m",
+      "terminal.dvx_mps",
+      "terminal.dvz_mps",
+      "touchdown.x_m",
+      "touchdown.vz_mps",
+      "touchdown.vx_mps",
+      "touchdown.theta_deg",
+      "touchdown.peak_gear_load_N",
+      kOutcomeColumn,
+      "limits.collective_min_s",
+      "limits.collective_max_s",
+      "limits.longitudinal_min_s",
+      "limits.longitudinal_max_s",
+      "flying_qualities.airborne.theta_max_deg",
+      "flying_qualities.airborne.theta_off_trim_max_deg",
+      "flying_qualities.airborne.ax_max_g",
+      "envelope.seconds_beyond_tolerance",
+      "fuel_burned_kg",
+      "steps"};
   return columns;
 }
 
@@ -54,10 +61,13 @@ std::string CaseRow(std::uint64_t case_index, const std::vector<CaseValue>& valu
   }
   if (r) {
     const auto& l = r->limits;
-    row += fmt::format(",{},{},{},{},{},{}", l.collective_min_s, l.collective_max_s,
-                       l.longitudinal_min_s, l.longitudinal_max_s, r->fuel_burned_kg, r->steps);
+    const sim::PhaseQualities fq = sim::AirborneQualities(r->flying_qualities);
+    row += fmt::format(",{},{},{},{},{},{},{},{},{},{}", l.collective_min_s, l.collective_max_s,
+                       l.longitudinal_min_s, l.longitudinal_max_s, fq.theta_max_deg,
+                       fq.theta_off_trim_max_deg, fq.ax_max_mps2 / units::kGravity_mps2,
+                       r->envelope.seconds_beyond_tolerance, r->fuel_burned_kg, r->steps);
   } else {
-    row += ",,,,,,";
+    row += ",,,,,,,,,,";
   }
   return row + "\n";
 }

@@ -68,7 +68,9 @@ std::string Field(const FlightLog& log, size_t i, std::string_view name) {
       {column::x_nav_m, log.x_m[i]},
       {column::h_nav_m, log.h_m[i]},
       {column::vx_nav_mps, log.vx_mps[i]},
-      {column::vz_nav_mps, log.vz_mps[i]}};
+      {column::vz_nav_mps, log.vz_mps[i]},
+      {column::vx_beyond_table_mps, 0.0},  // inside the tables
+      {column::vz_beyond_table_mps, 0.0}};
   if (name == column::phase) return log.phase[i];
   for (const auto& [number_name, value] : numbers) {
     if (number_name == name) return fmt::format("{}", value);
