@@ -163,12 +163,12 @@ TEST(Snapshot, RigidBodyResumesBitForBitToStartFlare) {
 
 TEST(Snapshot, LandingResumesBitForBitBeforeAndAfterFirstContact) {
   const sim::SceneDef scene = LoadSceneNamed("landing.toml");
-  const double until_s = 300;  // first contact at 288.09 s, at rest at 298.5 s
-  const Resumed before = FlyAndResume(scene, 250, until_s);
+  const double until_s = 230;  // first contact at 218.09 s, at rest at 228.5 s
+  const Resumed before = FlyAndResume(scene, 180, until_s);
   EXPECT_FALSE(before.touching_at_snapshot);
   EXPECT_TRUE(before.ever_touched);
   EXPECT_EQ(FirstDifference(before), -1);
-  const Resumed after = FlyAndResume(scene, 289, until_s);
+  const Resumed after = FlyAndResume(scene, 219, until_s);
   EXPECT_TRUE(after.touching_at_snapshot);
   EXPECT_EQ(FirstDifference(after), -1);
 }

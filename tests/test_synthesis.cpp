@@ -201,7 +201,7 @@ TEST(Touchdown, TheLogNamesEveryPhaseInTurnAndWhereItBegins) {
     }
   }
   const std::vector<std::string> expected = {
-      "level", "transition",    "glide",   "flare",    "hold", "final-deceleration",
+      "level", "transition",    "glide",   "flare",    "deceleration", "hold", "final-deceleration",
       "hover", "descent-onset", "descent", "on-ground"};
   ASSERT_EQ(phases, expected);
   // The range-indexed phases begin at Figure 5's ranges, the flare where Table 3 ends.

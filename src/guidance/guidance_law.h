@@ -13,10 +13,24 @@
 
 namespace vtol::guidance {
 
+// The loop that flies the V_x command, as the terminal law allows for it: the FCS of
+// eq. (30) tilts the helicopter by K_Vx (e + K_IVx Int e), e = V_xc - V_x, which
+// accelerates it at g per radian, so dV_x/dt = (e + K_IVx Int e) / lag_s with
+// lag_s = 1 / (g |K_Vx|). Zero lag: a plant that flies its commands (the point masses).
+struct VelocityLoop {
+  double lag_s = 0;
+  double integral_per_s = 0;  // K_IVx
+};
+
 // The time-indexed law along GuidanceModel::nominal, after the switch range.
 struct TerminalGuidance {
   std::vector<double> gain_times_s;  // from the switch
   std::vector<TimeGainSample> gains;
+  // At the same times, the velocity error the loop needs to fly the nominal's acceleration
+  // a_xn: e with e + K_IVx Int e = lag a_xn. The law commands V_xn plus it, so the loop
+  // follows V_xn instead of lagging it, and its integrator holds just the attitude that
+  // the deceleration needs, with nothing to unwind when it ends.
+  std::vector<double> vx_lead_mps;
   double t_nominal_at_switch_s = 0;  // the nominal's time at the switch range
 };
 
@@ -40,7 +54,8 @@ struct GuidanceOutput {
 };
 
 TerminalGuidance MakeTerminalGuidance(const NominalTrajectory& nominal, double x_switch_m,
-                                      const AxisWeights& x, const AxisWeights& z);
+                                      const AxisWeights& x, const AxisWeights& z,
+                                      const VelocityLoop& loop_x);
 
 GuidanceOutput EvaluateGuidance(const GuidanceModel& g, const GuidanceState& s, double t_s,
                                 double x_m, double z_m);

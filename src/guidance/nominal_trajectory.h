@@ -1,10 +1,11 @@
 // The nominal approach of TR-64 Figure 5, from x = -3500 m to touchdown, as a chain of
-// constant-acceleration phases: level flight, a constant-vertical-acceleration transition
-// to the glide path, the constant-rate descent, the flare (constant vertical and
-// horizontal accelerations) levelling off, the hold at 5 m/s, a final deceleration to
-// hover above x = 0, a hover, and the vertical descent to touchdown. Position and velocity
-// are continuous at every boundary. Values the report does not give are derived so the
-// path is continuous and ends at x = 0, h = 0 (docs/MODEL.md lists them).
+// constant-jerk pieces: level flight, a constant-vertical-acceleration transition to the
+// glide path, the constant-rate descent, the flare (a constant vertical acceleration)
+// levelling off while the horizontal deceleration, ramped in and out, goes on to the hold
+// speed, the hold at 5 m/s, a final deceleration of the same kind to hover above x = 0, a
+// hover, and the vertical descent to touchdown. Position and velocity are continuous at
+// every boundary, and the horizontal acceleration too. Values the report does not give are
+// derived so the path is continuous and ends at x = 0, h = 0 (docs/MODEL.md lists them).
 #pragma once
 
 #include <string>
@@ -23,6 +24,12 @@ struct NominalParams {
   double flare_end_h_m = 10;
   double hold_vx_mps = 5;
   double hold_s = 20;
+  // Our choice: the flare's horizontal deceleration, 4.7 degrees of pitch above trim, about
+  // the least that leaves room for the hold and a final deceleration before x = 0.
+  double flare_decel_mps2 = 0.8;
+  // Our choice: the horizontal decelerations (to the hold speed, and from it to hover) ramp
+  // in and out over this time, so the attitude they take changes at under 1 degree/s.
+  double decel_ramp_s = 5;
   double hover_s = 5;                     // our choice: settle over the spot before descending
   double descent_vz_mps = 0.3;            // our choice: vertical descent rate to touchdown
   double descent_onset_accel_mps2 = 0.1;  // our choice: from hover to the descent rate
@@ -33,12 +40,14 @@ struct NominalParams {
 // (flare end, hold, hover, descent) do not enter it.
 bool IsReportApproach(const NominalParams& p);
 
-// One constant-acceleration piece: the state at its start, and its accelerations.
+// One constant-jerk piece: the state at its start, its accelerations there and its jerks.
+// A phase of the approach may be several pieces of the same name (the flare's ramps).
 struct NominalPhase {
   const char* name = "";  // a string literal: logs keep it beyond the trajectory's life
   double t0_s = 0, duration_s = 0;
   double x0_m = 0, z0_m = 0, vx0_mps = 0, vz0_mps = 0;  // z down, V_z descending
   double ax_mps2 = 0, az_mps2 = 0;
+  double jx_mps3 = 0;  // horizontal jerk (the vertical accelerations are piecewise constant)
 };
 
 struct NominalState {

@@ -1,5 +1,7 @@
 #include "sim/guidance_setup.h"
 
+#include <cmath>
+
 namespace vtol::sim {
 
 guidance::SynthesisWeights SceneWeights(const SimModel& model, const SceneDef& scene) {
@@ -19,6 +21,13 @@ std::vector<guidance::RangeGainSample> SynthesizeApproachGains(
                                         kSynthesisStep_m);
 }
 
+guidance::VelocityLoop VelocityLoopX(const SimModel& model, const SceneDef& scene) {
+  // The point masses are flown as the guidance was designed on them (eqs. 1-3).
+  if (scene.sim.model != plant::PlantModel::kRigid) return {};
+  return {1 / (model.aero_constants.gravity_mps2 * std::abs(model.gains.k_vx_rad_s_per_m)),
+          model.gains.k_ivx_per_s};
+}
+
 guidance::GuidanceModel BuildGuidance(const SimModel& model, const SceneDef& scene) {
   const bool synthesized = scene.guidance.schedule == SceneDef::Guidance::Schedule::kSynthesized;
   const bool to_touchdown = scene.sim.stop == SceneDef::Sim::Stop::kTouchdown;
@@ -31,8 +40,9 @@ guidance::GuidanceModel BuildGuidance(const SimModel& model, const SceneDef& sce
         nominal, SynthesizeApproachGains(nominal, SceneWeights(model, scene)));
   }
   if (to_touchdown) {
-    g.terminal = guidance::MakeTerminalGuidance(
-        nominal, g.approach.last_x_m(), scene.guidance.terminal_x, scene.guidance.terminal_z);
+    g.terminal =
+        guidance::MakeTerminalGuidance(nominal, g.approach.last_x_m(), scene.guidance.terminal_x,
+                                       scene.guidance.terminal_z, VelocityLoopX(model, scene));
   }
   return g;
 }

@@ -20,6 +20,10 @@ guidance::SynthesisWeights SceneWeights(const SimModel& model, const SceneDef& s
 std::vector<guidance::RangeGainSample> SynthesizeApproachGains(
     const guidance::NominalTrajectory& nominal, const guidance::SynthesisWeights& weights);
 
+// The loop that flies V_xc, as the terminal law leads it (guidance::VelocityLoop): the rigid
+// body's FCS of eq. (30); none for the point masses.
+guidance::VelocityLoop VelocityLoopX(const SimModel& model, const SceneDef& scene);
+
 // Throws InputError if the scene's nominal parameters admit no path.
 guidance::GuidanceModel BuildGuidance(const SimModel& model, const SceneDef& scene);
 
