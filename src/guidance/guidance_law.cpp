@@ -87,7 +87,9 @@ GuidanceOutput EvaluateGuidance(const GuidanceModel& g, const GuidanceState& s, 
 GuidanceState AdvanceGuidance(const GuidanceModel& g, const GuidanceState& s, double t_s,
                               double x_m) {
   if (s.terminal || !g.terminal || x_m < g.approach.last_x_m()) return s;
-  return {true, t_s};
+  // The step that crossed the switch range went past it: the nominal's clock starts where
+  // the aircraft is, so that the law takes over with no error in x (and no jump in V_xc).
+  return {true, t_s - (g.nominal.TimeAtRange(x_m) - g.terminal->t_nominal_at_switch_s)};
 }
 
 }  // namespace vtol::guidance

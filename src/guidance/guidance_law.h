@@ -43,7 +43,7 @@ struct GuidanceModel {
 // Which law is flying; changes once, when the terminal law takes over.
 struct GuidanceState {
   bool terminal = false;
-  double t_switch_s = 0;
+  double t_switch_s = 0;  // when the terminal law's nominal was at the switch range
 };
 
 struct GuidanceOutput {
@@ -61,7 +61,7 @@ GuidanceOutput EvaluateGuidance(const GuidanceModel& g, const GuidanceState& s, 
                                 double x_m, double z_m);
 
 // The state after this instant: the terminal law takes over once x passes the approach
-// schedule's last range.
+// schedule's last range, on the nominal from the x it has reached.
 GuidanceState AdvanceGuidance(const GuidanceModel& g, const GuidanceState& s, double t_s,
                               double x_m);
 

@@ -30,13 +30,13 @@ void Widen(std::optional<Excursion>& worst, const char* quantity,
 }
 
 std::string Describe(const Excursion& e, const char* name, double unit_mps, const char* unit,
-                     const char* breakpoint) {
+                     const char* quantity) {
+  const bool below = e.value_mps < e.limit_mps;
   return fmt::format(
-      "{} {:.2f} m/s ({:.0f} {}), {:.2f} m/s {} the {} breakpoint ({:.0f} {}), "
-      "at t = {:.2f} s, x = {:.1f} m ({})",
-      name, e.value_mps, e.value_mps / unit_mps, unit, e.By(),
-      e.value_mps < e.limit_mps ? "below" : "above", breakpoint, e.limit_mps / unit_mps, unit,
-      e.t_s, e.x_m, e.phase);
+      "{} {:.2f} m/s ({:.0f} {}), {:.2f} m/s {} the tables' {} {} ({:.0f} {}), at t = {:.2f} s, "
+      "x = {:.1f} m ({})",
+      name, e.value_mps, e.value_mps / unit_mps, unit, e.By(), below ? "below" : "above",
+      below ? "lowest" : "highest", quantity, e.limit_mps / unit_mps, unit, e.t_s, e.x_m, e.phase);
 }
 
 }  // namespace
@@ -73,7 +73,7 @@ std::string EnvelopeWarning(const EnvelopeReport& r) {
   }
   if (r.descent_rate) {
     text += std::string(r.speed ? "; and " : "; furthest: ") +
-            Describe(*r.descent_rate, "V_z", units::kMpsPerFpm, "ft/min", "rate-of-descent");
+            Describe(*r.descent_rate, "V_z", units::kMpsPerFpm, "ft/min", "rate of descent");
   }
   return text;
 }

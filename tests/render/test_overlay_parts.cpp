@@ -94,5 +94,23 @@ TEST(Font, LaysOutGreekAndDegreeSigns) {
   EXPECT_THROW(Font("/no/such/font.ttf", 20.0f), Error);
 }
 
+TEST(Overlay, MarksAFlightOutsideTheTablesInTheirUnits) {
+  FlightSample s;  // a log without the columns: no mark
+  EXPECT_EQ(OutsideTablesText(s), "");
+  s.vx_air_mps = -5.1444;  // 10 kt behind the speed table's 0 kt
+  s.vx_beyond_table_mps = -5.1444;
+  s.vz_air_mps = 3.0;
+  s.vz_beyond_table_mps = 0.0;
+  EXPECT_EQ(OutsideTablesText(s), "outside tables: Vx -10 kt < 0 kt");
+  s.vz_air_mps = 10.16;  // 2000 ft/min against the tables' 1500
+  s.vz_beyond_table_mps = 10.16 - 7.62;
+  EXPECT_EQ(OutsideTablesText(s), "outside tables: Vx -10 kt < 0 kt, Vz 2000 ft/min > 1500 ft/min");
+  // A hover's drift of cm/s behind 0 kt is no excursion.
+  s.vx_air_mps = s.vx_beyond_table_mps = -0.08;
+  s.vz_air_mps = 0.3;
+  s.vz_beyond_table_mps = 0;
+  EXPECT_EQ(OutsideTablesText(s), "");
+}
+
 }  // namespace
 }  // namespace vtol::render
