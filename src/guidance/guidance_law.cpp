@@ -66,10 +66,10 @@ GuidanceOutput EvaluateGuidance(const GuidanceModel& g, const GuidanceState& s, 
   const NominalState n = g.nominal.AtTime(term.t_nominal_at_switch_s + since_switch_s);
   const tables::Bracket b = tables::FindBracket(term.gain_times_s, since_switch_s);
   const TimeGainSample& lo = term.gains[b.lower];
-  const TimeGainSample& hi = term.gains[std::min(b.lower + 1, term.gains.size() - 1)];
+  const std::size_t upper = std::min(b.lower + 1, term.gains.size() - 1);
+  const TimeGainSample& hi = term.gains[upper];
   out.cx_per_s = tables::Lerp(lo.cx_per_s, hi.cx_per_s, b.fraction);
   out.cz_per_s = tables::Lerp(lo.cz_per_s, hi.cz_per_s, b.fraction);
-  const std::size_t upper = std::min(b.lower + 1, term.gains.size() - 1);
   const double lead_mps =
       tables::Lerp(term.vx_lead_mps[b.lower], term.vx_lead_mps[upper], b.fraction);
   // The same law as eqs. (16)-(17), each axis fed back on its own position error, V_x led
