@@ -169,10 +169,11 @@ TEST(CliBadInput, MassFactorNotPositive) {
   ExpectRejected("[initial]\nmass_factor = 0\n", "'initial.mass_factor' must lie in [0.5, 1.5]");
 }
 TEST(CliBadInput, ANominalThatAdmitsNoPathNamesItsKey) {
-  // Each value is in its range; together they put the hold's end past x = 0.
+  // Each value is in its range; together they leave no room for the hold before x = 0.
   ExpectRejected("[nominal]\nhold_s = 60\nflare_end_h_m = 5\n",
                  "bad.toml:2: 'nominal.hold_s, nominal.flare_end_h_m': nominal trajectory: the "
-                 "hold ends past the touchdown point");
+                 "flare starts 600 m before x = 0, and its deceleration of 0.8 m/s^2, the hold "
+                 "and the shortest final deceleration need 775 m");
 }
 TEST(CliBadInput, ARunThatWouldLogTooManyRowsIsRefusedBeforeItStarts) {
   ExpectRejected("[sim]\nmax_time_s = 3600\ndt_s = 0.0001\n",

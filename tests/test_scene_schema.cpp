@@ -50,7 +50,7 @@ TEST(SceneSchema, ValuesInRangeThatAdmitNoPathAreRefused) {
   sim::SceneDef scene;
   scene.nominal.hold_s = 60;
   scene.nominal.flare_end_h_m = 5;
-  EXPECT_NE(ValidationMessage(scene).find("the hold ends past the touchdown point"),
+  EXPECT_NE(ValidationMessage(scene).find("the hold and the shortest final deceleration need"),
             std::string::npos);
   sim::SceneDef tiny_step;
   tiny_step.sim.dt_s = 1e-5;

@@ -71,7 +71,7 @@ TEST(SetOption, BadSettingsAreRefusedNamingTheSettingAndNothingIsWritten) {
   // Each in range, together no path: both keys named, from the first setting.
   ExpectSetRejected("nominal.hold_s=60",
                     "--set nominal.hold_s=60: 'nominal.hold_s, nominal.flare_end_h_m': nominal "
-                    "trajectory: the hold ends past the touchdown point",
+                    "trajectory: the flare starts 600 m before x = 0",
                     "--set nominal.flare_end_h_m=5");
 }
 
