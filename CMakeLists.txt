@@ -26,11 +26,11 @@ include(GNUInstallDirs)
 # Every program of the build goes to build/bin, beside build/share (below).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
-# The shipped data: tables/, scenes/, assets/. The programs find it at ../share/vtolsim from
-# their bin/ (base/data_dir.h). The build tree is laid out the same way: its share/vtolsim
-# links to the source root, which holds those three folders; nothing about where the sources
+# The shipped data: vehicles/, tables/, scenes/, assets/. The programs find it at
+# ../share/vtolsim from their bin/ (base/data_dir.h). The build tree is laid out the same way:
+# its share/vtolsim links to the source root, which holds those four folders; nothing about where the sources
 # are is compiled in.
-set(VTOL_DATA_FOLDERS tables scenes assets)
+set(VTOL_DATA_FOLDERS vehicles tables scenes assets)
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/share")
 if(NOT EXISTS "${CMAKE_BINARY_DIR}/share/vtolsim")
   file(CREATE_LINK "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/share/vtolsim" SYMBOLIC)

@@ -1,6 +1,6 @@
-// Flies TR-64's Table 4 run 11 (the approach begun 50 m high) with the flight core alone,
-// step by step, and prints the errors from the nominal at the start of the flare.
-#include <vtolsim/sim/model.h>
+// Flies TR-64's Table 4 run 11 (the approach begun 50 m high) with the flight core, the
+// YHC-1A read from its vehicle file, and prints the errors from the nominal at start-flare.
+#include <vtolsim/io/vehicle_file.h>
 #include <vtolsim/sim/run.h>
 
 #include <cstdio>
@@ -8,7 +8,7 @@
 
 int main() {
   try {
-    const vtol::sim::SimModel model = vtol::sim::LoadModel(VTOLSIM_DATA_DIR);
+    const vtol::sim::SimModel model = vtol::io::LoadDefaultModel(VTOLSIM_DATA_DIR);
     vtol::sim::SceneDef scene;  // the defaults: the nominal approach to start-flare
     scene.name = "high-start";
     scene.initial.altitude_offset_m = 50;  // as scenes/run11-high50.toml

@@ -27,7 +27,7 @@ struct AircraftPose {
 };
 
 // The log's x is downrange and h the altitude of the c.g. above the runway (the simulation's
-// tyres are 2 m below the c.g., tables/gear_assumed.csv, as the model's are): the pose needs
+// tyres are 2 m below the c.g., vehicles/yhc-1a.toml [gear], as the model's are): the pose needs
 // no offset, and a landed helicopter logs h = 2 m.
 AircraftPose PoseFromSample(const FlightSample& sample);
 

@@ -12,6 +12,7 @@
 
 #include "base/csv.h"
 #include "io/scene_file.h"
+#include "io/vehicle_file.h"
 
 namespace vtol::test {
 
@@ -24,7 +25,7 @@ std::string ScenePath(const std::string& file_name) {
 }
 
 const sim::SimModel& Model() {
-  static const sim::SimModel model = sim::LoadModel(DataDir());
+  static const sim::SimModel model = io::LoadDefaultModel(DataDir());
   return model;
 }
 

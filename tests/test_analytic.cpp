@@ -140,10 +140,10 @@ TEST(AnalyticTrim, Alpha0SwitchMovesAlphaOnly) {
 // three blades: the 367 lost a zero.
 TEST(AnalyticConstants, DiskAreaAndSolidityAgreeWithTableB1) {
   const AnalyticConstants k;
-  const double area_ft2 = Model().vehicle.area_m2 / (0.30480 * 0.30480);
+  const double area_ft2 = 341.0 / (0.30480 * 0.30480);  // Table B-I: S = 341 m^2
   EXPECT_NEAR(k.disk_area_ft2, area_ft2, 0.005 * area_ft2);
   const double radius_ft = std::sqrt(k.disk_area_ft2 / (2 * std::numbers::pi));
-  const double chord_ft = Model().vehicle.chord_m / 0.30480;
+  const double chord_ft = 0.4572 / 0.30480;  // Table B-I: c = 0.4572 m
   EXPECT_NEAR(3 * chord_ft / (std::numbers::pi * radius_ft), k.solidity, 0.0005);
   // Blade loading C_T / sigma in level 40 kt trim: about 0.06 with 3670 ft^2 (a normal
   // rotor), ten times that, far past stall, with 367.

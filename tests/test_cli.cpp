@@ -200,9 +200,13 @@ TEST(CliBadInput, PartialExpect) {
 // A copy of the repository's tables with one file altered.
 class BrokenTables {
  public:
-  BrokenTables() { fs::copy(DataDir() / "tables", tmp_.path() / "tables"); }
+  BrokenTables() {
+    fs::copy(DataDir() / "tables", tmp_.path() / "tables");
+    fs::copy(DataDir() / "vehicles", tmp_.path() / "vehicles");
+  }
   fs::path dir() const { return tmp_.path(); }
   fs::path table(const std::string& name) const { return tmp_.path() / "tables" / name; }
+  fs::path vehicle() const { return tmp_.path() / "vehicles" / "yhc-1a.toml"; }
 
  private:
   TempDir tmp_;
@@ -232,12 +236,29 @@ TEST(CliBadInput, NonNumberInATable) {
       data, "table_b2_rod_0fpm.csv:4: column 'dc_o [in]': '3.7x135' is not a finite number");
 }
 
-TEST(CliBadInput, TableWithWrongUnits) {
+TEST(CliBadInput, VehicleFileWithAnUnknownKey) {
   BrokenTables data;
-  std::string text = ReadFile(data.table("figure4_fcs_gains.csv"));
-  text.replace(text.find("cm-s/m"), 6, "in-s/m");
-  WriteFile(data.table("figure4_fcs_gains.csv"), text);
-  ExpectTablesRejected(data, "'K_Vz' must be in 'cm-s/m'");
+  std::string text = ReadFile(data.vehicle());
+  text.replace(text.find("\nk_vz =") + 1, 6, "k_vzz =");
+  WriteFile(data.vehicle(), text);
+  ExpectTablesRejected(data, "yhc-1a.toml:38: 'fcs.k_vzz' unknown key (see docs/VEHICLES.md");
+}
+
+TEST(CliBadInput, VehicleFileWithAGainOfTheWrongSign) {
+  BrokenTables data;
+  std::string text = ReadFile(data.vehicle());
+  text.replace(text.find("k_vz = -3.3335"), 14, "k_vz = 3.3335");
+  WriteFile(data.vehicle(), text);
+  ExpectTablesRejected(data, "yhc-1a.toml:38: 'fcs.k_vz' must lie in [-10000, 0)");
+}
+
+TEST(CliBadInput, VehicleWhoseTravelCannotReachItsTrimTables) {
+  BrokenTables data;
+  std::string text = ReadFile(data.vehicle());
+  text.replace(text.find("collective_max_cm = 32.512"), 26, "collective_max_cm = 5");
+  WriteFile(data.vehicle(), text);
+  ExpectTablesRejected(data,
+                       "the trim tables' collective at 0 kt and -1500 ft/min (16.54 cm collective");
 }
 
 TEST(CliBadInput, NonMonotonicBreakpoints) {

@@ -45,7 +45,9 @@ TEST(Provenance, TheSummaryRecordsWhereEveryNumberCameFrom) {
   EXPECT_NE(p["command"].get<std::string>().find("run11-high50.toml"), std::string::npos);
   EXPECT_EQ(fs::path(p["data_dir"].get<std::string>()), fs::absolute(DataDir()).lexically_normal());
   const auto& sha = p["table_sha256"];
-  EXPECT_EQ(sha.size(), 9u);
+  // The vehicle file, its three trim tables, Table 2 and Table 3.
+  EXPECT_EQ(sha.size(), 6u);
+  EXPECT_TRUE(sha.contains("vehicles/yhc-1a.toml"));
   for (const auto& [file, digest] : sha.items()) {
     EXPECT_EQ(digest, io::Sha256Hex(DataDir() / file)) << file;
   }
@@ -75,7 +77,7 @@ TEST(Provenance, TheResolvedSceneReadsBackAsItself) {
   scene.wind.profile = {{0, 100, 250}, {-3000, 0}, {1, 2, 3, 4, 5, 6.5}, {0, 0, 0, 0.1, 0.2, 0.3}};
   scene.gusts = {{sim::DiscreteGust::Axis::kZ, sim::DiscreteGust::Start::kRange, -2000, 120, 3},
                  {sim::DiscreteGust::Axis::kX, sim::DiscreteGust::Start::kTime, 30, 4.5, -2}};
-  const std::string text = io::FormatResolvedScene(scene, Model().weights);
+  const std::string text = io::FormatResolvedScene(scene, Model());
   const sim::SceneDef back = io::ParseScene(text, "scene.toml");
   EXPECT_EQ(back.description, scene.description);
   EXPECT_EQ(back.wind.wx_shear_per_s, scene.wind.wx_shear_per_s);
@@ -85,7 +87,7 @@ TEST(Provenance, TheResolvedSceneReadsBackAsItself) {
   EXPECT_EQ(back.gusts[1].start, sim::DiscreteGust::Start::kTime);
   EXPECT_EQ(back.gusts[1].length, 4.5);
   EXPECT_EQ(back.turbulence.w20_mps, scene.turbulence.w20_mps);
-  EXPECT_EQ(io::FormatResolvedScene(back, Model().weights), text);
+  EXPECT_EQ(io::FormatResolvedScene(back, Model()), text);
   // Every numeric key the reader knows is written (a gust's, in its [[gust]]; the glide
   // as the angle it was given as).
   for (const io::SceneKey& key : io::SceneKeys()) {

@@ -49,16 +49,17 @@ TEST(TablesAsPrinted, TrimTablesHoldTheReportsNumbers) {
 }
 
 TEST(TablesAsPrinted, VehicleGainsWeightsAndStoredGuidance) {
-  const auto b1 = ReadCsv(DataDir() / "tables/table_b1_vehicle.csv");
-  EXPECT_EQ(Printed(b1, "operating_mass", 1), 6078);
-  EXPECT_EQ(Printed(b1, "pitch_inertia_Iyy", 1), 102898);
-  EXPECT_EQ(Printed(b1, "collective_stick_max", 1), 32.512);
-  EXPECT_EQ(Printed(b1, "longitudinal_stick_min", 1), -13.97);
-  const auto f4 = ReadCsv(DataDir() / "tables/figure4_fcs_gains.csv");
-  EXPECT_EQ(Printed(f4, "K_Vx", 1), -0.03281);
-  EXPECT_EQ(Printed(f4, "K_Vz", 1), -3.3335);
-  EXPECT_EQ(Printed(f4, "K_theta", 1), 50.8);
-  EXPECT_EQ(Printed(f4, "T_Q", 1), 0.5);
+  // Table B-I and Figure 4 as the vehicle file holds them (SI, as the report prints them).
+  const sim::SimModel& m = Model();
+  EXPECT_EQ(m.vehicle.mass_kg, 6078);
+  EXPECT_EQ(m.vehicle.reference_mass_kg, 6078);
+  EXPECT_EQ(m.vehicle.iyy_kgm2, 102898);
+  EXPECT_EQ(m.vehicle.dc_max_cm, 32.512);
+  EXPECT_EQ(m.vehicle.de_min_cm, -13.97);
+  EXPECT_EQ(m.gains.k_vx_rad_s_per_m, -0.03281);
+  EXPECT_EQ(m.gains.k_vz_cm_s_per_m, -3.3335);
+  EXPECT_EQ(m.gains.k_theta_cm_per_rad, 50.8);
+  EXPECT_EQ(m.gains.t_q_s, 0.5);
   const auto t2 = ReadCsv(DataDir() / "tables/table2_weights.csv");
   EXPECT_EQ(Printed(t2, "dz_0", 1), 1e10);
   EXPECT_EQ(Printed(t2, "dVzc_0", 1), 0.1);

@@ -50,7 +50,8 @@ TEST(TrimForce, MassesTheTablesCannotRepresentAreWarnedOf) {
   scene.initial.mass_factor = 1.3;
   const auto warnings = sim::RunScene(Model(), scene).warnings;
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("1.30 times Table B-I's"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("1.30 times the mass the trim tables"), std::string::npos)
+      << warnings[0];
 }
 
 }  // namespace

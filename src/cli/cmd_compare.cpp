@@ -11,6 +11,7 @@
 #include "cli/common.h"
 #include "io/run_outputs.h"
 #include "io/scene_file.h"
+#include "io/vehicle_file.h"
 #include "plot/compare_plots.h"
 #include "plot/gnuplot_process.h"
 #include "sim/batch.h"
@@ -75,7 +76,7 @@ int Compare(const CompareOptions& o) {
   sim::SceneDef base = io::LoadScene(o.scene_path, o.overrides.settings);
   o.overrides.ApplyTo(base);
   const fs::path data_dir = o.data.Resolve();
-  const sim::SimModel model = sim::LoadModel(data_dir);
+  const sim::SimModel model = io::LoadSceneModel(data_dir, base);
   // Everything is checked before flying: gnuplot and the output directory.
   if (!o.no_plots) plot::CheckGnuplot({});
   const fs::path out_dir = o.out_dir.empty() ? DefaultOutputDir("runs/compare-", base, o.scene_path)

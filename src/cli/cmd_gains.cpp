@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "guidance/synthesis.h"
+#include "io/vehicle_file.h"
 #include "sim/guidance_setup.h"
 #include "tables/breakpoints.h"
 
@@ -22,7 +23,7 @@ struct GainsOptions {
 
 int Gains(const GainsOptions& o) {
   JsonFile json(o.json_path, o.output.policy());
-  const sim::SimModel model = sim::LoadModel(o.data.Resolve());
+  const sim::SimModel model = io::LoadDefaultModel(o.data.Resolve());
   const guidance::NominalTrajectory nominal;
   const double xi = nominal.params().start_x_m;
   const double xf = nominal.phases()[nominal.PhaseIndex("flare")].x0_m;

@@ -29,7 +29,12 @@ int Merge(const MergeOptions& o) {
   const study::ShardSet set = study::CheckShards(shards, o.out_dir);
   if (!o.no_plots) plot::CheckGnuplot({});  // before the worst cases are flown again
   const fs::path data_dir = o.data.Resolve();
-  const sim::SimModel model = sim::LoadModel(data_dir);
+  // The study as the shards flew it: their spec and base scene (the same bytes in each).
+  const fs::path& first = set.by_index.front();
+  study::StudySpec spec = study::LoadStudySpec(first / "spec.toml");
+  spec.base = first / "base.toml";
+  const study::StudyInputs study = study::PrepareStudy(data_dir, spec, set.study.settings);
+  const sim::SimModel& model = study.model;
   // The worst cases are flown again and the envelope's nominal built here: by the build and
   // from the tables that flew the shards, or the merge would not be the sweep.
   const study::StudyRecord here = study::ThisBuild(model, data_dir);
@@ -41,11 +46,6 @@ int Merge(const MergeOptions& o) {
     throw InputError("merge: the shards were flown with other tables than " + data_dir.string() +
                      "'s (--data)");
   }
-  // The study as the shards flew it: their spec and base scene (the same bytes in each).
-  const fs::path& first = set.by_index.front();
-  study::StudySpec spec = study::LoadStudySpec(first / "spec.toml");
-  spec.base = first / "base.toml";
-  const study::StudyInputs study = study::PrepareStudy(model, spec, set.study.settings);
   base::OutputSet out(o.out_dir, "merge", base::Placement::kOwnDirectory, o.output.policy());
   study::WriteStudyDescription(out.staging(),
                                base::ReadWholeFile(first / "spec.toml", "study spec"),

@@ -10,6 +10,7 @@
 #include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "io/vehicle_file.h"
 #include "plot/compare_plots.h"
 #include "plot/nominal_plots.h"
 #include "plot/run_plots.h"
@@ -73,7 +74,7 @@ int Plot(const PlotCommandOptions& o) {
   }
   const plot::PlotOptions options{o.gnuplot};
   plot::CheckGnuplot(options);
-  const sim::SimModel model = sim::LoadModel(o.data.Resolve());
+  const sim::SimModel model = io::LoadDefaultModel(o.data.Resolve());
   // Every output is checked before anything is drawn. The figures of a run go into its
   // directory beside the log; the others into --out, an output directory of its own, as
   // one output named by what was drawn (so `plot --tables` replaces only those figures).

@@ -14,6 +14,7 @@
 #ifdef VTOL_HAVE_RENDER
 #include "base/executables.h"
 #include "cli/renderer_process.h"
+#include "io/vehicle_file.h"
 #include "render/camera_kind.h"
 #endif
 
@@ -74,7 +75,7 @@ int Run(const RunOptions& o) {
   sim::SceneDef scene = io::LoadScene(o.scene_path, o.overrides.settings);
   o.overrides.ApplyTo(scene);
   const fs::path data_dir = o.data.Resolve();
-  const sim::SimModel model = sim::LoadModel(data_dir);
+  const sim::SimModel model = io::LoadSceneModel(data_dir, scene);
   const io::Provenance provenance = io::MakeProvenance(model, data_dir, scene);
   // Everything is checked before flying: gnuplot, ffmpeg, and every output path.
   if (!o.no_plots) plot::CheckGnuplot({});

@@ -76,9 +76,9 @@ study::StudyRecord DescribeStudy(const SweepOptions& o, const sim::SimModel& mod
 
 int Sweep(const SweepOptions& o) {
   const fs::path data_dir = o.data.Resolve();
-  const sim::SimModel model = sim::LoadModel(data_dir);
   const study::StudyInputs study =
-      study::PrepareStudy(model, study::LoadStudySpec(o.spec_path), o.settings);
+      study::PrepareStudy(data_dir, study::LoadStudySpec(o.spec_path), o.settings);
+  const sim::SimModel& model = study.model;
   if (o.case_index) return FlyOneCase(o, model, data_dir, study);
   std::optional<study::Shard> shard;
   if (!o.shard.empty()) shard = study::ParseShard(o.shard);

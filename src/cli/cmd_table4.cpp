@@ -13,6 +13,7 @@
 #include "cli/common.h"
 #include "io/run_outputs.h"
 #include "io/scene_file.h"
+#include "io/vehicle_file.h"
 #include "plot/gnuplot_process.h"
 #include "plot/table4_plots.h"
 #include "sim/batch.h"
@@ -132,7 +133,7 @@ int Table4(const Table4Options& o) {
       o.scenes_dir.empty() ? data / "scenes" : std::filesystem::path(o.scenes_dir),
       o.overrides.settings);
   for (auto& s : scenes) o.overrides.ApplyTo(s);
-  const sim::SimModel model = sim::LoadModel(data);
+  const sim::SimModel model = io::LoadDefaultModel(data);
   // Every output is checked before flying. Without --json, the JSON goes with the plots.
   std::optional<base::OutputSet> plots;
   if (!o.plots_dir.empty()) {

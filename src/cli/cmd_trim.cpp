@@ -15,6 +15,7 @@
 #include "base/units.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "io/vehicle_file.h"
 
 namespace vtol::cli {
 namespace {
@@ -231,7 +232,7 @@ int Trim(const TrimOptions& o) {
   }
   JsonFile json(o.json_path, o.output.policy());
   const Setup s = MakeSetup(o);
-  const sim::SimModel model = sim::LoadModel(o.data.Resolve());
+  const sim::SimModel model = io::LoadDefaultModel(o.data.Resolve());
   return o.table_a1 ? TrimTableA1(o, s, model.trim, json) : TrimOne(o, s, model.trim, json);
 }
 

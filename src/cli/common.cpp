@@ -65,9 +65,10 @@ void SceneOverrides::ApplyTo(sim::SceneDef& scene) const {
 }
 
 void DataOption::AddTo(CLI::App* cmd) {
-  cmd->add_option("--data", dir,
-                  "Directory holding tables/ and scenes/ (default: $VTOLSIM_DATA, else the "
-                  "data installed with vtolsim, share/vtolsim beside its bin/)");
+  cmd->add_option(
+      "--data", dir,
+      "Directory holding vehicles/, tables/ and scenes/ (default: $VTOLSIM_DATA, else the "
+      "data installed with vtolsim, share/vtolsim beside its bin/)");
 }
 
 std::filesystem::path DataOption::Resolve() const {

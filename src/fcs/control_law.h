@@ -14,7 +14,7 @@ struct FcsState {
   double vzc_int_m = 0;            // V_zcI = integral of V_zc dt
 };
 
-// Control travel limits (Table B-I).
+// Control travel limits (the vehicle's [controls]; the YHC-1A's: Table B-I).
 struct ControlLimits {
   double de_min_cm = 0, de_max_cm = 0;
   double dc_min_cm = 0, dc_max_cm = 0;

@@ -1,8 +1,6 @@
 // Gains of the NASA/ERC velocity-command flight control system (TR-64 Figure 4).
 #pragma once
 
-#include <filesystem>
-
 namespace vtol::fcs {
 
 struct FcsGains {
@@ -14,9 +12,5 @@ struct FcsGains {
   double k_vz_cm_s_per_m = 0;     // K_Vz: collective per vertical-velocity error
   double k_z_per_s = 0;           // K_Z (written K_IVz in eq. 32): integral gain of the V_z loop
 };
-
-// Loads tables/figure4_fcs_gains.csv; throws InputError on a defect or a zero gain that
-// eqs. (33)-(35) would divide by.
-FcsGains LoadFcsGains(const std::filesystem::path& path);
 
 }  // namespace vtol::fcs

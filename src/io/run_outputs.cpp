@@ -126,7 +126,7 @@ void WriteRunFiles(const fs::path& dir, const sim::SimModel& model, const sim::S
   nlohmann::json summary = MakeSummary(scene, result);
   summary["provenance"] = ToJson(provenance);
   base::WriteWholeFile(dir / "summary.json", summary.dump(2) + "\n");
-  base::WriteWholeFile(dir / "scene.toml", FormatResolvedScene(scene, model.weights));
+  base::WriteWholeFile(dir / "scene.toml", FormatResolvedScene(scene, model));
   std::ostringstream schedule;
   WriteScheduleCsv(schedule, result.schedule);
   base::WriteWholeFile(dir / "schedule.csv", schedule.str());

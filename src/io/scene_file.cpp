@@ -12,191 +12,10 @@
 #include "base/input_error.h"
 #include "guidance/nominal_trajectory.h"
 #include "io/scene_schema.h"
+#include "io/toml_table_reader.h"
 
 namespace vtol::io {
 namespace {
-
-// The keys that --set settings gave, and the setting each came from: an error in one names
-// the setting, not the file.
-using SettingOrigins = std::map<std::string, std::string>;
-
-int LineOf(const toml::node& n) {
-  return static_cast<int>(n.source().begin.line);
-}
-
-// Reads the keys of one TOML table, remembering which it consumed so that anything left
-// over can be rejected as unknown.
-class TableReader {
- public:
-  // With `keys`, every numeric key read is also described there (SceneKeys()).
-  TableReader(const toml::table& table, const std::filesystem::path& file, std::string prefix,
-              std::vector<SceneKey>* keys = nullptr, const SettingOrigins* origins = nullptr)
-      : table_(table), file_(file), prefix_(std::move(prefix)), keys_(keys), origins_(origins) {}
-
-  double Number(const std::string& key, double fallback, const Range& range) {
-    Describe(key, fallback, range);
-    const toml::node* n = Take(key);
-    if (!n) return fallback;
-    return NumberAt(*n, key, range, "must be a number", "must be finite", "must lie in ");
-  }
-
-  std::optional<double> OptionalNumber(const std::string& key,
-                                       const Range& range = {-1e9, 1e9, false, false}) {
-    if (!table_.contains(key)) {
-      Describe(key, std::nullopt, range);
-      used_.insert(key);
-      return std::nullopt;
-    }
-    return Number(key, 0, range);
-  }
-
-  // The line of `key` if the table sets it, else 0.
-  int LineOfKey(const std::string& key) const {
-    const toml::node* n = table_.get(key);
-    return n ? LineOf(*n) : 0;
-  }
-
-  int Integer(const std::string& key, int fallback, int lo, int hi) {
-    const toml::node* n = Take(key);
-    if (!n) return fallback;
-    auto i = n->as_integer();
-    if (!i) Fail(*n, key, "must be an integer");
-    if (i->get() < lo || i->get() > hi) {
-      Fail(*n, key, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-    return static_cast<int>(i->get());
-  }
-
-  std::string String(const std::string& key, const std::string& fallback) {
-    const toml::node* n = Take(key);
-    if (!n) return fallback;
-    auto s = n->as_string();
-    if (!s) Fail(*n, key, "must be a string");
-    return s->get();
-  }
-
-  // A string that must be one of `options`.
-  std::string Choice(const std::string& key, const std::string& fallback,
-                     std::initializer_list<std::string> options) {
-    const toml::node* n = table_.get(key);
-    const std::string v = String(key, fallback);
-    if (std::find(options.begin(), options.end(), v) == options.end()) {
-      std::string list;
-      for (const auto& o : options) list += (list.empty() ? "\"" : ", \"") + o + "\"";
-      Fail(*n, key, "must be one of " + list + ", not \"" + v + "\"");
-    }
-    return v;
-  }
-
-  bool Has(const std::string& key) const { return table_.contains(key); }
-
-  // A list of numbers, `[1, 2.5]`, as rows of one; or a list of such lists, `[[1, 2], [3, 4]]`,
-  // a row each; every number in `range`. Empty if absent.
-  std::vector<std::vector<double>> NumberRows(const std::string& key, const Range& range) {
-    const toml::node* n = Take(key);
-    std::vector<std::vector<double>> rows;
-    if (!n) return rows;
-    const toml::array* a = n->as_array();
-    if (!a) Fail(*n, key, "must be a list of numbers, [a, b, ...]");
-    const auto number = [&](const toml::node& e) {
-      return NumberAt(e, key, range, "must hold numbers only", "must hold finite numbers",
-                      "must hold numbers in ");
-    };
-    if (!a->empty() && a->front().is_array()) {
-      for (const toml::node& row : *a) {
-        const toml::array* r = row.as_array();
-        if (!r) Fail(row, key, "must be a list of numbers or a list of such lists, not both");
-        rows.emplace_back();
-        for (const toml::node& e : *r) rows.back().push_back(number(e));
-      }
-    } else {
-      rows.emplace_back();
-      for (const toml::node& e : *a) rows.back().push_back(number(e));
-    }
-    return rows;
-  }
-
-  // The tables of an array of tables, [[key]]; none if absent.
-  std::vector<const toml::table*> Tables(const std::string& key) {
-    const toml::node* n = Take(key);
-    std::vector<const toml::table*> tables;
-    if (!n) return tables;
-    const toml::array* a = n->as_array();
-    if (!a) Fail(*n, key, "must be an array of tables, [[" + key + "]]");
-    for (const toml::node& e : *a) {
-      if (!e.as_table()) Fail(e, key, "must be an array of tables, [[" + key + "]]");
-      tables.push_back(e.as_table());
-    }
-    return tables;
-  }
-
-  // Fails at `key`'s line (or its setting), or without a line if the table lacks it.
-  [[noreturn]] void FailKey(const std::string& key, const std::string& reason) const {
-    const toml::node* n = table_.get(key);
-    if (n) Fail(*n, key, reason);
-    throw InputError(file_, 0, "'" + prefix_ + key + "' " + reason);
-  }
-
-  // A sub-table, or an empty one if absent.
-  const toml::table& Table(const std::string& key) {
-    const toml::node* n = Take(key);
-    if (!n) return empty_;
-    auto t = n->as_table();
-    if (!t) Fail(*n, key, "must be a table, [" + key + "]");
-    return *t;
-  }
-
-  void RejectUnknownKeys() const {
-    for (auto&& [key, node] : table_) {
-      const std::string k(key.str());
-      if (!used_.count(k)) Fail(node, k, "unknown key (see docs/SCENES.md for the keys)");
-    }
-  }
-
-  [[noreturn]] void Fail(const toml::node& n, const std::string& key,
-                         const std::string& reason) const {
-    const auto setting =
-        origins_ ? origins_->find(prefix_ + key) : SettingOrigins::const_iterator();
-    if (origins_ && setting != origins_->end()) {
-      throw InputError(setting->second + ": '" + prefix_ + key + "' " + reason);
-    }
-    throw InputError(file_, LineOf(n), "'" + prefix_ + key + "' " + reason);
-  }
-
- private:
-  // The number at n, checked: the reasons name what is wrong.
-  double NumberAt(const toml::node& n, const std::string& key, const Range& range,
-                  const char* not_number, const char* not_finite, const char* outside) const {
-    double v = 0;
-    if (auto i = n.as_integer()) {
-      v = static_cast<double>(i->get());
-    } else if (auto f = n.as_floating_point()) {
-      v = f->get();
-    } else {
-      Fail(n, key, not_number);
-    }
-    if (!std::isfinite(v)) Fail(n, key, not_finite);
-    if (!range.Contains(v)) Fail(n, key, outside + range.Text());
-    return v;
-  }
-
-  const toml::node* Take(const std::string& key) {
-    used_.insert(key);
-    return table_.get(key);
-  }
-
-  void Describe(const std::string& key, std::optional<double> fallback, const Range& r) {
-    if (keys_) keys_->push_back({prefix_ + key, fallback, r.lo, r.hi, r.lo_open, r.hi_open});
-  }
-
-  const toml::table& table_;
-  const std::filesystem::path& file_;
-  std::string prefix_;
-  std::vector<SceneKey>* keys_;
-  const SettingOrigins* origins_;
-  std::set<std::string> used_;
-  toml::table empty_;
-};
 
 // Puts KEY=VALUE settings (the scene file's dotted keys: "initial.mass_factor=1.1",
 // "aero.trim_velocity=air") into the parsed file, as if it had said so, so that the reader
@@ -244,12 +63,22 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& 
       table = (*gusts)[n - 1].as_table();
       leaf = key.substr(dot + 1);
       if (!table) throw InputError(origin + ": [[gust]] must be an array of tables");
-    } else if (const auto dot = key.find('.'); dot != std::string::npos) {
-      const std::string section = key.substr(0, dot);
-      leaf = key.substr(dot + 1);
-      if (!root.contains(section)) root.insert(section, toml::table{});
-      table = root.get(section)->as_table();
-      if (!table || leaf.empty() || leaf.find('.') != std::string::npos) {
+    } else if (key.find('.') != std::string::npos) {
+      // section.key, or vehicle.group.key: each table on the way made if the file lacks it.
+      const bool vehicle = key.rfind("vehicle.", 0) == 0;
+      std::size_t from = 0;
+      for (int depth = 0;; ++depth) {
+        const auto dot = key.find('.', from);
+        if (dot == std::string::npos) break;
+        const std::string part = key.substr(from, dot - from);
+        if (part.empty() || depth == (vehicle ? 2 : 1) || !table) table = nullptr;
+        if (!table) break;
+        if (!table->contains(part)) table->insert(part, toml::table{});
+        table = table->get(part)->as_table();
+        from = dot + 1;
+      }
+      leaf = key.substr(from);
+      if (!table || leaf.empty()) {
         throw InputError(origin + ": '" + key + "' is not a scene key (see vtolsim scene-keys)");
       }
     }
@@ -354,6 +183,45 @@ sim::DiscreteGust ReadGust(TableReader& t) {
   return g;
 }
 
+// [vehicle]: the file it names (a name in vehicles/, or a path: from the scene's folder, or
+// from the working directory for --set vehicle.file), and [vehicle.GROUP] numbers over it.
+void ReadVehicle(TableReader& top, const std::filesystem::path& file, std::vector<SceneKey>* keys,
+                 const SettingOrigins* origins, sim::SceneDef& d) {
+  sim::VehicleSettings& v = d.vehicle;
+  TableReader vehicle(top.Table("vehicle"), file, "vehicle.", keys, origins);
+  if (vehicle.Has("file")) {
+    v.file = vehicle.String("file", v.file);
+    if (v.file.empty()) vehicle.FailKey("file", "must name a vehicle, e.g. \"yhc-1a\"");
+    const bool path = v.file.find('/') != std::string::npos ||
+                      std::filesystem::path(v.file).extension() == ".toml";
+    const bool set = origins && origins->count("vehicle.file");
+    if (path) {
+      v.file =
+          std::filesystem::absolute((set ? std::filesystem::path() : file.parent_path()) / v.file)
+              .lexically_normal()
+              .string();
+    }
+  }
+  const auto& numbers = sim::VehicleNumbers();
+  for (const sim::VehicleNumber& k : numbers) {
+    if (&k != &numbers.front() && (&k - 1)->group == k.group) continue;  // a reader a group
+    const std::string section = "vehicle." + std::string(k.group);
+    TableReader t(vehicle.Table(std::string(k.group)), file, section + ".", keys, origins);
+    ReadNumbers(t, section, d);
+    t.RejectUnknownKeys();
+    for (std::size_t i = 0; i < numbers.size(); ++i) {
+      if (numbers[i].group != k.group || !v.set[i]) continue;
+      const std::string name = section + "." + std::string(numbers[i].key);
+      const auto setting = origins ? origins->find(name) : SettingOrigins::const_iterator();
+      v.where[i] =
+          origins && setting != origins->end()
+              ? setting->second
+              : fmt::format("{}:{}", file.string(), t.LineOfKey(std::string(numbers[i].key)));
+    }
+  }
+  vehicle.RejectUnknownKeys();
+}
+
 sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& file,
                         std::vector<SceneKey>* keys = nullptr,
                         const SettingOrigins* origins = nullptr) {
@@ -362,6 +230,8 @@ sim::SceneDef ReadScene(const toml::table& root, const std::filesystem::path& fi
   d.name = top.String("name", file.stem().string());
   d.description = top.String("description", d.description);
   d.report_run = top.Integer("run", d.report_run, 0, 999);
+
+  ReadVehicle(top, file, keys, origins, d);
 
   TableReader initial(top.Table("initial"), file, "initial.", keys, origins);
   ReadNumbers(initial, "initial", d);

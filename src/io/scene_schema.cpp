@@ -2,8 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
-#include <sstream>
+#include <utility>
 
 #include "base/input_error.h"
 #include "guidance/nominal_trajectory.h"
@@ -11,22 +12,22 @@
 namespace vtol::io {
 namespace {
 
-constexpr Range Closed(double lo, double hi) {
-  return {lo, hi, false, false};
-}
-constexpr Range OpenClosed(double lo, double hi) {
-  return {lo, hi, true, false};
-}
-
+using base::Closed;
+using base::OpenClosed;
 using S = sim::SceneDef;
 
-}  // namespace
-
-std::string Range::Text() const {
-  std::ostringstream s;
-  s << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
-  return s.str();
+// [vehicle.GROUP] KEY: each number of the vehicle file (sim/vehicle_keys.h) as an optional
+// scene key, "vehicle.fcs.k_vz", in the vehicle file's order.
+template <std::size_t... I>
+void AddVehicleKeys(std::vector<SceneNumber>& keys, std::index_sequence<I...>) {
+  static const std::array<std::string, sizeof...(I)> sections = {
+      ("vehicle." + std::string(sim::VehicleNumbers()[I].group))...};
+  (keys.push_back({sections[I], sim::VehicleNumbers()[I].key, sim::VehicleNumbers()[I].range,
+                   nullptr, [](S& d) { return &d.vehicle.set[I]; }}),
+   ...);
 }
+
+}  // namespace
 
 std::string SceneNumber::Name() const {
   return std::string(section) + "." + std::string(key);
@@ -39,104 +40,109 @@ std::optional<double> SceneNumber::Get(const sim::SceneDef& scene) const {
 
 const std::vector<SceneNumber>& SceneNumbers() {
   // The ranges: what the models are valid for (docs/SCENES.md gives the reasons).
-  static const std::vector<SceneNumber> keys = {
-      {"initial", "altitude_offset_m", Closed(-240, 1000),
-       [](S& d) { return &d.initial.altitude_offset_m; }},
-      {"initial", "vx_offset_mps", Closed(-20, 40), [](S& d) { return &d.initial.vx_offset_mps; }},
-      {"initial", "vz_offset_mps", Closed(-20, 20), [](S& d) { return &d.initial.vz_offset_mps; }},
-      {"initial", "mass_factor", Closed(0.5, 1.5), [](S& d) { return &d.initial.mass_factor; }},
-      {"wind", "wx_mps", Closed(-40, 40), [](S& d) { return &d.wind.wx_mps; }},
-      {"wind", "wz_mps", Closed(-20, 20), [](S& d) { return &d.wind.wz_mps; }},
-      {"wind", "wx_shear_per_s", Closed(-0.1, 0.1), [](S& d) { return &d.wind.wx_shear_per_s; }},
-      {"turbulence", "w20_mps", Closed(0, 60), nullptr, [](S& d) { return &d.turbulence.w20_mps; }},
-      {"turbulence", "sigma_u_mps", Closed(0, 20), nullptr,
-       [](S& d) { return &d.turbulence.sigma_u_mps; }},
-      {"turbulence", "sigma_w_mps", Closed(0, 20), nullptr,
-       [](S& d) { return &d.turbulence.sigma_w_mps; }},
-      {"turbulence", "scale_u_m", Closed(1, 1e4), nullptr,
-       [](S& d) { return &d.turbulence.scale_u_m; }},
-      {"turbulence", "scale_w_m", Closed(1, 1e4), nullptr,
-       [](S& d) { return &d.turbulence.scale_w_m; }},
-      {"turbulence", "min_speed_mps", Closed(0.1, 50),
-       [](S& d) { return &d.turbulence.min_speed_mps; }},
-      {"turbulence", "seed", Closed(0, kMaxSeed), [](S& d) { return &d.turbulence.seed; }, nullptr,
-       true},
-      {"navigation", "x_bias_m", Closed(-1000, 1000), [](S& d) { return &d.navigation.x.bias; }},
-      {"navigation", "x_noise_m", Closed(0, 1000), [](S& d) { return &d.navigation.x.noise_sd; }},
-      {"navigation", "x_drift_m", Closed(0, 1000), [](S& d) { return &d.navigation.x.drift_sd; }},
-      {"navigation", "x_drift_tau_s", OpenClosed(0, 1e5),
-       [](S& d) { return &d.navigation.x.drift_tau_s; }},
-      {"navigation", "h_bias_m", Closed(-100, 100), [](S& d) { return &d.navigation.h.bias; }},
-      {"navigation", "h_noise_m", Closed(0, 100), [](S& d) { return &d.navigation.h.noise_sd; }},
-      {"navigation", "h_drift_m", Closed(0, 100), [](S& d) { return &d.navigation.h.drift_sd; }},
-      {"navigation", "h_drift_tau_s", OpenClosed(0, 1e5),
-       [](S& d) { return &d.navigation.h.drift_tau_s; }},
-      {"navigation", "vx_bias_mps", Closed(-10, 10), [](S& d) { return &d.navigation.vx.bias; }},
-      {"navigation", "vx_noise_mps", Closed(0, 10), [](S& d) { return &d.navigation.vx.noise_sd; }},
-      {"navigation", "vx_drift_mps", Closed(0, 10), [](S& d) { return &d.navigation.vx.drift_sd; }},
-      {"navigation", "vx_drift_tau_s", OpenClosed(0, 1e5),
-       [](S& d) { return &d.navigation.vx.drift_tau_s; }},
-      {"navigation", "vz_bias_mps", Closed(-10, 10), [](S& d) { return &d.navigation.vz.bias; }},
-      {"navigation", "vz_noise_mps", Closed(0, 10), [](S& d) { return &d.navigation.vz.noise_sd; }},
-      {"navigation", "vz_drift_mps", Closed(0, 10), [](S& d) { return &d.navigation.vz.drift_sd; }},
-      {"navigation", "vz_drift_tau_s", OpenClosed(0, 1e5),
-       [](S& d) { return &d.navigation.vz.drift_tau_s; }},
-      {"navigation", "noise_hz", Closed(1e-3, 1000), [](S& d) { return &d.navigation.noise_hz; }},
-      {"navigation", "delay_s", Closed(0, 5), [](S& d) { return &d.navigation.delay_s; }},
-      {"navigation", "seed", Closed(0, kMaxSeed), [](S& d) { return &d.navigation.seed; }, nullptr,
-       true},
-      {"guidance", "dz_f_m", OpenClosed(0, 1e3), nullptr, [](S& d) { return &d.guidance.dz_f_m; }},
-      {"guidance", "dz_0_m", OpenClosed(0, 1e12), nullptr, [](S& d) { return &d.guidance.dz_0_m; }},
-      {"guidance", "dvxc_0_mps", OpenClosed(0, 100), nullptr,
-       [](S& d) { return &d.guidance.dvxc_0_mps; }},
-      {"guidance", "dvzc_0_mps", OpenClosed(0, 100), nullptr,
-       [](S& d) { return &d.guidance.dvzc_0_mps; }},
-      {"guidance", "terminal_dx_0_m", Closed(0.3, 1e4),
-       [](S& d) { return &d.guidance.terminal_x.dp_0_m; }},
-      {"guidance", "terminal_dvx_0_mps", Closed(0.02, 2),
-       [](S& d) { return &d.guidance.terminal_x.du_0_mps; }},
-      {"guidance", "terminal_dx_f_m", Closed(0, 1e4),
-       [](S& d) { return &d.guidance.terminal_x.dp_f_m; }},
-      {"guidance", "terminal_dz_0_m", Closed(0.3, 1e4),
-       [](S& d) { return &d.guidance.terminal_z.dp_0_m; }},
-      {"guidance", "terminal_dvz_0_mps", Closed(0.02, 2),
-       [](S& d) { return &d.guidance.terminal_z.du_0_mps; }},
-      {"guidance", "terminal_dz_f_m", Closed(0, 1e4),
-       [](S& d) { return &d.guidance.terminal_z.dp_f_m; }},
-      {"guidance", "vxc_min_mps", Closed(-40, 0),
-       [](S& d) { return &d.guidance.command_limits.vxc_min_mps; }},
-      {"guidance", "vxc_max_mps", Closed(5, 80),
-       [](S& d) { return &d.guidance.command_limits.vxc_max_mps; }},
-      {"guidance", "vzc_min_mps", Closed(-40, 0),
-       [](S& d) { return &d.guidance.command_limits.vzc_min_mps; }},
-      {"guidance", "vzc_max_mps", Closed(0.5, 40),
-       [](S& d) { return &d.guidance.command_limits.vzc_max_mps; }},
-      {"nominal", "start_x_m", Closed(-20000, -1000), [](S& d) { return &d.nominal.start_x_m; }},
-      {"nominal", "start_h_m", Closed(20, 1000), [](S& d) { return &d.nominal.start_h_m; }},
-      {"nominal", "cruise_vx_mps", Closed(5, 70), [](S& d) { return &d.nominal.cruise_vx_mps; }},
-      {"nominal", "transition_start_x_m", Closed(-20000, -500),
-       [](S& d) { return &d.nominal.transition_start_x_m; }},
-      {"nominal", "transition_end_x_m", Closed(-20000, -300),
-       [](S& d) { return &d.nominal.transition_end_x_m; }},
-      {"nominal", "glide_vz_mps", OpenClosed(0, 7.62),
-       [](S& d) { return &d.nominal.glide_vz_mps; }},
-      {"nominal", "glide_path_deg", OpenClosed(0, 20), nullptr,
-       [](S& d) { return &d.glide_path_deg; }},
-      {"nominal", "flare_start_h_m", OpenClosed(2, 300),
-       [](S& d) { return &d.nominal.flare_start_h_m; }},
-      {"nominal", "hold_vx_mps", Closed(1, 20), [](S& d) { return &d.nominal.hold_vx_mps; }},
-      {"nominal", "hold_s", Closed(0, 60), [](S& d) { return &d.nominal.hold_s; }},
-      {"nominal", "hover_s", Closed(0, 600), [](S& d) { return &d.nominal.hover_s; }},
-      {"nominal", "descent_vz_mps", Closed(0.05, 1.2),
-       [](S& d) { return &d.nominal.descent_vz_mps; }},
-      {"nominal", "flare_end_h_m", OpenClosed(1, 299),
-       [](S& d) { return &d.nominal.flare_end_h_m; }},
-      {"sim", "lag_time_constant_s", OpenClosed(0, 10),
-       [](S& d) { return &d.sim.lag_time_constant_s; }},
-      {"sim", "dt_s", OpenClosed(0, 0.1), [](S& d) { return &d.sim.dt_s; }},
-      {"sim", "stop_x_m", Closed(-20000, -100), [](S& d) { return &d.sim.stop_x_m; }},
-      {"sim", "max_time_s", OpenClosed(0, 3600), [](S& d) { return &d.sim.max_time_s; }},
-  };
+  static const std::vector<SceneNumber> keys = [] {
+    std::vector<SceneNumber> k = {
+        {"initial", "altitude_offset_m", Closed(-240, 1000),
+         [](S& d) { return &d.initial.altitude_offset_m; }},
+        {"initial", "vx_offset_mps", Closed(-20, 40),
+         [](S& d) { return &d.initial.vx_offset_mps; }},
+        {"initial", "vz_offset_mps", Closed(-20, 20),
+         [](S& d) { return &d.initial.vz_offset_mps; }},
+        {"initial", "mass_factor", Closed(0.5, 1.5), [](S& d) { return &d.initial.mass_factor; }},
+        {"wind", "wx_mps", Closed(-40, 40), [](S& d) { return &d.wind.wx_mps; }},
+        {"wind", "wz_mps", Closed(-20, 20), [](S& d) { return &d.wind.wz_mps; }},
+        {"wind", "wx_shear_per_s", Closed(-0.1, 0.1), [](S& d) { return &d.wind.wx_shear_per_s; }},
+        {"turbulence", "w20_mps", Closed(0, 60), nullptr,
+         [](S& d) { return &d.turbulence.w20_mps; }},
+        {"turbulence", "sigma_u_mps", Closed(0, 20), nullptr,
+         [](S& d) { return &d.turbulence.sigma_u_mps; }},
+        {"turbulence", "sigma_w_mps", Closed(0, 20), nullptr,
+         [](S& d) { return &d.turbulence.sigma_w_mps; }},
+        {"turbulence", "scale_u_m", Closed(1, 1e4), nullptr,
+         [](S& d) { return &d.turbulence.scale_u_m; }},
+        {"turbulence", "scale_w_m", Closed(1, 1e4), nullptr,
+         [](S& d) { return &d.turbulence.scale_w_m; }},
+        {"turbulence", "min_speed_mps", Closed(0.1, 50),
+         [](S& d) { return &d.turbulence.min_speed_mps; }},
+        {"turbulence", "seed", Closed(0, kMaxSeed), [](S& d) { return &d.turbulence.seed; },
+         nullptr, true},
+        {"navigation", "x_bias_m", Closed(-1000, 1000), [](S& d) { return &d.navigation.x.bias; }},
+        {"navigation", "x_noise_m", Closed(0, 1000), [](S& d) { return &d.navigation.x.noise_sd; }},
+        {"navigation", "x_drift_m", Closed(0, 1000), [](S& d) { return &d.navigation.x.drift_sd; }},
+        {"navigation", "x_drift_tau_s", OpenClosed(0, 1e5),
+         [](S& d) { return &d.navigation.x.drift_tau_s; }},
+        {"navigation", "h_bias_m", Closed(-100, 100), [](S& d) { return &d.navigation.h.bias; }},
+        {"navigation", "h_noise_m", Closed(0, 100), [](S& d) { return &d.navigation.h.noise_sd; }},
+        {"navigation", "h_drift_m", Closed(0, 100), [](S& d) { return &d.navigation.h.drift_sd; }},
+        {"navigation", "h_drift_tau_s", OpenClosed(0, 1e5),
+         [](S& d) { return &d.navigation.h.drift_tau_s; }},
+        {"navigation", "vx_bias_mps", Closed(-10, 10), [](S& d) { return &d.navigation.vx.bias; }},
+        {"navigation", "vx_noise_mps", Closed(0, 10),
+         [](S& d) { return &d.navigation.vx.noise_sd; }},
+        {"navigation", "vx_drift_mps", Closed(0, 10),
+         [](S& d) { return &d.navigation.vx.drift_sd; }},
+        {"navigation", "vx_drift_tau_s", OpenClosed(0, 1e5),
+         [](S& d) { return &d.navigation.vx.drift_tau_s; }},
+        {"navigation", "vz_bias_mps", Closed(-10, 10), [](S& d) { return &d.navigation.vz.bias; }},
+        {"navigation", "vz_noise_mps", Closed(0, 10),
+         [](S& d) { return &d.navigation.vz.noise_sd; }},
+        {"navigation", "vz_drift_mps", Closed(0, 10),
+         [](S& d) { return &d.navigation.vz.drift_sd; }},
+        {"navigation", "vz_drift_tau_s", OpenClosed(0, 1e5),
+         [](S& d) { return &d.navigation.vz.drift_tau_s; }},
+        {"navigation", "noise_hz", Closed(1e-3, 1000), [](S& d) { return &d.navigation.noise_hz; }},
+        {"navigation", "delay_s", Closed(0, 5), [](S& d) { return &d.navigation.delay_s; }},
+        {"navigation", "seed", Closed(0, kMaxSeed), [](S& d) { return &d.navigation.seed; },
+         nullptr, true},
+        {"guidance", "dz_f_m", OpenClosed(0, 1e3), nullptr,
+         [](S& d) { return &d.guidance.dz_f_m; }},
+        {"guidance", "dz_0_m", OpenClosed(0, 1e12), nullptr,
+         [](S& d) { return &d.guidance.dz_0_m; }},
+        {"guidance", "dvxc_0_mps", OpenClosed(0, 100), nullptr,
+         [](S& d) { return &d.guidance.dvxc_0_mps; }},
+        {"guidance", "dvzc_0_mps", OpenClosed(0, 100), nullptr,
+         [](S& d) { return &d.guidance.dvzc_0_mps; }},
+        {"guidance", "terminal_dx_0_m", Closed(0.3, 1e4),
+         [](S& d) { return &d.guidance.terminal_x.dp_0_m; }},
+        {"guidance", "terminal_dvx_0_mps", Closed(0.02, 2),
+         [](S& d) { return &d.guidance.terminal_x.du_0_mps; }},
+        {"guidance", "terminal_dx_f_m", Closed(0, 1e4),
+         [](S& d) { return &d.guidance.terminal_x.dp_f_m; }},
+        {"guidance", "terminal_dz_0_m", Closed(0.3, 1e4),
+         [](S& d) { return &d.guidance.terminal_z.dp_0_m; }},
+        {"guidance", "terminal_dvz_0_mps", Closed(0.02, 2),
+         [](S& d) { return &d.guidance.terminal_z.du_0_mps; }},
+        {"guidance", "terminal_dz_f_m", Closed(0, 1e4),
+         [](S& d) { return &d.guidance.terminal_z.dp_f_m; }},
+        {"nominal", "start_x_m", Closed(-20000, -1000), [](S& d) { return &d.nominal.start_x_m; }},
+        {"nominal", "start_h_m", Closed(20, 1000), [](S& d) { return &d.nominal.start_h_m; }},
+        {"nominal", "cruise_vx_mps", Closed(5, 70), [](S& d) { return &d.nominal.cruise_vx_mps; }},
+        {"nominal", "transition_start_x_m", Closed(-20000, -500),
+         [](S& d) { return &d.nominal.transition_start_x_m; }},
+        {"nominal", "transition_end_x_m", Closed(-20000, -300),
+         [](S& d) { return &d.nominal.transition_end_x_m; }},
+        {"nominal", "glide_vz_mps", OpenClosed(0, 7.62),
+         [](S& d) { return &d.nominal.glide_vz_mps; }},
+        {"nominal", "glide_path_deg", OpenClosed(0, 20), nullptr,
+         [](S& d) { return &d.glide_path_deg; }},
+        {"nominal", "flare_start_h_m", OpenClosed(2, 300),
+         [](S& d) { return &d.nominal.flare_start_h_m; }},
+        {"nominal", "hold_vx_mps", Closed(1, 20), [](S& d) { return &d.nominal.hold_vx_mps; }},
+        {"nominal", "hold_s", Closed(0, 60), [](S& d) { return &d.nominal.hold_s; }},
+        {"nominal", "hover_s", Closed(0, 600), [](S& d) { return &d.nominal.hover_s; }},
+        {"nominal", "descent_vz_mps", Closed(0.05, 1.2),
+         [](S& d) { return &d.nominal.descent_vz_mps; }},
+        {"nominal", "flare_end_h_m", OpenClosed(1, 299),
+         [](S& d) { return &d.nominal.flare_end_h_m; }},
+        {"sim", "lag_time_constant_s", OpenClosed(0, 10),
+         [](S& d) { return &d.sim.lag_time_constant_s; }},
+        {"sim", "dt_s", OpenClosed(0, 0.1), [](S& d) { return &d.sim.dt_s; }},
+        {"sim", "stop_x_m", Closed(-20000, -100), [](S& d) { return &d.sim.stop_x_m; }},
+        {"sim", "max_time_s", OpenClosed(0, 3600), [](S& d) { return &d.sim.max_time_s; }},
+    };
+    AddVehicleKeys(k, std::make_index_sequence<sim::kVehicleNumberCount>());
+    return k;
+  }();
   return keys;
 }
 

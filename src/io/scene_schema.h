@@ -9,19 +9,12 @@
 #include <string_view>
 #include <vector>
 
+#include "base/range.h"
 #include "sim/scene.h"
 
 namespace vtol::io {
 
-// A closed or open interval a value must lie in.
-struct Range {
-  double lo = 0, hi = 0;
-  bool lo_open = false, hi_open = false;
-  bool Contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-  std::string Text() const;  // "[0.5, 1.5]", "(0, 0.1]"
-};
+using base::Range;
 
 struct SceneNumber {
   std::string_view section;  // "initial", "wind", "turbulence", ..., "sim"

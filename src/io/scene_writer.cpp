@@ -94,10 +94,16 @@ TomlSection GustSection(const sim::DiscreteGust& g) {
 
 }  // namespace
 
-std::string FormatResolvedScene(const sim::SceneDef& scene,
-                                const guidance::SynthesisWeights& weights) {
+std::string FormatResolvedScene(const sim::SceneDef& scene, const sim::SimModel& model) {
   // Table 2's weights where the scene does not override them: every key gets a value.
+  const guidance::SynthesisWeights& weights = model.weights;
   sim::SceneDef d = scene;
+  // Every number of the vehicle flown: the file's, with the scene's settings over them.
+  const sim::SimModel flown = sim::WithVehicleSettings(model, scene.vehicle);
+  const auto& vehicle_numbers = sim::VehicleNumbers();
+  for (std::size_t i = 0; i < vehicle_numbers.size(); ++i) {
+    d.vehicle.set[i] = vehicle_numbers[i].Get(flown);
+  }
   auto& g = d.guidance;
   g.dz_f_m = g.dz_f_m.value_or(weights.dz_f_m);
   g.dz_0_m = g.dz_0_m.value_or(weights.dz_0_m);
@@ -108,6 +114,12 @@ std::string FormatResolvedScene(const sim::SceneDef& scene,
                          .Add("name", d.name)
                          .Add("description", d.description)
                          .Add("run", d.report_run));
+  sections.push_back(TomlSection("vehicle").Add("file", d.vehicle.file));
+  for (std::size_t i = 0; i < vehicle_numbers.size(); ++i) {
+    if (i > 0 && vehicle_numbers[i - 1].group == vehicle_numbers[i].group) continue;
+    const std::string section = "vehicle." + std::string(vehicle_numbers[i].group);
+    sections.push_back(Numbers(TomlSection(section), section, d));
+  }
   sections.push_back(Numbers(TomlSection("initial"), "initial", d));
   sections.push_back(WindSection(d));
   for (const sim::DiscreteGust& gust : d.gusts) sections.push_back(GustSection(gust));
@@ -134,7 +146,7 @@ std::string FormatResolvedScene(const sim::SceneDef& scene,
   std::string text =
       "# The fully resolved scene of this run, written by vtolsim: every key, defaults\n"
       "# included, command-line overrides applied. `vtolsim run` on this file (with the same\n"
-      "# tables) flies the same run again.\n";
+      "# vehicle tables) flies the same run again.\n";
   for (const TomlSection& section : sections) text += section.Text();
   return text;
 }

@@ -4,14 +4,14 @@
 
 #include <string>
 
-#include "guidance/synthesis.h"
+#include "sim/model.h"
 #include "sim/scene.h"
 
 namespace vtol::io {
 
-// `weights` are the Table 2 values in effect (the data directory's), written where the
-// scene does not override them.
-std::string FormatResolvedScene(const sim::SceneDef& scene,
-                                const guidance::SynthesisWeights& weights);
+// `model` is the one the scene flies (its vehicle with the scene's settings): its Table 2
+// weights are written where the scene does not override them, and every number of its
+// vehicle under [vehicle.GROUP], so that an edit of the vehicle file does not change the run.
+std::string FormatResolvedScene(const sim::SceneDef& scene, const sim::SimModel& model);
 
 }  // namespace vtol::io

@@ -1,5 +1,7 @@
 #include "sim/guidance_setup.h"
 
+#include "base/input_error.h"
+
 namespace vtol::sim {
 
 guidance::SynthesisWeights SceneWeights(const SimModel& model, const SceneDef& scene) {
@@ -22,6 +24,11 @@ std::vector<guidance::RangeGainSample> SynthesizeApproachGains(
 guidance::GuidanceModel BuildGuidance(const SimModel& model, const SceneDef& scene) {
   const bool synthesized = scene.guidance.schedule == SceneDef::Guidance::Schedule::kSynthesized;
   const bool to_touchdown = scene.sim.stop == SceneDef::Sim::Stop::kTouchdown;
+  if (!synthesized && !model.has_stored_guidance) {
+    throw InputError("vehicle " + model.vehicle_name +
+                     " has no stored guidance (Table 3, its file's tables.stored_guidance): "
+                     "fly the synthesized schedule, guidance.schedule = \"synthesized\"");
+  }
   const guidance::NominalTrajectory nominal(scene.nominal);
   guidance::GuidanceModel g{model.schedule, std::nullopt, nominal};
   if (!synthesized && !to_touchdown) return g;

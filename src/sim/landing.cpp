@@ -77,13 +77,13 @@ LandingJudgement JudgeLanding(const ContactMeasures& m, const LandingCriteria& c
     hard.push_back(fmt::format("peak gear load {:.0f} kN > {:.0f} kN (limit drop)",
                                m.peak_gear_load_N / 1000, c.limit_load_N / 1000));
   }
-  const double deg = units::kDegPerRad;
-  if (m.theta_rad < l.crash_min_pitch_rad || m.theta_rad > l.crash_max_pitch_rad) {
-    crash.push_back(fmt::format("pitch {:.1f} deg outside [{:.0f}, {:.0f}] deg", m.theta_rad * deg,
-                                l.crash_min_pitch_rad * deg, l.crash_max_pitch_rad * deg));
-  } else if (m.theta_rad < l.min_pitch_rad || m.theta_rad > l.max_pitch_rad) {
-    hard.push_back(fmt::format("pitch {:.1f} deg outside [{:.0f}, {:.0f}] deg", m.theta_rad * deg,
-                               l.min_pitch_rad * deg, l.max_pitch_rad * deg));
+  const double pitch_deg = m.theta_rad * units::kDegPerRad;
+  if (pitch_deg < l.crash_min_pitch_deg || pitch_deg > l.crash_max_pitch_deg) {
+    crash.push_back(fmt::format("pitch {:.1f} deg outside [{:.0f}, {:.0f}] deg", pitch_deg,
+                                l.crash_min_pitch_deg, l.crash_max_pitch_deg));
+  } else if (pitch_deg < l.min_pitch_deg || pitch_deg > l.max_pitch_deg) {
+    hard.push_back(fmt::format("pitch {:.1f} deg outside [{:.0f}, {:.0f}] deg", pitch_deg,
+                               l.min_pitch_deg, l.max_pitch_deg));
   }
   if (m.ground_speed_mps > l.max_ground_speed_mps) {
     hard.push_back(fmt::format("ground speed {:.2f} m/s > {:.2f} m/s", m.ground_speed_mps,

@@ -1,7 +1,7 @@
 // Judged touchdowns: a landing is `landed`, a `hard-landing` or `crashed`, from the sink
 // rate, ground speed and pitch attitude at the first runway contact and the peak gear load
 // until rest, against limits taken from the landing-gear rules of transport-category
-// rotorcraft (tables/landing_limits.csv; docs/MODEL.md, "Judged touchdowns").
+// rotorcraft (a vehicle file's [touchdown]; docs/MODEL.md, "Judged touchdowns").
 #pragma once
 
 #include <string>

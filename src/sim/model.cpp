@@ -4,32 +4,25 @@
 
 namespace vtol::sim {
 
-SimModel LoadModel(const std::filesystem::path& data_dir) {
-  const auto t = data_dir / "tables";
-  const std::filesystem::path vehicle = t / "table_b1_vehicle.csv",
-                              trim_0 = t / "table_b2_rod_0fpm.csv",
-                              trim_descending = t / "table_b3_rod_1500fpm.csv",
-                              trim_climbing = t / "table_b4_rod_minus1500fpm.csv",
-                              gains = t / "figure4_fcs_gains.csv",
-                              schedule = t / "table3_stored_guidance.csv",
-                              weights = t / "table2_weights.csv", gear = t / "gear_assumed.csv",
-                              landing = t / "landing_limits.csv";
-  SimModel m{
-      tables::LoadVehicle(vehicle),
-      tables::TrimTable::Load({trim_0, trim_descending, trim_climbing}),
-      fcs::LoadFcsGains(gains),
-      guidance::GuidanceSchedule::LoadTable3(schedule),
-      guidance::LoadTable2(weights),
-      tables::LoadGear(gear),
-      {},
-      {},
-      {},
-      {vehicle, trim_0, trim_descending, trim_climbing, gains, schedule, weights, gear, landing}};
-  m.aero_constants = {m.vehicle.mass_kg, m.vehicle.iyy_kgm2, units::kGravity_mps2};
-  m.landing = MakeLandingCriteria(tables::LoadLandingLimits(landing), m.gear, m.vehicle.mass_kg,
-                                  units::kGravity_mps2);
+void LoadTableSet(const TableSetFiles& files, SimModel& m) {
+  m.trim = tables::TrimTable::Load(files.trim);
+  m.weights = guidance::LoadTable2(files.weights);
+  m.files.insert(m.files.end(), files.trim.begin(), files.trim.end());
+  m.files.push_back(files.weights);
+  m.has_stored_guidance = !files.stored_guidance.empty();
+  if (m.has_stored_guidance) {
+    m.schedule = guidance::GuidanceSchedule::LoadTable3(files.stored_guidance);
+    m.files.push_back(files.stored_guidance);
+  }
+}
+
+void FinishModel(SimModel& m) {
+  // The near-trim model of eqs. (20)-(22) linearises about the tables' own mass.
+  m.aero_constants = {m.vehicle.reference_mass_kg, m.vehicle.iyy_kgm2, units::kGravity_mps2};
+  // The drop tests are of the aircraft as it lands: about its operating mass.
+  m.landing =
+      MakeLandingCriteria(m.landing_limits, m.gear, m.vehicle.mass_kg, units::kGravity_mps2);
   m.limits = {m.vehicle.de_min_cm, m.vehicle.de_max_cm, m.vehicle.dc_min_cm, m.vehicle.dc_max_cm};
-  return m;
 }
 
 }  // namespace vtol::sim

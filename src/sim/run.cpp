@@ -223,13 +223,16 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
   const bool point_mass = scene.sim.model != plant::PlantModel::kRigid;
   Simulation sim(model, scene);
   RunResult r;
-  // Tables B-II..B-IV were computed at 13,400 lb; the near-trim model of eqs. (20)-(22)
-  // linearises about them, and far from that weight the trim itself would differ.
-  if (std::abs(scene.initial.mass_factor - 1) > kRepresentableMassFraction) {
+  // Tables B-II..B-IV were computed at 13,400 lb (the vehicle's reference mass); the near-trim
+  // model of eqs. (20)-(22) linearises about them, and far from that weight the trim itself would
+  // differ.
+  const double mass_ratio = sim.model().vehicle.mass_kg * scene.initial.mass_factor /
+                            sim.model().vehicle.reference_mass_kg;
+  if (std::abs(mass_ratio - 1) > kRepresentableMassFraction) {
     r.warnings.push_back(fmt::format(
-        "the initial mass is {:.2f} times Table B-I's; the tables, computed at that mass, "
+        "the initial mass is {:.2f} times the mass the trim tables were computed at; they "
         "represent masses within {:.0f} % of it only",
-        scene.initial.mass_factor, kRepresentableMassFraction * 100));
+        mass_ratio, kRepresentableMassFraction * 100));
   }
   if (options.keep_log) r.log.reserve(static_cast<std::size_t>(scene.sim.max_time_s / dt * 0.25));
   // The windsock by the runway (its wind taken at x = 0) shows the steady wind at its height.
@@ -259,7 +262,7 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
           scene.sim.max_time_s);
       break;
     }
-    AccumulateLimits(sim.signals(), model.limits, scene.guidance.command_limits, dt, r.limits);
+    AccumulateLimits(sim.signals(), sim.model().limits, sim.model().command_limits, dt, r.limits);
     if (sim.signals().loads.lookup.outside) r.outside_table_s += dt;
     if (!sim.Step()) {
       r.status = FaultStatus(sim.fault()->kind);
@@ -275,14 +278,14 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
       r.terminal = Interpolate(before, now, stop_x, sim.guidance().approach.At(stop_x));
       if (!to_touchdown) break;
     }
-    if (to_touchdown && watch.Observe(sim, before, point_mass, model.limits.dc_min_cm)) {
+    if (to_touchdown && watch.Observe(sim, before, point_mass, sim.model().limits.dc_min_cm)) {
       r.status = RunStatus::kLanded;  // judged below
       break;
     }
   }
   r.touchdown = watch.report();
   r.schedule = sim.guidance().approach;
-  if (r.touchdown) Judge(model.landing, r);
+  if (r.touchdown) Judge(sim.model().landing, r);
   r.fuel_burned_kg = sim.state().fuel_burned_kg;
   return r;
 }

@@ -13,6 +13,7 @@
 #include "sim/gusts.h"
 #include "sim/navigation.h"
 #include "sim/turbulence_field.h"
+#include "sim/vehicle_keys.h"
 #include "sim/wind.h"
 
 namespace vtol::sim {
@@ -32,6 +33,9 @@ struct SceneDef {
   std::string description;
   int report_run = 0;  // TR-64 Table 4 run number, 0 if the scene is not one of them
 
+  // The aircraft (vehicles/*.toml) and the numbers the scene sets over its file.
+  VehicleSettings vehicle;
+
   // Offsets from the nominal start, the schedule's first point (x = -3500 m, 250 m,
   // 25 m/s, level); the helicopter starts with the trim controls of the offset velocity
   // (eqs. 33-35), in equilibrium at the reference mass.
@@ -39,7 +43,7 @@ struct SceneDef {
     double altitude_offset_m = 0;
     double vx_offset_mps = 0;
     double vz_offset_mps = 0;  // positive: descending faster
-    double mass_factor = 1;    // initial mass / Table B-I operating mass
+    double mass_factor = 1;    // initial mass / the vehicle's operating mass
   } initial;
 
   // The air: the steady wind (TR-64's, and a profile), discrete gusts and continuous
@@ -63,7 +67,6 @@ struct SceneDef {
     // The time-indexed synthesis of the terminal phases (flown when stop = touchdown).
     guidance::AxisWeights terminal_x{2.0, 0.5, 0.0};
     guidance::AxisWeights terminal_z{1.0, 0.5, 0.0};
-    guidance::CommandLimits command_limits;
   } guidance;
 
   guidance::NominalParams nominal;  // Figure 5's path (synthesized schedule, terminal phases)

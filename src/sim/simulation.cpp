@@ -107,14 +107,14 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
   // the current time once the terminal law flies.
   s.guidance =
       guidance::EvaluateGuidance(guidance, state.guidance, state.t_s, s.sensed.x_m, s.sensed.z_m);
-  s.command = guidance::LimitCommand(s.guidance.command, scene.guidance.command_limits);
+  s.command = guidance::LimitCommand(s.guidance.command, model.command_limits);
   if (scene.sim.model != plant::PlantModel::kRigid) {
     s.loads.lookup = model.trim.Lookup(s.v_air_mps.x, s.v_air_mps.z);
     s.controls.de_cm = s.controls.de_unsaturated_cm = s.loads.lookup.trim.de_o_cm;
     s.controls.dc_cm = s.controls.dc_unsaturated_cm = s.loads.lookup.trim.dc_o_cm;
     return s;
   }
-  // FCS, eqs. (30)-(32), saturated at the travel limits of Table B-I.
+  // FCS, eqs. (30)-(32), saturated at the vehicle's travel limits.
   s.controls = fcs::EvaluateFcs(model.gains, model.limits, state.fcs,
                                 {s.command.vxc_mps, s.command.vzc_mps, s.sensed.vx_mps,
                                  s.sensed.vz_mps, kin.theta_rad, kin.q_radps, s.sensed.z_m});
@@ -136,21 +136,20 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
 }
 
 Simulation::Simulation(const SimModel& model, const SceneDef& scene)
-    : Simulation(model, scene, BuildGuidance(model, scene)) {
+    : Simulation(WithVehicleSettings(model, scene.vehicle), scene, SettingsApplied{}) {
   state_ = MakeInitialState(model_, scene_, guidance_, *plant_,
                             gust_filters_ ? &*gust_filters_ : nullptr);
 }
 
 Simulation::Simulation(const SimModel& model, const SceneDef& scene, const SimState& state)
-    : Simulation(model, scene, BuildGuidance(model, scene)) {
+    : Simulation(WithVehicleSettings(model, scene.vehicle), scene, SettingsApplied{}) {
   state_ = state;
 }
 
-Simulation::Simulation(const SimModel& model, const SceneDef& scene,
-                       guidance::GuidanceModel guidance)
-    : model_(model),
+Simulation::Simulation(SimModel model, const SceneDef& scene, SettingsApplied)
+    : model_(std::move(model)),
       scene_(scene),
-      guidance_(std::move(guidance)),
+      guidance_(BuildGuidance(model_, scene_)),
       plant_(MakePlant(model_, scene_)) {
   if (scene_.turbulence.On()) gust_filters_.emplace(scene_.turbulence.Form());
 }
@@ -196,8 +195,9 @@ bool Simulation::Step() {
   // The laws' own states over the same step, from the rates at its start: the FCS
   // integrators of eqs. (27)-(29) and the fuel burn of eq. (26).
   state_.fcs = fcs::AdvanceFcs(state_.fcs, s.controls.rate, dt);
-  const plant::FuelBurn fuel = plant::BurnFuel({state_.mass_kg, state_.fuel_burned_kg},
-                                               s.loads.lookup.trim.fuel_flow_kgps, dt);
+  const plant::FuelBurn fuel =
+      plant::BurnFuel({state_.mass_kg, state_.fuel_burned_kg},
+                      s.loads.lookup.trim.fuel_flow_kgps * model_.fuel_flow_factor, dt);
   state_.mass_kg = fuel.mass_kg;
   state_.fuel_burned_kg = fuel.fuel_burned_kg;
   ++state_.steps;

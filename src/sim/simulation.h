@@ -17,6 +17,7 @@
 #include "sim/model.h"
 #include "sim/scene.h"
 #include "sim/turbulence_field.h"
+#include "sim/vehicle_keys.h"
 #include "sim/wind.h"
 
 namespace vtol::sim {
@@ -78,6 +79,7 @@ class Simulation {
   // fails, or when the step ends in a non-finite state.
   bool Step();
 
+  const SimModel& model() const { return model_; }  // with the scene's vehicle settings
   const SimState& state() const { return state_; }
   plant::Kinematics kinematics() const;  // of the state (plant::KinematicsOf)
   // The signals at the current state (what the next Step flies on), computed once per state.
@@ -86,9 +88,10 @@ class Simulation {
   const std::optional<HealthFault>& fault() const { return fault_; }
 
  private:
-  Simulation(const SimModel& model, const SceneDef& scene, guidance::GuidanceModel guidance);
+  struct SettingsApplied {};  // the scene's vehicle settings are already over `model`
+  Simulation(SimModel model, const SceneDef& scene, SettingsApplied);
 
-  const SimModel& model_;
+  SimModel model_;  // the model with the scene's vehicle settings (WithVehicleSettings)
   SceneDef scene_;
   guidance::GuidanceModel guidance_;     // constant per run, built from model and scene
   std::unique_ptr<plant::Plant> plant_;  // a workspace only: the state is state_.plant

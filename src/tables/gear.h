@@ -1,8 +1,6 @@
-// Landing gear of the rigid body for touchdown (tables/gear_assumed.csv). TR-64 gives no
-// gear; these are our CH-46-type estimates, documented in tables/README.md.
+// Landing gear of the rigid body for touchdown (a vehicle file's [gear]). TR-64 gives no
+// gear; the YHC-1A's are our CH-46-type estimates (docs/VEHICLES.md).
 #pragma once
-
-#include <filesystem>
 
 namespace vtol::tables {
 
@@ -15,8 +13,5 @@ struct GearData {
   double damping_Ns_per_m = 0;   // per gear leg
   double friction = 0;           // tyre-runway friction coefficient
 };
-
-// Throws InputError on a missing or malformed file or a non-physical value.
-GearData LoadGear(const std::filesystem::path& path);
 
 }  // namespace vtol::tables

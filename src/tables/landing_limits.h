@@ -1,7 +1,6 @@
-// The limits a touchdown is judged by (tables/landing_limits.csv; sources in tables/README.md).
+// The limits a touchdown is judged by (a vehicle file's [touchdown]; sources in
+// docs/VEHICLES.md).
 #pragma once
-
-#include <filesystem>
 
 namespace vtol::tables {
 
@@ -10,11 +9,8 @@ struct LandingLimits {
   double reserve_drop_factor = 0;  // 14 CFR 29.727(a)
   double rotor_lift_ratio = 0;     // 14 CFR 29.473(a)
   double max_ground_speed_mps = 0;
-  double min_pitch_rad = 0, max_pitch_rad = 0;              // beyond: a hard landing
-  double crash_min_pitch_rad = 0, crash_max_pitch_rad = 0;  // beyond: a crash
+  double min_pitch_deg = 0, max_pitch_deg = 0;              // beyond: a hard landing
+  double crash_min_pitch_deg = 0, crash_max_pitch_deg = 0;  // beyond: a crash
 };
-
-// Throws InputError on a missing or malformed file or inconsistent limits.
-LandingLimits LoadLandingLimits(const std::filesystem::path& path);
 
 }  // namespace vtol::tables

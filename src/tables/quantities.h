@@ -1,4 +1,4 @@
-// Tables of named scalar quantities ("quantity,value,unit"): Table B-I, Table 2, Figure 4.
+// Tables of named scalar quantities ("quantity,value,unit"): Table 2.
 #pragma once
 
 #include <filesystem>

@@ -9,12 +9,13 @@
 #include <cmath>
 
 #include "aero/near_trim.h"
+#include "io/vehicle_file.h"
 #include "sim/model.h"
 
 namespace vtol::bench {
 
 inline const sim::SimModel& Model() {
-  static const sim::SimModel model = sim::LoadModel(VTOL_BENCH_DATA_DIR);
+  static const sim::SimModel model = io::LoadDefaultModel(VTOL_BENCH_DATA_DIR);
   return model;
 }
 

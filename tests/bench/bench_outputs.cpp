@@ -13,6 +13,7 @@
 #include "io/provenance.h"
 #include "io/run_outputs.h"
 #include "io/scene_file.h"
+#include "io/vehicle_file.h"
 #include "sim/run.h"
 
 namespace {
@@ -20,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct NominalRun {
-  vtol::sim::SimModel model = vtol::sim::LoadModel(VTOL_BENCH_DATA_DIR);
+  vtol::sim::SimModel model = vtol::io::LoadDefaultModel(VTOL_BENCH_DATA_DIR);
   vtol::sim::SceneDef scene =
       vtol::io::LoadScene(std::string(VTOL_BENCH_DATA_DIR) + "/scenes/run10-nominal.toml");
   vtol::sim::RunResult result = vtol::sim::RunScene(model, scene);

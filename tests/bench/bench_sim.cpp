@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "io/scene_file.h"
+#include "io/vehicle_file.h"
 #include "sim/batch.h"
 #include "sim/run.h"
 #include "sim/simulation.h"
@@ -12,7 +13,7 @@
 namespace {
 
 const vtol::sim::SimModel& Model() {
-  static const vtol::sim::SimModel model = vtol::sim::LoadModel(VTOL_BENCH_DATA_DIR);
+  static const vtol::sim::SimModel model = vtol::io::LoadDefaultModel(VTOL_BENCH_DATA_DIR);
   return model;
 }
 

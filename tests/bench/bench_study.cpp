@@ -54,9 +54,9 @@ double FlyStudy(const vtol::study::StudySpec& spec, const std::vector<std::strin
                 long& steps) {
   const fs::path dir = TempDirectory();
   const auto start = std::chrono::steady_clock::now();
-  const vtol::study::StudyInputs study = vtol::study::PrepareStudy(Model(), spec, settings);
-  vtol::study::RunStudy(Model(), study, {}, dir, 0, nullptr);
-  vtol::study::WriteStudyResults(dir, Model(), VTOL_BENCH_DATA_DIR, study, {});
+  const vtol::study::StudyInputs study = vtol::study::PrepareStudy(VTOL_BENCH_DATA_DIR, spec, settings);
+  vtol::study::RunStudy(study.model, study, {}, dir, 0, nullptr);
+  vtol::study::WriteStudyResults(dir, study.model, VTOL_BENCH_DATA_DIR, study, {});
   const double seconds = Seconds(start);
   const vtol::base::ColumnTable cases = vtol::study::ReadCases(dir / "cases.csv");
   for (const double s : cases.numbers[*cases.Find("steps")]) steps += static_cast<long>(s);

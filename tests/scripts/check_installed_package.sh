@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the build into a temporary prefix, builds examples/ against the installed package
-# (find_package(vtolsim), linking vtolsim::core alone) and runs it; then runs the installed
+# (find_package(vtolsim), linking vtolsim::io for the vehicle file and the core beneath it)
+# and runs it; then runs the installed
 # vtolsim, which must find its tables in the prefix and nothing of the source tree.
 # Usage: check_installed_package.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
@@ -17,12 +18,13 @@ out=$("$work/example/fly_high_start")
 echo "example: $out"
 [[ $out == reached-stop* ]] || { echo "the example did not reach start-flare" >&2; exit 1; }
 
-# The example links the flight core and the base, nothing of io, plot or the renderer.
+# The example links the flight core, the base and io (the vehicle file), nothing of plot or
+# the renderer.
 nm -C "$work/example/fly_high_start" >"$work/symbols"  # (grep -q on a pipe would SIGPIPE nm)
 grep -q 'vtol::sim::RunScene' "$work/symbols" || {
   echo "the example's symbols are not readable" >&2; exit 1; }
-if grep -qE 'vtol::(io|plot|render)::' "$work/symbols"; then
-  echo "the example linked more than vtolsim::core" >&2
+if grep -qE 'vtol::(plot|render|study)::' "$work/symbols"; then
+  echo "the example linked more than vtolsim::io and the core" >&2
   exit 1
 fi
 
