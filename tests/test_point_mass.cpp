@@ -20,7 +20,7 @@ sim::SceneDef WithModel(const char* scene, plant::PlantModel m) {
 }
 
 TEST(PointMass, VelocityIsTheCommandEachStep) {  // eqs. (1)-(2)
-  plant::PointMassPlant p(0.0);
+  plant::PointMassPlant p(0.0, Model().gear);
   plant::PlantState s = p.Start({-3500, -250, 25, 0, 0, 0});
   p.Step({{}, 0, 24, 2.5, 0.1}, 0, 0.5, s);
   const plant::Kinematics& k = s.point;
@@ -33,7 +33,7 @@ TEST(PointMass, VelocityIsTheCommandEachStep) {  // eqs. (1)-(2)
 
 TEST(PointMass, LagReachesTheCommandExponentially) {
   const double tau = 1.5, dt = 0.01;
-  plant::PointMassPlant p(tau);
+  plant::PointMassPlant p(tau, Model().gear);
   plant::PlantState s = p.Start({0, 0, 20, 0, 0, 0});
   for (int i = 0; i < 300; ++i) p.Step({{}, 0, 25, 0, 0}, 0, dt, s);  // 3 s of a 5 m/s step
   const double expected_v = 25 - 5 * std::exp(-3.0 / tau);

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plant/gear_geometry.h"
+
 namespace vtol::plant {
 
 PlantState PointMassPlant::Start(const Kinematics& start) const {
   PlantState s;
   s.point = start;
-  s.ground = PointMassGround(start);
+  s.ground = PointMassGround(start, gear_);
   return s;
 }
 
@@ -34,12 +36,12 @@ void PointMassPlant::Step(const PlantInput& in, double /*mass_kg*/, double dt_s,
   const double dt_theta = in.theta_rad - k.theta_rad;
   k.q_radps = dt_s > 0 ? dt_theta / dt_s : 0;
   k.theta_rad = in.theta_rad;
-  s.ground = PointMassGround(k);
+  s.ground = PointMassGround(k, gear_);
 }
 
-GroundContact PointMassGround(const Kinematics& k) {
-  const double h_m = -k.z_m;
-  return {h_m <= 0, 0.0, std::max(0.0, -h_m), std::max(0.0, h_m)};
+GroundContact PointMassGround(const Kinematics& k, const tables::GearData& gear) {
+  const double lowest_m = LowestTyreHeight(k, gear);
+  return {lowest_m <= 0, 0.0, std::max(0.0, -lowest_m), std::max(0.0, lowest_m)};
 }
 
 }  // namespace vtol::plant

@@ -35,10 +35,11 @@ struct HealthInput {
   double mass_kg = 0;
   double reference_weight_N = 0;  // Table B-I's mass times g
   double iyy_kgm2 = 0;
-  // The runway is an obstacle for runs that do not mean to land (start-flare): a rigid
-  // body meets it with its tyres (geometry from `gear`), a point mass with its c.g.
+  // The runway is an obstacle for runs that do not mean to land (start-flare): every plant
+  // meets it with its tyres (geometry from `gear`, at the attitude in `kin`; a point mass's
+  // is the trim attitude it is shown at), or with its c.g. when there is no gear.
   bool runway_is_obstacle = false;
-  const tables::GearData* gear = nullptr;  // rigid body: its gear; point mass: none
+  const tables::GearData* gear = nullptr;
 };
 
 // The first fault found, or none. Pure: the bounds are constants (docs/MODEL.md).

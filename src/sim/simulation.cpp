@@ -22,9 +22,9 @@ bool IsFinite(const plant::Kinematics& k) {
 std::unique_ptr<plant::Plant> MakePlant(const SimModel& model, const SceneDef& scene) {
   switch (scene.sim.model) {
     case plant::PlantModel::kPointMass:
-      return std::make_unique<plant::PointMassPlant>(0.0);
+      return std::make_unique<plant::PointMassPlant>(0.0, model.gear);
     case plant::PlantModel::kPointMassLag:
-      return std::make_unique<plant::PointMassPlant>(scene.sim.lag_time_constant_s);
+      return std::make_unique<plant::PointMassPlant>(scene.sim.lag_time_constant_s, model.gear);
     case plant::PlantModel::kRigid:
       break;
   }
@@ -170,12 +170,10 @@ bool Simulation::Step() {
   // Signals of the current state: sense, guidance, command limits, FCS, aerodynamics.
   const StepSignals& s = signals();
   // Health: the state and the loads about to be applied, checked before the engine sees them.
-  const bool rigid = scene_.sim.model == plant::PlantModel::kRigid;
   fault_ = CheckHealth(
       {state_.t_s, s.kin, s.v_air_mps, s.loads.force_N, s.loads.moment_Nm, state_.mass_kg,
        model_.aero_constants.reference_mass_kg * model_.aero_constants.gravity_mps2,
-       model_.vehicle.iyy_kgm2, scene_.sim.stop != SceneDef::Sim::Stop::kTouchdown,
-       rigid ? &model_.gear : nullptr});
+       model_.vehicle.iyy_kgm2, scene_.sim.stop != SceneDef::Sim::Stop::kTouchdown, &model_.gear});
   if (fault_) return false;
   // Plant: the loads (rigid body) or the commands (point masses) of these signals,
   // integrated over one step. The point masses fly their commands exactly - in the velocity
