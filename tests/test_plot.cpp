@@ -277,6 +277,21 @@ TEST(Plot, CompareFiguresEveryModelAndTheDifferences) {
                                             "run11-high50", Model().schedule);
   CheckFigures(figures, tmp.path(), "point-mass");
   EXPECT_GT(CountNear(CheckPng(tmp.path() / "compare.png", 1400, 1200), kOursBlue), 300);
+  // A landing's compare_time.csv: x too, against the time from the hover.
+  std::string timed =
+      "t_s,x_rigid_m,h_rigid_m,vx_rigid_mps,vz_rigid_mps,x_point_mass_m,h_point_mass_m,"
+      "vx_point_mass_mps,vz_point_mass_mps,dx_point_mass_m,dh_point_mass_m,dvx_point_mass_mps,"
+      "dvz_point_mass_mps\n";
+  for (int i = 0; i <= 300; ++i) {
+    const double t = 0.1 * i, h = t < 5 ? 10 : 10 - 0.3 * (t - 5);
+    timed += std::to_string(t) + ",0.1,10,0,0.3,0," + std::to_string(h) + ",0,0.3,-0.1,0,0,0\n";
+  }
+  WriteFile(tmp.path() / "compare_time.csv", timed);
+  EXPECT_EQ(plot::WriteComparePlots(tmp.path(), tmp.path(), Model().schedule).size(), 4u);
+  CheckFigures(
+      plot::CompareTimeFigures(plot::RunLog::Read(tmp.path() / "compare_time.csv"), "landing"),
+      tmp.path(), "point-mass");
+  EXPECT_GT(CountNear(CheckPng(tmp.path() / "compare_time.png", 1400, 1600), kOursBlue), 300);
   WriteFile(tmp.path() / "other.csv", "x_m,other\n1,2\n");
   EXPECT_THROW(
       plot::CompareFigures(plot::RunLog::Read(tmp.path() / "other.csv"), "x", Model().schedule),

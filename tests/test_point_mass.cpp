@@ -1,5 +1,5 @@
-// The point-mass models of eqs. (1)-(3) flying the same guidance, and their comparison
-// with the rigid body.
+// The point-mass models of eqs. (1)-(3) flying the same guidance (their comparison with the
+// rigid body: test_compare.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +7,6 @@
 
 #include "helpers.h"
 #include "plant/point_mass.h"
-#include "sim/compare.h"
 #include "sim/run.h"
 
 namespace vtol::test {
@@ -51,18 +50,6 @@ TEST(PointMass, NominalRunReachesStartFlareOnTheNominal) {
   EXPECT_LT(std::abs(r.terminal.errors.dvz_mps), 0.01);
 }
 
-TEST(PointMass, RigidBodyAndPointMassAgreeWithinAMetreOnTheNominal) {
-  const sim::RunResult rigid =
-      sim::RunScene(Model(), WithModel("run10-nominal.toml", plant::PlantModel::kRigid));
-  const sim::RunResult point =
-      sim::RunScene(Model(), WithModel("run10-nominal.toml", plant::PlantModel::kPointMass));
-  const auto c = sim::CompareAlongRange({&rigid.log, &point.log}, 5.0);
-  ASSERT_GT(c.x_m.size(), 500u);
-  const auto worst = sim::MaxDifferences(c);
-  EXPECT_LT(worst[1].h_m, 1.0);
-  EXPECT_GT(worst[1].h_m, 0.0) << "the models are different; identical logs prove nothing";
-}
-
 TEST(PointMass, WindDoesNotMoveAPerfectAutopilot) {
   // Eqs. (1)-(2) have no wind in them: the point mass flies the commanded inertial velocity.
   const sim::RunResult calm =
@@ -70,36 +57,6 @@ TEST(PointMass, WindDoesNotMoveAPerfectAutopilot) {
   const sim::RunResult gusty =
       sim::RunScene(Model(), WithModel("run24-updraft5.toml", plant::PlantModel::kPointMass));
   EXPECT_NEAR(gusty.terminal.errors.dh_m, calm.terminal.errors.dh_m, 1e-12);
-}
-
-TEST(RangeComparison, InterpolatesLogsAtCommonRanges) {
-  std::vector<sim::LogRow> log(2);
-  log[0].x_m = 0;
-  log[0].h_m = 100;
-  log[1].x_m = 10;
-  log[1].h_m = 90;
-  sim::StateAtRange s;
-  ASSERT_TRUE(sim::InterpolateAtRange(log, 2.5, &s));
-  EXPECT_DOUBLE_EQ(s.h_m, 97.5);
-  EXPECT_FALSE(sim::InterpolateAtRange(log, 11, &s));
-}
-
-TEST(Cli, CompareWritesEveryModelAndTheDifferences) {
-  TempDir tmp;
-  const auto out = tmp.path() / "cmp";
-  const auto r = RunVtolsim("compare " + (DataDir() / "scenes/run11-high50.toml").string() +
-                            " --out " + out.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* m : {"rigid", "point-mass", "point-mass-lag"}) {
-    EXPECT_TRUE(std::filesystem::exists(out / m / "log.csv")) << m;
-  }
-  const std::string csv = ReadFile(out / "compare.csv");
-  EXPECT_EQ(csv.substr(0, csv.find(',')), "x_m");
-  EXPECT_NE(csv.find("dh_point_mass_m"), std::string::npos);
-  const auto j = nlohmann::json::parse(ReadFile(out / "compare.json"));
-  ASSERT_EQ(j["models"].size(), 3u);
-  EXPECT_EQ(j["models"][1]["model"], "point-mass");
-  EXPECT_LT(j["models"][1]["max_difference_from_rigid"]["h_m"].get<double>(), 5.0);
 }
 
 TEST(Cli, Table4WithAPointMassModelPrintsBothSideBySide) {

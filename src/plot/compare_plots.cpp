@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "base/input_error.h"
 #include "plot/gnuplot_script.h"
@@ -13,8 +14,6 @@
 
 namespace vtol::plot {
 namespace {
-
-constexpr const char* kRangeLabel = "Range x [m]";
 
 // The models' column stems, in file order: "h_point_mass_m" -> "point_mass".
 std::vector<std::string> ModelsOf(const RunLog& csv) {
@@ -50,53 +49,72 @@ Style ModelStyle(std::size_t index) {
 struct Quantity {
   const char* column;  // "h" -> h_<model>_m
   const char* unit_suffix;
-  Nominal nominal;
+  std::optional<Nominal> nominal;  // its stored nominal, drawn against range
   const char* name;
   const char* axis_label;
   const char* difference_label;
   double min_span;
 };
 
-const std::vector<Quantity>& Quantities() {
-  static const std::vector<Quantity> q = {
-      {"h", "m", Nominal::kAltitude, "Altitude", "h [m]", "h - h_{rigid} [m]", 10.0},
-      {"vx", "mps", Nominal::kVx, "Downrange velocity", "V_x [m/s]", "V_x - V_{x,rigid} [m/s]",
-       1.0},
-      {"vz", "mps", Nominal::kVz, "Vertical velocity", "V_z [m/s]  (+ descending)",
-       "V_z - V_{z,rigid} [m/s]", 1.0}};
-  return q;
+const Quantity kRange{"x", "m", std::nullopt, "Range", "x [m]", "x - x_{rigid} [m]", 1.0};
+const Quantity kAltitude{"h", "m", Nominal::kAltitude, "Altitude", "h [m]", "h - h_{rigid} [m]",
+                         10.0};
+const Quantity kVx{
+    "vx", "mps", Nominal::kVx, "Downrange velocity", "V_x [m/s]", "V_x - V_{x,rigid} [m/s]", 1.0};
+const Quantity kVz{"vz",
+                   "mps",
+                   Nominal::kVz,
+                   "Vertical velocity",
+                   "V_z [m/s]  (+ descending)",
+                   "V_z - V_{z,rigid} [m/s]",
+                   1.0};
+
+// What a figure is drawn against: its CSV's first column.
+struct Grid {
+  const char* column;
+  const char* label;
+  const char* what;  // in the title: "along range"
+};
+
+constexpr Grid kRangeGrid{"x_m", "Range x [m]", "along range"};
+constexpr Grid kTimeGrid{"t_s", "Time from the start of the nominal's hover t' [s]",
+                         "against time in the terminal phases"};
+
+Series ColumnSeries(const RunLog& csv, const Grid& grid, const std::string& column,
+                    const std::string& title, const Style& style) {
+  return {title, csv.Column(grid.column), csv.Column(column), style};
 }
 
-Series ColumnSeries(const RunLog& csv, const std::string& column, const std::string& title,
-                    const Style& style) {
-  return {title, csv.Column("x_m"), csv.Column(column), style};
-}
-
-}  // namespace
-
-std::vector<Figure> CompareFigures(const RunLog& csv, const std::string& scene,
-                                   const guidance::GuidanceSchedule& schedule) {
+// Each quantity's values for every model (left) and each model minus the first (right)
+// against the grid, with the stored nominal when `schedule` is given (range grids only).
+Figure ComparisonFigure(const RunLog& csv, const std::string& stem, const std::string& scene,
+                        const Grid& grid, const std::vector<Quantity>& quantities,
+                        const guidance::GuidanceSchedule* schedule) {
   const std::vector<std::string> models = ModelsOf(csv);
   if (models.empty() || csv.rows() == 0) {
-    throw InputError("compare.csv: no h_<model>_m column or no rows");
+    throw InputError(stem + ".csv: no h_<model>_m column or no rows");
   }
-  const std::vector<double>& x = csv.Column("x_m");
-  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-  Figure fig = Page("compare",
-                    fmt::format("{}: the plant models along range (left), and each minus {} "
-                                "(right)",
-                                EscapeEnhanced(scene), DisplayName(models.front())),
-                    1400, 1200, 3, 2);
-  for (const Quantity& q : Quantities()) {
+  const std::vector<double>& at = csv.Column(grid.column);
+  const auto [lo, hi] = std::minmax_element(at.begin(), at.end());
+  const int rows = static_cast<int>(quantities.size());
+  Figure fig = Page(stem,
+                    fmt::format("{}: the plant models {} (left), and each minus {} (right)",
+                                EscapeEnhanced(scene), grid.what, DisplayName(models.front())),
+                    1400, 400 * rows, rows, 2);
+  for (const Quantity& q : quantities) {
     Panel values;
     values.title = q.name;
-    values.x.label = kRangeLabel;
+    values.x.label = grid.label;
     values.x.range = Range{*lo, *hi};
     values.y.label = q.axis_label;
-    values.series.push_back(NominalSeries(schedule, q.nominal, *lo, *hi, "nominal (Table 3)"));
+    if (schedule && q.nominal) {
+      // The schedule ends at start-flare: no flat line past it in a touchdown run.
+      values.series.push_back(NominalSeries(
+          *schedule, *q.nominal, *lo, std::min(*hi, schedule->last_x_m()), "nominal (Table 3)"));
+    }
     for (std::size_t m = 0; m < models.size(); ++m) {
       values.series.push_back(
-          ColumnSeries(csv, fmt::format("{}_{}_{}", q.column, models[m], q.unit_suffix),
+          ColumnSeries(csv, grid, fmt::format("{}_{}_{}", q.column, models[m], q.unit_suffix),
                        DisplayName(models[m]), ModelStyle(m)));
     }
     values.y.range = FitRange(values.series, 0.06, q.min_span);
@@ -107,19 +125,30 @@ std::vector<Figure> CompareFigures(const RunLog& csv, const std::string& scene,
     differences.zero_line = true;
     for (std::size_t m = 1; m < models.size(); ++m) {
       differences.series.push_back(
-          ColumnSeries(csv, fmt::format("d{}_{}_{}", q.column, models[m], q.unit_suffix),
+          ColumnSeries(csv, grid, fmt::format("d{}_{}_{}", q.column, models[m], q.unit_suffix),
                        DisplayName(models[m]), ModelStyle(m)));
     }
     differences.y.range = FitRange(differences.series, 0.08, 1e-3);
     fig.panels.push_back(std::move(values));
     fig.panels.push_back(std::move(differences));
   }
-  Series nominal{"nominal (Table 3)", {}, {}, NominalStyle(), true};
-  fig.legend.push_back(nominal);
+  if (schedule) fig.legend.push_back({"nominal (Table 3)", {}, {}, NominalStyle(), true});
   for (std::size_t m = 0; m < models.size(); ++m) {
     fig.legend.push_back({DisplayName(models[m]), {}, {}, ModelStyle(m), true});
   }
-  return {fig};
+  return fig;
+}
+
+}  // namespace
+
+std::vector<Figure> CompareFigures(const RunLog& csv, const std::string& scene,
+                                   const guidance::GuidanceSchedule& schedule) {
+  return {ComparisonFigure(csv, "compare", scene, kRangeGrid, {kAltitude, kVx, kVz}, &schedule)};
+}
+
+std::vector<Figure> CompareTimeFigures(const RunLog& compare_time_csv, const std::string& scene) {
+  return {ComparisonFigure(compare_time_csv, "compare_time", scene, kTimeGrid,
+                           {kRange, kAltitude, kVx, kVz}, nullptr)};
 }
 
 std::vector<std::filesystem::path> WriteComparePlots(const std::filesystem::path& dir,
@@ -135,7 +164,13 @@ std::vector<std::filesystem::path> WriteComparePlots(const std::filesystem::path
       throw InputError(dir / "compare.json", 0, std::string("not valid JSON: ") + e.what());
     }
   }
-  return WriteFigures(out_dir, CompareFigures(csv, scene, schedule), options);
+  std::vector<Figure> figures = CompareFigures(csv, scene, schedule);
+  if (std::filesystem::exists(dir / "compare_time.csv")) {
+    const std::vector<Figure> timed =
+        CompareTimeFigures(RunLog::Read(dir / "compare_time.csv"), scene);
+    figures.insert(figures.end(), timed.begin(), timed.end());
+  }
+  return WriteFigures(out_dir, figures, options);
 }
 
 }  // namespace vtol::plot

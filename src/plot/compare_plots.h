@@ -1,8 +1,10 @@
 // The plots of `vtolsim compare`: the same scene flown by each plant model (rigid body,
-// point mass, ...). Left column: altitude, V_x and V_z against range for every model with
-// the stored nominal; right column: each model minus the first (the rigid body).
+// point mass, ...). Left column: every model's values; right column: each model minus the
+// first (the rigid body).
 //
-// File (as .png and .svg) in the compare directory: compare.
+// Files (as .png and .svg) in the compare directory: compare (the approach: altitude, V_x
+// and V_z against range, with the stored nominal) and, for a touchdown run, compare_time
+// (the terminal phases: x, altitude, V_x and V_z against time from the nominal's hover).
 #pragma once
 
 #include <filesystem>
@@ -22,8 +24,13 @@ namespace vtol::plot {
 std::vector<Figure> CompareFigures(const RunLog& compare_csv, const std::string& scene,
                                    const guidance::GuidanceSchedule& schedule);
 
-// Reads dir/compare.csv (and the scene's name from dir/compare.json, when there) and
-// writes out_dir/compare.png and .svg; returns the files written.
+// The same from compare_time.csv: t_s is the time grid, and x_<model>_m, dx_<model>_m are
+// there too.
+std::vector<Figure> CompareTimeFigures(const RunLog& compare_time_csv, const std::string& scene);
+
+// Reads dir/compare.csv, and dir/compare_time.csv when there (and the scene's name from
+// dir/compare.json, when there) and writes out_dir/compare.png and .svg, and
+// compare_time.png and .svg; returns the files written.
 std::vector<std::filesystem::path> WriteComparePlots(const std::filesystem::path& dir,
                                                      const std::filesystem::path& out_dir,
                                                      const guidance::GuidanceSchedule& schedule,
