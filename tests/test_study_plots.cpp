@@ -115,6 +115,21 @@ TEST(StudyPlots, HistogramOfOneRepeatedValueIsOneBar) {
   EXPECT_GT(fig->panels[0].x.range->max, fig->panels[0].x.range->min);
 }
 
+TEST(StudyPlots, HistogramOfValuesApartByRoundingIsOneBarOnADrawableAxis) {
+  TempDir tmp;
+  SyntheticStudy s;
+  s.rows = "0,1,0,reached-stop,0.3000000019,0,0,,,,\n1,2,0,reached-stop,0.3000000022,0,0,,,,\n";
+  s.columns = R"("terminal.dh_m": {"n": 2, "mean": 0.30000000205, "sd": 2e-10,
+      "mean_minus_3sd": 0.30000000145, "mean_plus_3sd": 0.30000000265})";
+  const auto fig = plot::HistogramFigure(Write(tmp.path(), s, 2), plot::TerminalOutputs()[0]);
+  ASSERT_TRUE(fig);
+  const plot::Series* bars = Titled(fig->panels[0], "cases per bin");
+  ASSERT_TRUE(bars);
+  ASSERT_EQ(bars->y.size(), 1u);
+  EXPECT_EQ(bars->y[0], 2.0);
+  EXPECT_GT(fig->panels[0].x.range->max - fig->panels[0].x.range->min, 1e-8);  // gnuplot's least
+}
+
 TEST(StudyPlots, AScatterOfManyCasesDrawsAnEvenSampleButCorrelatesThemAll) {
   TempDir tmp;
   SyntheticStudy s;

@@ -33,7 +33,9 @@ struct Bins {
 };
 
 // About 2 n^(1/3) bins (the Rice rule) between the smallest and the largest value; one bin
-// when they are all the same.
+// when they are all the same to 1e-6 of their size (1e-6 absolute below 1): a spread of
+// rounding noise (a point mass's sink rate at touchdown, 0.3 m/s to 2e-10) would give
+// bins no axis can tell apart (gnuplot refuses a range under 1e-8 as empty).
 Bins BinValues(const std::vector<double>& values) {
   const auto [min, max] = std::minmax_element(values.begin(), values.end());
   Bins b;
@@ -42,7 +44,7 @@ Bins BinValues(const std::vector<double>& values) {
       60);
   b.lo = *min;
   b.width = (*max - *min) / static_cast<double>(k);
-  if (!(b.width > 1e-12 * std::max(1.0, std::abs(*min)))) {
+  if (!(*max - *min > 1e-6 * std::max(1.0, std::abs(*min)))) {
     k = 1;
     b.width = std::max(0.02 * std::abs(*min), 1e-6);
     b.lo = *min - 0.5 * b.width;
