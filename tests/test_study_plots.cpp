@@ -3,6 +3,7 @@
 // the CEP bands at the given radii, the envelope's bands at the nominal plus the
 // percentiles, a grid's lines per value of its second key), and on the command line:
 // `vtolsim plot DIR` on a small sweep, the sweep's own figures and a merge's, byte for byte.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -101,33 +102,25 @@ TEST(StudyPlots, HistogramBarsCountEveryCaseWithTheMeanAndThreeSigmaOfTheStats) 
 }
 
 TEST(StudyPlots, HistogramOfOneRepeatedValueIsOneBar) {
-  TempDir tmp;
-  SyntheticStudy s;
-  s.rows = "0,1,0,reached-stop,0.5,0,0,,,,\n1,2,0,reached-stop,0.5,0,0,,,,\n";
-  s.columns = R"("terminal.dh_m": {"n": 2, "mean": 0.5, "sd": 0.0,
-      "mean_minus_3sd": 0.5, "mean_plus_3sd": 0.5})";
-  const auto fig = plot::HistogramFigure(Write(tmp.path(), s, 2), plot::TerminalOutputs()[0]);
-  ASSERT_TRUE(fig);
-  const plot::Series* bars = Titled(fig->panels[0], "cases per bin");
-  ASSERT_TRUE(bars);
-  ASSERT_EQ(bars->y.size(), 1u);
-  EXPECT_EQ(bars->y[0], 2.0);
-  EXPECT_GT(fig->panels[0].x.range->max, fig->panels[0].x.range->min);
-}
-
-TEST(StudyPlots, HistogramOfValuesApartByRoundingIsOneBarOnADrawableAxis) {
-  TempDir tmp;
-  SyntheticStudy s;
-  s.rows = "0,1,0,reached-stop,0.3000000019,0,0,,,,\n1,2,0,reached-stop,0.3000000022,0,0,,,,\n";
-  s.columns = R"("terminal.dh_m": {"n": 2, "mean": 0.30000000205, "sd": 2e-10,
-      "mean_minus_3sd": 0.30000000145, "mean_plus_3sd": 0.30000000265})";
-  const auto fig = plot::HistogramFigure(Write(tmp.path(), s, 2), plot::TerminalOutputs()[0]);
-  ASSERT_TRUE(fig);
-  const plot::Series* bars = Titled(fig->panels[0], "cases per bin");
-  ASSERT_TRUE(bars);
-  ASSERT_EQ(bars->y.size(), 1u);
-  EXPECT_EQ(bars->y[0], 2.0);
-  EXPECT_GT(fig->panels[0].x.range->max - fig->panels[0].x.range->min, 1e-8);  // gnuplot's least
+  // The same value twice, and two values apart by rounding alone (gnuplot refuses an axis
+  // under 1e-8 as empty).
+  for (const auto& [a, b] : {std::pair{"0.5", "0.5"}, {"0.3000000019", "0.3000000022"}}) {
+    TempDir tmp;
+    SyntheticStudy s;
+    s.rows = fmt::format("0,1,0,reached-stop,{},0,0,,,,\n1,2,0,reached-stop,{},0,0,,,,\n", a, b);
+    const double mean = (std::stod(a) + std::stod(b)) / 2, sd = std::abs(std::stod(a) - mean);
+    s.columns = fmt::format(
+        R"("terminal.dh_m": {{"n": 2, "mean": {}, "sd": {}, "mean_minus_3sd": {},
+        "mean_plus_3sd": {}}})",
+        mean, sd, mean - 3 * sd, mean + 3 * sd);
+    const auto fig = plot::HistogramFigure(Write(tmp.path(), s, 2), plot::TerminalOutputs()[0]);
+    ASSERT_TRUE(fig);
+    const plot::Series* bars = Titled(fig->panels[0], "cases per bin");
+    ASSERT_TRUE(bars);
+    ASSERT_EQ(bars->y.size(), 1u) << a << ", " << b;
+    EXPECT_EQ(bars->y[0], 2.0);
+    EXPECT_GT(fig->panels[0].x.range->max - fig->panels[0].x.range->min, 1e-8);
+  }
 }
 
 TEST(StudyPlots, AScatterOfManyCasesDrawsAnEvenSampleButCorrelatesThemAll) {
