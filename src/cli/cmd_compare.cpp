@@ -90,8 +90,8 @@ nlohmann::json DifferenceJson(const sim::ComparedState& d, bool with_x) {
 
 // The start-flare errors and the largest differences of the approach.
 void PrintAlongRange(const sim::SceneDef& scene, const std::vector<sim::RunResult>& results,
-                     const sim::Comparison& along_range) {
-  const std::vector<sim::ComparedState> worst = sim::MaxDifferences(along_range);
+                     const sim::Comparison& along_range,
+                     const std::vector<sim::ComparedState>& worst) {
   fmt::print("At start-flare (x = {} m), and the largest differences along range",
              scene.sim.stop_x_m);
   if (!along_range.grid.empty()) {
@@ -114,9 +114,9 @@ void PrintAlongRange(const sim::SceneDef& scene, const std::vector<sim::RunResul
 }
 
 // The largest differences of the terminal phases, and each model's touchdown.
-void PrintAgainstTime(const std::vector<sim::RunResult>& results, const sim::PlantComparison& c) {
+void PrintAgainstTime(const std::vector<sim::RunResult>& results, const sim::PlantComparison& c,
+                      const std::vector<sim::ComparedState>& worst) {
   const sim::Comparison& against_time = c.against_time;
-  const std::vector<sim::ComparedState> worst = sim::MaxDifferences(against_time);
   fmt::print("\nThe terminal phases against time t' from the start of the nominal's hover");
   if (against_time.grid.empty()) {
     fmt::print(" (not compared: a model never hovered)");
@@ -173,8 +173,7 @@ int Compare(const CompareOptions& o) {
   const sim::PlantComparison c = sim::CompareLogs(logs, guidance.nominal, o.step_m, o.step_s);
   const bool timed = !c.against_time.grid.empty();
   const std::vector<sim::ComparedState> range_worst = sim::MaxDifferences(c.along_range);
-  const std::vector<sim::ComparedState> time_worst =
-      sim::MaxDifferences(c.against_time);  // or none
+  const std::vector<sim::ComparedState> time_worst = sim::MaxDifferences(c.against_time);
 
   nlohmann::json summary = {{"scene", base.name},
                             {"along_range", GridJson(c.along_range, "m", o.step_m)},
@@ -204,8 +203,9 @@ int Compare(const CompareOptions& o) {
   out.Commit();
 
   fmt::print("{}: each plant model against the rigid body\n\n", base.name);
-  PrintAlongRange(base, results, c.along_range);
-  if (base.sim.stop == sim::SceneDef::Sim::Stop::kTouchdown) PrintAgainstTime(results, c);
+  PrintAlongRange(base, results, c.along_range, range_worst);
+  if (base.sim.stop == sim::SceneDef::Sim::Stop::kTouchdown)
+    PrintAgainstTime(results, c, time_worst);
   const std::string plots =
       timed ? "compare.png/.svg, compare_time.png/.svg, " : "compare.png/.svg, ";
   fmt::print("\nwrote {}/ (compare.csv, {}compare.json, {}and each model's run files)\n",
@@ -230,7 +230,8 @@ void AddCompareCommand(CLI::App& app, int* exit_code) {
   cmd->add_option(
       "--out", opts->out_dir,
       "Output directory: new, empty, or written by vtolsim (default: runs/compare-<scene name>)");
-  cmd->add_flag("--no-plots", opts->no_plots, "Skip DIR/compare.png and .svg (they need gnuplot)");
+  cmd->add_flag("--no-plots", opts->no_plots,
+                "Skip DIR/compare and compare_time .png/.svg (they need gnuplot)");
   cmd->add_option("--step", opts->step_m, "Range spacing of compare.csv (the approach) [m]")
       ->check(CLI::Range(0.1, 500.0));
   cmd->add_option("--time-step", opts->step_s,
