@@ -30,12 +30,19 @@ target_link_libraries(vtolsim_io
   PUBLIC vtolsim_core nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus fmt::fmt OpenSSL::Crypto)
 
+# vtolsim::analysis: the linearization of the flight core's step (Eigen for the matrices).
+vtol_layer_sources(ANALYSIS_SOURCES analysis)
+add_library(vtolsim_analysis STATIC ${ANALYSIS_SOURCES})
+add_library(vtolsim::analysis ALIAS vtolsim_analysis)
+target_link_libraries(vtolsim_analysis
+  PUBLIC vtolsim_core Eigen3::Eigen nlohmann_json::nlohmann_json)
+
 # vtolsim::plot: the figures, written by gnuplot.
 vtol_layer_sources(PLOT_SOURCES plot)
 add_library(vtolsim_plot STATIC ${PLOT_SOURCES})
 add_library(vtolsim::plot ALIAS vtolsim_plot)
 target_link_libraries(vtolsim_plot
-  PUBLIC vtolsim_io
+  PUBLIC vtolsim_io vtolsim_analysis
   PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
 
 # vtolsim::study: sweeps and Monte Carlo dispersions (its counter-based random numbers).
@@ -44,7 +51,7 @@ add_library(vtolsim_study STATIC ${STUDY_SOURCES})
 add_library(vtolsim::study ALIAS vtolsim_study)
 target_link_libraries(vtolsim_study PUBLIC vtolsim_io PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 
-foreach(layer IN ITEMS core io plot study)
+foreach(layer IN ITEMS core io analysis plot study)
   target_compile_options(vtolsim_${layer} PRIVATE ${VTOL_WARNINGS})
   set_target_properties(vtolsim_${layer} PROPERTIES EXPORT_NAME ${layer} POSITION_INDEPENDENT_CODE ON)
 endforeach()

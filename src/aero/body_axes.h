@@ -24,4 +24,10 @@ inline BodyVector ToBodyAxes(const EarthVector& v, double theta_rad) {
   return {v.x * c - v.z * s, v.x * s + v.z * c};
 }
 
+// The inverse: a body-axis vector (a force) resolved on earth axes.
+inline EarthVector ToEarthAxes(const BodyVector& b, double theta_rad) {
+  const double c = std::cos(theta_rad), s = std::sin(theta_rad);
+  return {b.x * c + b.z * s, -b.x * s + b.z * c};
+}
+
 }  // namespace vtol::aero

@@ -31,6 +31,7 @@ void AddTable4Command(CLI::App& app, int* exit_code);
 void AddCompareCommand(CLI::App& app, int* exit_code);
 void AddGainsCommand(CLI::App& app, int* exit_code);
 void AddTrimCommand(CLI::App& app, int* exit_code);
+void AddLinearizeCommand(CLI::App& app, int* exit_code);
 void AddPlotCommand(CLI::App& app, int* exit_code);
 void AddSceneKeysCommand(CLI::App& app, int* exit_code);
 void AddSweepCommand(CLI::App& app, int* exit_code);

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   vtol::cli::AddMergeCommand(app, &exit_code);
   vtol::cli::AddGainsCommand(app, &exit_code);
   vtol::cli::AddTrimCommand(app, &exit_code);
+  vtol::cli::AddLinearizeCommand(app, &exit_code);
   vtol::cli::AddPlotCommand(app, &exit_code);
   vtol::cli::AddSceneKeysCommand(app, &exit_code);
 #ifdef VTOL_HAVE_RENDER

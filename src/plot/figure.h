@@ -56,6 +56,7 @@ struct Axis {
   std::optional<Range> range;                        // autoscaled when absent
   std::vector<std::pair<double, std::string>> tics;  // explicit tic labels; empty: automatic
   std::optional<SecondaryScale> secondary;
+  bool log_scale = false;  // logarithmic (a Bode plot's frequency); values must be > 0
 };
 
 // Text placed on a panel, in the units of its axes (first) or as fractions (graph).

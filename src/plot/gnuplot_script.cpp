@@ -81,7 +81,7 @@ std::string TicsText(const std::vector<std::pair<double, std::string>>& tics) {
 void AppendPanelReset(std::string& out, bool page_layout) {
   out +=
       "unset label; unset x2tics; unset y2tics; unset x2label; unset y2label\n"
-      "unset link x2; unset link y2; unset xzeroaxis\n"
+      "unset logscale; unset link x2; unset link y2; unset xzeroaxis\n"
       "set xtics autofreq nomirror out; set ytics autofreq nomirror out; set mxtics; set mytics\n";
   if (!page_layout) out += "set lmargin; set rmargin; set tmargin; set bmargin\n";
   out += fmt::format("set grid xtics ytics lt 1 lc rgb {} lw 1 dt 1\n", Quote(kGridColor));
@@ -90,6 +90,7 @@ void AppendPanelReset(std::string& out, bool page_layout) {
 void AppendAxis(std::string& out, const char* name, const Axis& axis, double font_scale) {
   out += fmt::format("set {}label {} font {}\n", name, Quote(axis.label), FontSpec(font_scale));
   out += fmt::format("set {}range {}\n", name, RangeText(axis.range));
+  if (axis.log_scale) out += fmt::format("set logscale {} 10\n", name);
   if (!axis.tics.empty()) {
     out += fmt::format("set {}tics {} nomirror out\n", name, TicsText(axis.tics));
   }

@@ -123,16 +123,22 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
                                              kin.theta_rad, kin.q_radps);
   }
   // Aerodynamics, eqs. (20)-(25).
+  s.loads =
+      AeroLoads(model, scene, kin, s.v_air_mps, s.controls.de_cm, s.controls.dc_cm, state.mass_kg);
+  return s;
+}
+
+aero::NearTrimLoads AeroLoads(const SimModel& model, const SceneDef& scene,
+                              const plant::Kinematics& kin, const aero::EarthVector& v_air_mps,
+                              double de_cm, double dc_cm, double mass_kg) {
   const bool trim_on_air = scene.aero.trim_velocity == aero::TrimVelocity::kAir;
   const aero::EarthVector v_inertial{kin.vx_mps, kin.vz_mps};
-  s.loads =
-      aero::ComputeNearTrimLoads(model.trim, model.aero_constants,
-                                 {s.v_air_mps, trim_on_air ? s.v_air_mps : v_inertial,
-                                  kin.theta_rad, kin.q_radps, s.controls.de_cm, s.controls.dc_cm,
-                                  scene.aero.trim_force_mass == aero::TrimForceMass::kCurrent
-                                      ? state.mass_kg
-                                      : model.aero_constants.reference_mass_kg});
-  return s;
+  return aero::ComputeNearTrimLoads(
+      model.trim, model.aero_constants,
+      {v_air_mps, trim_on_air ? v_air_mps : v_inertial, kin.theta_rad, kin.q_radps, de_cm, dc_cm,
+       scene.aero.trim_force_mass == aero::TrimForceMass::kCurrent
+           ? mass_kg
+           : model.aero_constants.reference_mass_kg});
 }
 
 Simulation::Simulation(const SimModel& model, const SceneDef& scene)

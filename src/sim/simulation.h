@@ -64,6 +64,12 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
                             const guidance::GuidanceModel& guidance, const plant::Kinematics& kin,
                             const SimState& state);
 
+// The aerodynamics stage of EvaluateSignals, eqs. (20)-(25): the loads at `kin` in the air
+// v_air_mps with the controls (de, dc) on a body of mass_kg (the scene's aero options).
+aero::NearTrimLoads AeroLoads(const SimModel& model, const SceneDef& scene,
+                              const plant::Kinematics& kin, const aero::EarthVector& v_air_mps,
+                              double de_cm, double dc_cm, double mass_kg);
+
 class Simulation {
  public:
   // The start of the scene: trim flight (eqs. 33-35) at the nominal start offset by the

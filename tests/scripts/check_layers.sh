@@ -16,9 +16,10 @@ declare -A below=(
   [plant]="base tables aero"
   [sim]="base tables aero fcs guidance plant"
   [io]="base tables aero fcs guidance plant sim"
-  [plot]="base tables aero fcs guidance plant sim io"
+  [analysis]="base tables aero fcs guidance plant sim"
+  [plot]="base tables aero fcs guidance plant sim io analysis"
   [study]="base tables aero fcs guidance plant sim io"
-  [cli]="base tables aero fcs guidance plant sim io plot study render"
+  [cli]="base tables aero fcs guidance plant sim io analysis plot study render"
   [render]="base"
 )
 
@@ -35,7 +36,7 @@ check() {  # FOLDER LAYER
   done < <(grep -rHE '^#include "[a-z_]+/' "$folder" --include='*.h' --include='*.cpp' || true)
 }
 
-for layer in base tables aero fcs guidance plant sim io plot study cli; do
+for layer in base tables aero fcs guidance plant sim io analysis plot study cli; do
   check "$root/src/$layer" "$layer"
 done
 # The renderer's own sources (its asset generator and benchmark are programs of their own).
@@ -58,6 +59,7 @@ for layer in tables aero fcs guidance plant sim; do
 done
 for layer in tables aero fcs guidance; do foreign "$layer" "ode"; done
 for layer in io plot study; do foreign "$layer" "ode|CLI|GL|assimp"; done
+foreign analysis "ode|toml|openssl|CLI|GL|assimp|stb"
 foreign render "ode|toml|openssl|CLI"
 [ "$status" = 0 ] && echo "no layer includes one above it"
 exit "$status"
