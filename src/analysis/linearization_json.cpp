@@ -103,7 +103,9 @@ json LinearizationJson(const Linearization& lin, const std::vector<Station>& sta
                 {"dc_o_cm", t.dc_o_cm},
                 {"mass_kg", p.state.mass_kg},
                 {"on_nominal", p.nominal_x_m.has_value()},
-                {"outside_tables", p.trim.outside}};
+                {"outside_tables", p.trim.outside},
+                {"on_speed_breakpoint", p.on_speed_breakpoint},
+                {"on_descent_breakpoint", p.on_descent_breakpoint}};
   json j = {{"point", point},
             {"airframe", SystemJson(lin.airframe)},
             {"fcs_loop", SystemJson(lin.fcs_loop)},

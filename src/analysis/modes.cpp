@@ -10,12 +10,14 @@ namespace vtol::analysis {
 namespace {
 
 // Below this |eigenvalue| [1/s] a mode is neutral: a variable the rest does not feed back on
-// (the range, with guidance held), not a motion with a time constant.
+// (the range; the altitude datum, z and V_zcI moved together), not a motion with a time
+// constant.
 constexpr double kNeutral_per_s = 1e-7;
 
 // A second motion with at least this share of a mode is named beside the first.
 constexpr double kSecondShare = 0.25;
 
+// The rigid body's motions, then the FCS integrators (ModeName relies on the order).
 enum class Motion {
   kRange,
   kHeave,
@@ -86,9 +88,12 @@ std::string ModeName(const std::vector<StateVar>& states, const Mode& mode) {
                                    : "neutral: altitude datum (z with V_zcI)";
   }
   const std::string with = has_second ? std::string(" (with ") + Name(second) + ")" : "";
+  // The airframe's classical names; with the FCS its integrators join the oscillations.
+  const bool airframe = std::all_of(states.begin(), states.end(),
+                                    [](StateVar v) { return MotionOf(v) <= Motion::kPitch; });
   if (mode.oscillatory()) {
-    if (first == Motion::kSpeed || second == Motion::kSpeed) return "phugoid";
-    if (first == Motion::kPitch) return "short period" + with;
+    if (airframe && (first == Motion::kSpeed || second == Motion::kSpeed)) return "phugoid";
+    if (airframe && first == Motion::kPitch) return "short period" + with;
     return std::string(Name(first)) + " oscillation" + with;
   }
   return std::string(Name(first)) + (mode.eigenvalue.real() > 0 ? " divergence" : " subsidence") +
@@ -106,8 +111,8 @@ std::vector<Mode> ComputeModes(const LinearModel& m) {
     Mode mode;
     mode.eigenvalue = lambda[k];
     mode.wn_radps = std::abs(lambda[k]);
-    mode.zeta = mode.wn_radps > 0 ? -lambda[k].real() / mode.wn_radps
-                                  : std::numeric_limits<double>::quiet_NaN();
+    mode.zeta = mode.wn_radps >= kNeutral_per_s ? -lambda[k].real() / mode.wn_radps
+                                                : std::numeric_limits<double>::quiet_NaN();
     for (Eigen::Index i = 0; i < lambda.size(); ++i) {
       mode.participation.push_back(std::abs(v(i, k) * w(k, i)));
     }

@@ -13,7 +13,7 @@ namespace vtol::analysis {
 struct Mode {
   std::complex<double> eigenvalue;  // 1/s; of a complex pair the one with Im > 0
   double wn_radps = 0;              // |eigenvalue|
-  double zeta = 0;                  // -Re / |eigenvalue|: +-1 for a real mode; NaN at zero
+  double zeta = 0;  // -Re / |eigenvalue|: +-1 for a real mode; NaN for a neutral one
   // Per state of the model: |v_k w_k| of the right and left eigenvectors (normalized so
   // that w v = 1), scaled to sum to 1. Unlike the eigenvector itself it does not depend on
   // the states' units.
@@ -26,9 +26,10 @@ struct Mode {
 std::vector<Mode> ComputeModes(const LinearModel& m);
 
 // The name of a mode by the motions that share most of it (docs/LINEARIZE.md): heave (z,
-// V_z), speed (V_x), pitch (theta, q), range (x) and each FCS integrator. An oscillation
-// with speed among its first two is the phugoid, one led by pitch the short period; the
-// rest are "<first> subsidence" (or divergence, or oscillation) "(with <second>)".
+// V_z), speed (V_x), pitch (theta, q), range (x) and each FCS integrator. Of the bare
+// airframe, an oscillation with speed among its first two is the phugoid, one led by pitch
+// the short period; the rest are "<first> subsidence" (or divergence, or oscillation)
+// "(with <second>)".
 std::string ModeName(const std::vector<StateVar>& states, const Mode& mode);
 
 }  // namespace vtol::analysis

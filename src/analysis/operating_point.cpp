@@ -1,5 +1,8 @@
 #include "analysis/operating_point.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "fcs/control_law.h"
 
 namespace vtol::analysis {
@@ -15,7 +18,10 @@ sim::SceneDef StillAirScene(const sim::SceneDef& scene, std::vector<std::string>
   drop(!scene.gusts.empty(), "the gusts ([[gust]])");
   drop(scene.turbulence.On(), "the turbulence ([turbulence])");
   drop(scene.navigation.On(), "the navigation errors ([navigation])");
-  drop(scene.initial.mass_factor != 1, "the initial mass (initial.mass_factor): the tables' mass");
+  drop(scene.initial.mass_factor != 1,
+       "the initial mass (initial.mass_factor): the tables' is used");
+  drop(scene.sim.model != plant::PlantModel::kRigid,
+       "the point-mass model (sim.model): the rigid body is linearized");
   s.wind = {};
   s.gusts.clear();
   s.turbulence = {};
@@ -32,6 +38,12 @@ OperatingPoint TrimAt(const sim::SimModel& model, double x_m, double z_m, double
   p.kin = {x_m, z_m, vx_mps, vz_mps, p.trim.trim.theta_o_rad, 0};
   p.state.fcs = fcs::TrimFcsState(model.gains, p.trim.trim, z_m);
   p.state.mass_kg = model.vehicle.mass_kg;
+  auto on = [](const std::vector<double>& breakpoints, double v) {
+    return std::any_of(breakpoints.begin(), breakpoints.end(),
+                       [v](double b) { return std::abs(v - b) < 1e-9; });
+  };
+  p.on_speed_breakpoint = on(model.trim.speeds_mps(), vx_mps);
+  p.on_descent_breakpoint = on(model.trim.descent_rates_mps(), vz_mps);
   return p;
 }
 

@@ -34,6 +34,10 @@ struct OperatingPoint {
   sim::SimState state;                // the FCS integrators in trim, Table B-I's mass
   tables::TrimLookup trim;            // the tables at the point's velocity
   std::optional<double> nominal_x_m;  // set when the point is the nominal at this range
+  // On a breakpoint of the tables' speeds or rates of descent, where the trim values'
+  // slopes differ on either side: the Jacobians take their mean (docs/MODEL.md).
+  bool on_speed_breakpoint = false;
+  bool on_descent_breakpoint = false;
 };
 
 // Trim at velocity (V_x, V_z) (V_z positive descending), at range x_m and depth z_m.

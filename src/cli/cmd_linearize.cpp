@@ -141,6 +141,14 @@ void PrintLinearization(const sim::SceneDef& scene, const analysis::Linearizatio
       "mass {:.0f} kg{}\n",
       t.theta_o_rad * units::kDegPerRad, t.de_o_cm, t.dc_o_cm, p.state.mass_kg,
       p.trim.outside ? " (outside the tables' grid: clamped)" : "");
+  if (p.on_speed_breakpoint || p.on_descent_breakpoint) {
+    fmt::print(
+        "on a breakpoint of the tables' {}: the trim values' slopes differ on either "
+        "side, and the matrices take their mean (docs/MODEL.md)\n",
+        p.on_speed_breakpoint && p.on_descent_breakpoint ? "speeds and rates of descent"
+        : p.on_speed_breakpoint                          ? "speeds"
+                                                         : "rates of descent");
+  }
   PrintModes("Bare airframe, controls held at trim", lin.airframe);
   PrintMatrix("A (columns as the states, SI)", lin.airframe.model.a, lin.airframe.model.states);
   PrintMatrix("B (columns δe, δc, per cm)", lin.airframe.model.b, lin.airframe.model.states);
@@ -162,8 +170,7 @@ int Linearize(const LinearizeOptions& o) {
                            : io::LoadScene(o.scene_path, o.settings),
       &left_out);
   for (const std::string& what : left_out) {
-    fmt::print(stderr, "vtolsim: note: linearize leaves out {} (still air, the tables' mass)\n",
-               what);
+    fmt::print(stderr, "vtolsim: note: linearize leaves out {}\n", what);
   }
   const sim::SimModel model = sim::LoadModel(o.data.Resolve());
   const guidance::GuidanceModel approach = sim::BuildGuidance(model, scene);
