@@ -34,7 +34,7 @@ int QuickRun(const fs::path& dir, const std::string& out) {
 std::vector<std::string> DirectoryCommands() {
   return {"run " + Scene("run10-nominal.toml") + kQuickRun + " --out DIR",
           "compare " + Scene("run10-nominal.toml") + " --no-plots --out DIR", "table4 --plots DIR",
-          "plot --tables --out DIR"};
+          "plot --tables --out DIR", "linearize --no-plots --out DIR"};
 }
 
 std::string With(std::string command, const std::string& dir) {
@@ -105,7 +105,7 @@ TEST(CliOutputs, FileOutputsRefuseAForeignFileOrADirectoryAndReplaceTheirOwn) {
   const auto before = Tree(tmp.path());
   for (const std::string& command :
        {std::string("table4 --json FILE"), std::string("gains --json FILE"),
-        std::string("trim --kts 40 --fpm 0 --json FILE")}) {
+        std::string("trim --kts 40 --fpm 0 --json FILE"), std::string("linearize --json FILE")}) {
     for (const char* file : {"theirs.json", "adir", "no/such/dir.json"}) {
       const auto r = RunIn(tmp.path(), With(command.substr(0, command.size() - 4) + "DIR", file));
       EXPECT_EQ(r.exit_code, 2) << command << " " << file << "\n" << r.output;

@@ -43,7 +43,7 @@ const char* Name(Motion m) {
     case Motion::kPitchIntegral:
       return "pitch integrator";
     case Motion::kAltitudeIntegral:
-      return "altitude integrator";
+      return "altitude (V_zcI)";
   }
   return "";
 }

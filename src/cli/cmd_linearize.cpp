@@ -113,15 +113,17 @@ void PrintLoop(const char* name, const analysis::LoopAnalysis& loop) {
   const analysis::LoopMargins& m = loop.margins;
   const auto gm = m.gain_margin();
   const auto pm = m.phase_margin();
-  fmt::print("  {:<5} broken at {:<3} gain margin {:>20}, phase margin {:>22}{}\n", name,
+  const int unstable = m.unstable_open_loop_poles;
+  fmt::print("  {} loop broken at {}: gain margin {}, phase margin {}{}\n", name,
              analysis::Info(loop.broken_at).symbol,
-             gm ? fmt::format("{:+.2f} dB at {:.3f} rad/s", gm->margin, gm->w_radps)
-                : "none (no phase crossover)",
+             gm ? fmt::format("{:+.2f} dB{} at {:.3f} rad/s", gm->margin,
+                              gm->margin < 0 ? " (a gain reduction)" : "", gm->w_radps)
+                : "unbounded (no phase crossover)",
              pm ? fmt::format("{:+.1f} deg at {:.3f} rad/s", pm->margin, pm->w_radps)
-                : "none (no gain crossover)",
-             m.unstable_open_loop_poles
-                 ? fmt::format(" (open loop has {} unstable poles)", m.unstable_open_loop_poles)
-                 : "");
+                : "unbounded (no gain crossover)",
+             unstable ? fmt::format("; the open loop has {} unstable pole{}", unstable,
+                                    unstable > 1 ? "s" : "")
+                      : "");
 }
 
 void PrintLinearization(const sim::SceneDef& scene, const analysis::Linearization& lin) {
