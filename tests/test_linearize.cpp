@@ -270,33 +270,104 @@ MeasuredMode FlyMode(double vx_mps, double vz_mps, const std::string& mode_name,
 // not linear in the model (the bilinear tables across a 10 m/s cell, the trigonometry of
 // theta) is a part in 10^3 or less, plus the step's integration error, |lambda| dt / 2
 // relative (6e-5 for the slowest mode, 1.2e-3 for the heave oscillation).
-TEST(ClosedLoopAgainstSimulation, SlowestModeDecaysAtItsEigenvalue) {
-  const MeasuredMode m =
-      FlyMode(25, 2.5, "V_x integrator subsidence (with speed)", StateVar::kVx, 0.01, 30);
-  EXPECT_NEAR(m.measured.real(), m.linearized.real(), 1.5e-3 * std::abs(m.linearized))
+// The measured eigenvalue within `tolerance` of the linearized one, relative to its size.
+void ExpectMeasured(const MeasuredMode& m, double tolerance) {
+  EXPECT_LE(std::abs(m.measured - m.linearized), tolerance * std::abs(m.linearized))
       << "measured " << m.measured << ", linearized " << m.linearized;
-  RecordProperty("linearized", testing::PrintToString(m.linearized));
-  RecordProperty("measured", testing::PrintToString(m.measured));
+  testing::Test::RecordProperty("linearized", testing::PrintToString(m.linearized));
+  testing::Test::RecordProperty("measured", testing::PrintToString(m.measured));
+}
+
+TEST(ClosedLoopAgainstSimulation, SlowestModeDecaysAtItsEigenvalue) {
+  ExpectMeasured(
+      FlyMode(25, 2.5, "V_x integrator subsidence (with speed)", StateVar::kVx, 0.01, 30), 1.5e-3);
 }
 
 TEST(ClosedLoopAgainstSimulation, HeaveOscillationDecaysAndOscillatesAtItsEigenvalue) {
-  const MeasuredMode m = FlyMode(25, 2.5, "heave oscillation (with pitch)", StateVar::kVz, 0.01, 4);
-  EXPECT_LE(std::abs(m.measured - m.linearized), 2.5e-3 * std::abs(m.linearized))
-      << "measured " << m.measured << ", linearized " << m.linearized;
-  RecordProperty("linearized", testing::PrintToString(m.linearized));
-  RecordProperty("measured", testing::PrintToString(m.measured));
+  ExpectMeasured(FlyMode(25, 2.5, "heave oscillation (with pitch)", StateVar::kVz, 0.01, 4),
+                 2.5e-3);
 }
 
 // At the approach's start, level, on the tables' breakpoint of 0 ft/min: the linearization
 // takes the mean of the trim values' slopes either side, and this mode's eigenvalue from
 // either side alone lies up to 0.14 % from the mean (docs/MODEL.md), which the tolerance adds.
 TEST(ClosedLoopAgainstSimulation, SlowestModeAtTheApproachStart) {
-  const MeasuredMode m =
-      FlyMode(25, 0, "V_x integrator subsidence (with speed)", StateVar::kVx, 0.01, 30);
-  EXPECT_NEAR(m.measured.real(), m.linearized.real(), 3e-3 * std::abs(m.linearized))
-      << "measured " << m.measured << ", linearized " << m.linearized;
-  RecordProperty("linearized", testing::PrintToString(m.linearized));
-  RecordProperty("measured", testing::PrintToString(m.measured));
+  ExpectMeasured(FlyMode(25, 0, "V_x integrator subsidence (with speed)", StateVar::kVx, 0.01, 30),
+                 3e-3);
+}
+
+// ---- The margins of loops known in closed form ------------------------------------------
+
+// A broken loop whose return ratio is L(s) = k / (s + a)^n (n first-order lags in a row; an
+// unstable one for a < 0). The model's output is the FCS's value y = G u of its input, and
+// closing u = y leaves 1 - G: L = -G (analysis/loop_margins.h), so the output is -k x_n.
+analysis::LinearModel LagsInARow(int n, double a, double k) {
+  analysis::LinearModel m;
+  m.a = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    m.a(i, i) = -a;
+    if (i > 0) m.a(i, i - 1) = 1;
+  }
+  m.b = Eigen::MatrixXd::Zero(n, 1);
+  m.b(0, 0) = 1;
+  m.c = Eigen::MatrixXd::Zero(1, n);
+  m.c(0, n - 1) = -k;
+  m.d = Eigen::MatrixXd::Zero(1, 1);
+  return m;
+}
+
+double Degrees(double rad) {
+  return rad * 180 / std::numbers::pi;
+}
+
+TEST(LoopMargins, ThreeLagsHaveTheirClosedFormMargins) {
+  // L = k / (s + a)^3: arg L = -180 deg where each lag gives 60, w = a sqrt(3), and there
+  // |L| = k / (2a)^3; |L| = 1 at w = sqrt(k^(2/3) - a^2).
+  const double a = 1.0, k = 4.0;
+  const analysis::LoopMargins m = analysis::ComputeMargins(LagsInARow(3, a, k), 1e-3, 1e2);
+  ASSERT_TRUE(m.gain_margin() && m.phase_margin());
+  EXPECT_NEAR(m.gain_margin()->w_radps, a * std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(m.gain_margin()->margin, 20 * std::log10(8 * a * a * a / k), 1e-9);
+  const double wc = std::sqrt(std::pow(k, 2.0 / 3.0) - a * a);
+  EXPECT_NEAR(m.phase_margin()->w_radps, wc, 1e-9);
+  EXPECT_NEAR(m.phase_margin()->margin, 180 - 3 * Degrees(std::atan(wc / a)), 1e-7);
+  EXPECT_EQ(m.unstable_open_loop_poles, 0);
+}
+
+TEST(LoopMargins, OneLagHasNoPhaseCrossover) {
+  // L = k / (s + a): the phase never reaches -90 deg; |L| = 1 at w = sqrt(k^2 - a^2).
+  const double a = 1.0, k = 2.0;
+  const analysis::LoopMargins m = analysis::ComputeMargins(LagsInARow(1, a, k), 1e-3, 1e2);
+  EXPECT_FALSE(m.gain_margin());
+  ASSERT_TRUE(m.phase_margin());
+  EXPECT_NEAR(m.phase_margin()->w_radps, std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(m.phase_margin()->margin, 180 - Degrees(std::atan(std::sqrt(3.0))), 1e-7);
+}
+
+TEST(LoopMargins, AnUnstableOpenLoopHasAGainReductionMargin) {
+  // L = k / (s - a), closed-loop pole a - k < 0: stable for k > a only, so the gain may
+  // drop by k / a (at w = 0, where L = -k / a) before the loop is unstable; |L| = 1 at
+  // w = sqrt(k^2 - a^2), where arg L = -(180 deg - atan(w / a)).
+  const double a = 1.0, k = 3.0;
+  const analysis::LoopMargins m = analysis::ComputeMargins(LagsInARow(1, -a, k), 1e-3, 1e2);
+  EXPECT_EQ(m.unstable_open_loop_poles, 1);
+  ASSERT_TRUE(m.gain_margin() && m.phase_margin());
+  EXPECT_EQ(m.gain_margin()->w_radps, 0);
+  EXPECT_NEAR(m.gain_margin()->margin, -20 * std::log10(k / a), 1e-9);
+  const double wc = std::sqrt(k * k - a * a);
+  EXPECT_NEAR(m.phase_margin()->w_radps, wc, 1e-9);
+  EXPECT_NEAR(m.phase_margin()->margin, Degrees(std::atan(wc / a)), 1e-7);
+}
+
+TEST(LoopMargins, FrequencyResponseIsTheReturnRatio) {
+  // k / (s + a)^3 at w = a: |L| = k / (a sqrt 2)^3, arg L = -135 deg.
+  const analysis::FrequencyResponse r =
+      analysis::ComputeFrequencyResponse(LagsInARow(3, 1.0, 4.0), 0.1, 10, 3);
+  ASSERT_EQ(r.w_radps.size(), 3u);
+  EXPECT_NEAR(r.w_radps[1], 1.0, 1e-12);
+  EXPECT_NEAR(r.magnitude_db[1], 20 * std::log10(4.0 / std::pow(std::sqrt(2.0), 3)), 1e-9);
+  EXPECT_NEAR(r.phase_deg[1], -135, 1e-9);
+  EXPECT_NEAR(r.phase_deg[2], -3 * Degrees(std::atan(10.0)), 1e-9);  // unwrapped past -180
 }
 
 }  // namespace

@@ -37,6 +37,18 @@ Series HorizontalLine(double y, double x0, double x1, Style style) {
   return {"", {x0, x1}, {y, y}, style};
 }
 
+// One panel of a Bode plot: y against the response's frequencies on a log axis.
+Panel BodePanel(std::string title, std::string y_label, const analysis::FrequencyResponse& r,
+                const std::vector<double>& y) {
+  Panel p;
+  p.title = std::move(title);
+  p.x = {"Frequency ω [rad/s]", Range{r.w_radps.front(), r.w_radps.back()}, {}, std::nullopt, true};
+  p.y.label = std::move(y_label);
+  p.key = "off";
+  p.series.push_back({"", r.w_radps, y, ResponseStyle()});
+  return p;
+}
+
 // The colour of station i of n, from the approach's start (blue) to start-flare (red).
 std::string StationColor(std::size_t i, std::size_t n) {
   const double t = n > 1 ? static_cast<double>(i) / static_cast<double>(n - 1) : 0.0;
@@ -90,22 +102,10 @@ Figure BodeFigure(const std::string& stem, const std::string& loop_name,
                   960, 900, 2, 1);
   f.fixed_margins = true;
   const double w0 = r.w_radps.front(), w1 = r.w_radps.back();
-  Axis w_axis{"Frequency ω [rad/s]", Range{w0, w1}, {}, std::nullopt, true};
 
-  Panel mag;
-  mag.title = "Magnitude";
-  mag.x = w_axis;
-  mag.y.label = "|L| [dB]";
-  mag.key = "off";
-  mag.series.push_back({"", r.w_radps, r.magnitude_db, ResponseStyle()});
+  Panel mag = BodePanel("Magnitude", "|L| [dB]", r, r.magnitude_db);
   mag.series.push_back(HorizontalLine(0, w0, w1, GuideStyle()));
-
-  Panel phase;
-  phase.title = "Phase";
-  phase.x = w_axis;
-  phase.y.label = "arg L [deg]";
-  phase.key = "off";
-  phase.series.push_back({"", r.w_radps, r.phase_deg, ResponseStyle()});
+  Panel phase = BodePanel("Phase", "arg L [deg]", r, r.phase_deg);
   const auto [lo, hi] = std::minmax_element(r.phase_deg.begin(), r.phase_deg.end());
   for (double line = -180 + 360 * std::floor((*lo + 180) / 360); line <= *hi; line += 360) {
     if (line >= *lo) phase.series.push_back(HorizontalLine(line, w0, w1, GuideStyle()));
@@ -117,8 +117,10 @@ Figure BodeFigure(const std::string& stem, const std::string& loop_name,
   // margin on arg L at the gain crossover.
   if (const auto gm = m.gain_margin()) {
     mag.title += fmt::format(": gain margin {:+.1f} dB at {:.3g} rad/s", gm->margin, gm->w_radps);
-    mag.series.push_back(
-        VerticalLine("", gm->w_radps, mag.y.range->min, mag.y.range->max, MarginStyle()));
+    if (gm->w_radps > 0) {  // a crossover at w = 0 is off the log axis
+      mag.series.push_back(
+          VerticalLine("", gm->w_radps, mag.y.range->min, mag.y.range->max, MarginStyle()));
+    }
   } else {
     mag.title += ": no phase crossover, the gain margin is unbounded";
   }
