@@ -21,8 +21,6 @@
 namespace vtol::cli {
 namespace {
 
-namespace fs = std::filesystem;
-using analysis::Control;
 using analysis::Mode;
 
 struct LinearizeOptions {
@@ -56,7 +54,7 @@ analysis::OperatingPoint ChoosePoint(const LinearizeOptions& o, const sim::SimMo
   const std::vector<double>& speeds = model.trim.speeds_mps();
   const std::vector<double>& descents = model.trim.descent_rates_mps();
   const double vx = *o.kts * units::kMpsPerKnot;
-  const double vz = -o.fpm.value_or(0) * units::kMpsPerFpm;  // --fpm climbs, as in `trim`
+  const double vz = 0.0 - o.fpm.value_or(0) * units::kMpsPerFpm;  // --fpm climbs, as in `trim`
   if (!(vx >= speeds.front() && vx <= speeds.back())) {
     throw InputError(fmt::format("--kts {:g}: outside the tables' speeds, {:g} to {:g} kts", *o.kts,
                                  speeds.front() / units::kMpsPerKnot,

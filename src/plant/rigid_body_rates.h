@@ -10,7 +10,7 @@
 
 namespace vtol::plant {
 
-// d/dt of each field of `k`: (V_x, V_z, q, dV_x/dt, dV_z/dt, dq/dt); z and V_z positive
+// d/dt of each field of `k`: (V_x, V_z, dV_x/dt, dV_z/dt, q, dq/dt); z and V_z positive
 // down, so gravity adds +g to dV_z/dt.
 inline Kinematics RigidBodyRates(const Kinematics& k, const aero::BodyVector& force_body_N,
                                  double moment_Nm, double mass_kg, double iyy_kgm2,

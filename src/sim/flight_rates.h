@@ -24,7 +24,7 @@ struct ControlOverride {
 };
 
 struct FlightRates {
-  plant::Kinematics kin;  // d/dt of each field: V_x, V_z, q, dV_x/dt, dV_z/dt, dq/dt
+  plant::Kinematics kin;  // d/dt of each field: V_x, V_z, dV_x/dt, dV_z/dt, q, dq/dt
   fcs::FcsState fcs;      // d/dt of each integrator, eqs. (27)-(29)
   StepSignals signals;    // at the state, with the loads of the controls flown
 };
