@@ -146,6 +146,10 @@ struct TrimCase {
   double kts, descent_fpm;
 };
 
+void PrintTo(const TrimCase& c, std::ostream* os) {
+  *os << c.name;
+}
+
 class AirframeAgainstTables : public testing::TestWithParam<TrimCase> {};
 
 TEST_P(AirframeAgainstTables, EigenvaluesMatchTheMatrixAssembledFromTheTables) {
