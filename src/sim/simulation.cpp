@@ -22,9 +22,9 @@ bool IsFinite(const plant::Kinematics& k) {
 std::unique_ptr<plant::Plant> MakePlant(const SimModel& model, const SceneDef& scene) {
   switch (scene.sim.model) {
     case plant::PlantModel::kPointMass:
-      return std::make_unique<plant::PointMassPlant>(0.0);
+      return std::make_unique<plant::PointMassPlant>(0.0, model.gear);
     case plant::PlantModel::kPointMassLag:
-      return std::make_unique<plant::PointMassPlant>(scene.sim.lag_time_constant_s);
+      return std::make_unique<plant::PointMassPlant>(scene.sim.lag_time_constant_s, model.gear);
     case plant::PlantModel::kRigid:
       break;
   }
@@ -107,14 +107,14 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
   // the current time once the terminal law flies.
   s.guidance =
       guidance::EvaluateGuidance(guidance, state.guidance, state.t_s, s.sensed.x_m, s.sensed.z_m);
-  s.command = guidance::LimitCommand(s.guidance.command, scene.guidance.command_limits);
+  s.command = guidance::LimitCommand(s.guidance.command, model.command_limits);
   if (scene.sim.model != plant::PlantModel::kRigid) {
     s.loads.lookup = model.trim.Lookup(s.v_air_mps.x, s.v_air_mps.z);
     s.controls.de_cm = s.controls.de_unsaturated_cm = s.loads.lookup.trim.de_o_cm;
     s.controls.dc_cm = s.controls.dc_unsaturated_cm = s.loads.lookup.trim.dc_o_cm;
     return s;
   }
-  // FCS, eqs. (30)-(32), saturated at the travel limits of Table B-I.
+  // FCS, eqs. (30)-(32), saturated at the vehicle's travel limits.
   s.controls = fcs::EvaluateFcs(model.gains, model.limits, state.fcs,
                                 {s.command.vxc_mps, s.command.vzc_mps, s.sensed.vx_mps,
                                  s.sensed.vz_mps, kin.theta_rad, kin.q_radps, s.sensed.z_m});
@@ -123,34 +123,39 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
                                              kin.theta_rad, kin.q_radps);
   }
   // Aerodynamics, eqs. (20)-(25).
-  const bool trim_on_air = scene.aero.trim_velocity == aero::TrimVelocity::kAir;
-  const aero::EarthVector v_inertial{kin.vx_mps, kin.vz_mps};
   s.loads =
-      aero::ComputeNearTrimLoads(model.trim, model.aero_constants,
-                                 {s.v_air_mps, trim_on_air ? s.v_air_mps : v_inertial,
-                                  kin.theta_rad, kin.q_radps, s.controls.de_cm, s.controls.dc_cm,
-                                  scene.aero.trim_force_mass == aero::TrimForceMass::kCurrent
-                                      ? state.mass_kg
-                                      : model.aero_constants.reference_mass_kg});
+      AeroLoads(model, scene, kin, s.v_air_mps, s.controls.de_cm, s.controls.dc_cm, state.mass_kg);
   return s;
 }
 
+aero::NearTrimLoads AeroLoads(const SimModel& model, const SceneDef& scene,
+                              const plant::Kinematics& kin, const aero::EarthVector& v_air_mps,
+                              double de_cm, double dc_cm, double mass_kg) {
+  const bool trim_on_air = scene.aero.trim_velocity == aero::TrimVelocity::kAir;
+  const aero::EarthVector v_inertial{kin.vx_mps, kin.vz_mps};
+  return aero::ComputeNearTrimLoads(
+      model.trim, model.aero_constants,
+      {v_air_mps, trim_on_air ? v_air_mps : v_inertial, kin.theta_rad, kin.q_radps, de_cm, dc_cm,
+       scene.aero.trim_force_mass == aero::TrimForceMass::kCurrent
+           ? mass_kg
+           : model.aero_constants.reference_mass_kg});
+}
+
 Simulation::Simulation(const SimModel& model, const SceneDef& scene)
-    : Simulation(model, scene, BuildGuidance(model, scene)) {
+    : Simulation(WithVehicleSettings(model, scene.vehicle), scene, SettingsApplied{}) {
   state_ = MakeInitialState(model_, scene_, guidance_, *plant_,
                             gust_filters_ ? &*gust_filters_ : nullptr);
 }
 
 Simulation::Simulation(const SimModel& model, const SceneDef& scene, const SimState& state)
-    : Simulation(model, scene, BuildGuidance(model, scene)) {
+    : Simulation(WithVehicleSettings(model, scene.vehicle), scene, SettingsApplied{}) {
   state_ = state;
 }
 
-Simulation::Simulation(const SimModel& model, const SceneDef& scene,
-                       guidance::GuidanceModel guidance)
-    : model_(model),
+Simulation::Simulation(SimModel model, const SceneDef& scene, SettingsApplied)
+    : model_(std::move(model)),
       scene_(scene),
-      guidance_(std::move(guidance)),
+      guidance_(BuildGuidance(model_, scene_)),
       plant_(MakePlant(model_, scene_)) {
   if (scene_.turbulence.On()) gust_filters_.emplace(scene_.turbulence.Form());
 }
@@ -170,12 +175,10 @@ bool Simulation::Step() {
   // Signals of the current state: sense, guidance, command limits, FCS, aerodynamics.
   const StepSignals& s = signals();
   // Health: the state and the loads about to be applied, checked before the engine sees them.
-  const bool rigid = scene_.sim.model == plant::PlantModel::kRigid;
   fault_ = CheckHealth(
       {state_.t_s, s.kin, s.v_air_mps, s.loads.force_N, s.loads.moment_Nm, state_.mass_kg,
        model_.aero_constants.reference_mass_kg * model_.aero_constants.gravity_mps2,
-       model_.vehicle.iyy_kgm2, scene_.sim.stop != SceneDef::Sim::Stop::kTouchdown,
-       rigid ? &model_.gear : nullptr});
+       model_.vehicle.iyy_kgm2, scene_.sim.stop != SceneDef::Sim::Stop::kTouchdown, &model_.gear});
   if (fault_) return false;
   // Plant: the loads (rigid body) or the commands (point masses) of these signals,
   // integrated over one step. The point masses fly their commands exactly - in the velocity
@@ -196,8 +199,9 @@ bool Simulation::Step() {
   // The laws' own states over the same step, from the rates at its start: the FCS
   // integrators of eqs. (27)-(29) and the fuel burn of eq. (26).
   state_.fcs = fcs::AdvanceFcs(state_.fcs, s.controls.rate, dt);
-  const plant::FuelBurn fuel = plant::BurnFuel({state_.mass_kg, state_.fuel_burned_kg},
-                                               s.loads.lookup.trim.fuel_flow_kgps, dt);
+  const plant::FuelBurn fuel =
+      plant::BurnFuel({state_.mass_kg, state_.fuel_burned_kg},
+                      s.loads.lookup.trim.fuel_flow_kgps * model_.fuel_flow_factor, dt);
   state_.mass_kg = fuel.mass_kg;
   state_.fuel_burned_kg = fuel.fuel_burned_kg;
   ++state_.steps;

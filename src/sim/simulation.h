@@ -17,6 +17,7 @@
 #include "sim/model.h"
 #include "sim/scene.h"
 #include "sim/turbulence_field.h"
+#include "sim/vehicle_keys.h"
 #include "sim/wind.h"
 
 namespace vtol::sim {
@@ -64,6 +65,12 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
                             const guidance::GuidanceModel& guidance, const plant::Kinematics& kin,
                             const SimState& state);
 
+// The aerodynamics stage of EvaluateSignals, eqs. (20)-(25): the loads at `kin` in the air
+// v_air_mps with the controls (de, dc) on a body of mass_kg (the scene's aero options).
+aero::NearTrimLoads AeroLoads(const SimModel& model, const SceneDef& scene,
+                              const plant::Kinematics& kin, const aero::EarthVector& v_air_mps,
+                              double de_cm, double dc_cm, double mass_kg);
+
 class Simulation {
  public:
   // The start of the scene: trim flight (eqs. 33-35) at the nominal start offset by the
@@ -78,6 +85,7 @@ class Simulation {
   // fails, or when the step ends in a non-finite state.
   bool Step();
 
+  const SimModel& model() const { return model_; }  // with the scene's vehicle settings
   const SimState& state() const { return state_; }
   plant::Kinematics kinematics() const;  // of the state (plant::KinematicsOf)
   // The signals at the current state (what the next Step flies on), computed once per state.
@@ -86,9 +94,10 @@ class Simulation {
   const std::optional<HealthFault>& fault() const { return fault_; }
 
  private:
-  Simulation(const SimModel& model, const SceneDef& scene, guidance::GuidanceModel guidance);
+  struct SettingsApplied {};  // the scene's vehicle settings are already over `model`
+  Simulation(SimModel model, const SceneDef& scene, SettingsApplied);
 
-  const SimModel& model_;
+  SimModel model_;  // the model with the scene's vehicle settings (WithVehicleSettings)
   SceneDef scene_;
   guidance::GuidanceModel guidance_;     // constant per run, built from model and scene
   std::unique_ptr<plant::Plant> plant_;  // a workspace only: the state is state_.plant
