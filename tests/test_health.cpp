@@ -101,7 +101,7 @@ TEST(Landing, LimitsFollowTheDropTestsOfPart29) {
   EXPECT_GT(c.reserve_load_N, c.limit_load_N);
 }
 
-TEST(Landing, JudgedBySinkRateGroundSpeedPitchAndLoad) {
+TEST(Landing, JudgedBySinkRateGroundSpeedPitchLoadAndTyreDepth) {
   const sim::LandingCriteria& c = Model().landing;
   const sim::ContactMeasures gentle{0.3, 0.1, 0.15, 70e3, ""};
   EXPECT_EQ(sim::JudgeLanding(gentle, c).outcome, sim::LandingOutcome::kLanded);
@@ -122,6 +122,9 @@ TEST(Landing, JudgedBySinkRateGroundSpeedPitchAndLoad) {
   EXPECT_EQ(outcome(m), sim::LandingOutcome::kCrashed);
   m = gentle;
   m.peak_gear_load_N = 2 * c.reserve_load_N;
+  EXPECT_EQ(outcome(m), sim::LandingOutcome::kCrashed);
+  m = gentle;
+  m.max_penetration_m = 1.5 * Model().gear.wheel_radius_m;  // the gear bottomed out
   EXPECT_EQ(outcome(m), sim::LandingOutcome::kCrashed);
   m = gentle;
   m.fault_after_contact = "the pitch attitude reached 61 deg at t = 140 s";

@@ -54,6 +54,7 @@ LandingCriteria MakeLandingCriteria(const tables::LandingLimits& limits,
       PeakDropLoad(gear, mass_kg, gravity_mps2, c.limit_sink_mps, limits.rotor_lift_ratio);
   c.reserve_load_N =
       PeakDropLoad(gear, mass_kg, gravity_mps2, c.reserve_sink_mps, limits.rotor_lift_ratio);
+  c.max_penetration_m = gear.wheel_radius_m;
   return c;
 }
 
@@ -76,6 +77,12 @@ LandingJudgement JudgeLanding(const ContactMeasures& m, const LandingCriteria& c
   } else if (m.peak_gear_load_N > c.limit_load_N) {
     hard.push_back(fmt::format("peak gear load {:.0f} kN > {:.0f} kN (limit drop)",
                                m.peak_gear_load_N / 1000, c.limit_load_N / 1000));
+  }
+  if (m.max_penetration_m > c.max_penetration_m) {
+    crash.push_back(
+        fmt::format("tyres {:.2f} m into the runway > their radius {:.2f} m (the gear "
+                    "bottomed out)",
+                    m.max_penetration_m, c.max_penetration_m));
   }
   const double pitch_deg = m.theta_rad * units::kDegPerRad;
   if (pitch_deg < l.crash_min_pitch_deg || pitch_deg > l.crash_max_pitch_deg) {

@@ -1,7 +1,7 @@
 // Judged touchdowns: a landing is `landed`, a `hard-landing` or `crashed`, from the sink
 // rate, ground speed and pitch attitude at the first runway contact and the peak gear load
-// until rest, against limits taken from the landing-gear rules of transport-category
-// rotorcraft (a vehicle file's [touchdown]; docs/MODEL.md, "Judged touchdowns").
+// and the tyres' depth until rest, against limits taken from the landing-gear rules of
+// transport-category rotorcraft (a vehicle file's [touchdown]; docs/MODEL.md, "Judged touchdowns").
 #pragma once
 
 #include <string>
@@ -21,6 +21,9 @@ struct LandingCriteria {
   double reserve_sink_mps = 0;  // free fall from reserve_drop_factor times it
   double limit_load_N = 0;      // peak gear load of the limit drop (PeakDropLoad)
   double reserve_load_N = 0;    // and of the reserve-energy drop
+  // The wheel radius: a tyre deeper in the runway has its axle at the surface, the gear
+  // bottomed out (a gear too soft to carry the weight sinks through the runway).
+  double max_penetration_m = 0;
 };
 LandingCriteria MakeLandingCriteria(const tables::LandingLimits& limits,
                                     const tables::GearData& gear, double mass_kg,
@@ -38,6 +41,7 @@ struct ContactMeasures {
   double theta_rad = 0;             // pitch attitude at the first contact
   double peak_gear_load_N = 0;      // from the contact until rest (0: no gear modelled)
   std::string fault_after_contact;  // why the run ended early after contact; "" if it did not
+  double max_penetration_m = 0;     // the deepest tyre below the runway until rest
 };
 
 struct LandingJudgement {

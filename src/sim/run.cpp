@@ -224,7 +224,7 @@ void Judge(const LandingCriteria& criteria, RunResult& r) {
   const bool faulted = r.status != RunStatus::kLanded && r.status != RunStatus::kTimeout;
   const LandingJudgement j =
       JudgeLanding({td.vz_mps, std::abs(td.vx_mps), td.theta_deg * units::kRadPerDeg,
-                    td.peak_gear_load_N, faulted ? r.reason : ""},
+                    td.peak_gear_load_N, faulted ? r.reason : "", td.max_penetration_m},
                    criteria);
   td.outcome = j.outcome;
   td.outcome_reason = j.reason;
