@@ -238,29 +238,30 @@ TEST(CliBadInput, NonNumberInATable) {
       data, "table_b2_rod_0fpm.csv:4: column 'dc_o [in]': '3.7x135' is not a finite number");
 }
 
-TEST(CliBadInput, VehicleFileWithAnUnknownKey) {
+// The vehicle file with its first `from` replaced by `to` is refused with `message`.
+void ExpectVehicleEditRejected(const std::string& from, const std::string& to,
+                               const std::string& message) {
   BrokenTables data;
   std::string text = ReadFile(data.vehicle());
-  text.replace(text.find("\nk_vz =") + 1, 6, "k_vzz =");
+  text.replace(text.find(from), from.size(), to);
   WriteFile(data.vehicle(), text);
-  ExpectTablesRejected(data, "yhc-1a.toml:38: 'fcs.k_vzz' unknown key (see docs/VEHICLES.md");
+  ExpectTablesRejected(data, message);
+}
+
+TEST(CliBadInput, VehicleFileWithAnUnknownKey) {
+  ExpectVehicleEditRejected(
+      "\nk_vz =", "\nk_vzz =", "yhc-1a.toml:38: 'fcs.k_vzz' unknown key (see docs/VEHICLES.md");
 }
 
 TEST(CliBadInput, VehicleFileWithAGainOfTheWrongSign) {
-  BrokenTables data;
-  std::string text = ReadFile(data.vehicle());
-  text.replace(text.find("k_vz = -3.3335"), 14, "k_vz = 3.3335");
-  WriteFile(data.vehicle(), text);
-  ExpectTablesRejected(data, "yhc-1a.toml:38: 'fcs.k_vz' must lie in [-10000, 0)");
+  ExpectVehicleEditRejected("k_vz = -3.3335", "k_vz = 3.3335",
+                            "yhc-1a.toml:38: 'fcs.k_vz' must lie in [-10000, 0)");
 }
 
 TEST(CliBadInput, VehicleWhoseTravelCannotReachItsTrimTables) {
-  BrokenTables data;
-  std::string text = ReadFile(data.vehicle());
-  text.replace(text.find("collective_max_cm = 32.512"), 26, "collective_max_cm = 5");
-  WriteFile(data.vehicle(), text);
-  ExpectTablesRejected(data,
-                       "the trim tables' collective at 0 kt and -1500 ft/min (16.54 cm collective");
+  ExpectVehicleEditRejected(
+      "collective_max_cm = 32.512", "collective_max_cm = 5",
+      "the trim tables' collective at 0 kt and -1500 ft/min (16.54 cm collective");
 }
 
 TEST(CliBadInput, NonMonotonicBreakpoints) {

@@ -13,6 +13,7 @@
 #include "guidance/nominal_trajectory.h"
 #include "io/scene_schema.h"
 #include "io/toml_table_reader.h"
+#include "io/vehicle_file.h"
 
 namespace vtol::io {
 namespace {
@@ -192,10 +193,8 @@ void ReadVehicle(TableReader& top, const std::filesystem::path& file, std::vecto
   if (vehicle.Has("file")) {
     v.file = vehicle.String("file", v.file);
     if (v.file.empty()) vehicle.FailKey("file", "must name a vehicle, e.g. \"yhc-1a\"");
-    const bool path = v.file.find('/') != std::string::npos ||
-                      std::filesystem::path(v.file).extension() == ".toml";
     const bool set = origins && origins->count("vehicle.file");
-    if (path) {
+    if (IsVehiclePath(v.file)) {
       v.file =
           std::filesystem::absolute((set ? std::filesystem::path() : file.parent_path()) / v.file)
               .lexically_normal()

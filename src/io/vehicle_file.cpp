@@ -112,10 +112,12 @@ sim::SimModel LoadVehicle(const fs::path& vehicle_file) {
   return m;
 }
 
+bool IsVehiclePath(const std::string& vehicle) {
+  return vehicle.find('/') != std::string::npos || fs::path(vehicle).extension() == ".toml";
+}
+
 fs::path VehiclePath(const fs::path& data_dir, const std::string& vehicle) {
-  const bool path =
-      vehicle.find('/') != std::string::npos || fs::path(vehicle).extension() == ".toml";
-  return path ? fs::path(vehicle) : data_dir / "vehicles" / (vehicle + ".toml");
+  return IsVehiclePath(vehicle) ? fs::path(vehicle) : data_dir / "vehicles" / (vehicle + ".toml");
 }
 
 sim::SimModel LoadSceneModel(const fs::path& data_dir, const sim::SceneDef& scene) {

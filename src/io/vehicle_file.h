@@ -20,6 +20,9 @@ inline constexpr const char* kDefaultVehicle = "yhc-1a";
 
 sim::SimModel LoadVehicle(const std::filesystem::path& vehicle_file);
 
+// Whether a scene's vehicle is a path (it holds a '/' or ends in .toml) rather than a name.
+bool IsVehiclePath(const std::string& vehicle);
+
 // The file a scene's vehicle names: a bare name is data_dir/vehicles/NAME.toml; a path (the
 // scene reader makes one relative to the scene's folder) is taken as it is.
 std::filesystem::path VehiclePath(const std::filesystem::path& data_dir,
