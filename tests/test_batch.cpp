@@ -31,7 +31,8 @@ TEST(Batch, ARunWithoutItsLogHasTheSameFiguresAndStationRows) {
   sim::SceneDef scene = LoadSceneNamed("run11-high50.toml");
   scene.sim.dt_s = 0.02;
   const sim::RunResult full = sim::RunScene(Model(), scene);
-  const sim::RunResult bare = sim::RunScene(Model(), scene, {false, {-3500, -2000.5, -600}});
+  const sim::RunResult bare =
+      sim::RunScene(Model(), scene, sim::WithoutLog({-3500, -2000.5, -600}));
   EXPECT_TRUE(bare.log.empty());
   EXPECT_EQ(bare.steps, full.steps);
   EXPECT_EQ(bare.terminal.errors.dh_m, full.terminal.errors.dh_m);

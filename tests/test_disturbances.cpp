@@ -57,7 +57,7 @@ TEST(Disturbances, WithEveryDisturbanceOffTable4IsUnchanged) {
                                    "gust.1.length_m=100", "gust.1.amplitude_mps=0",
                                    "navigation.noise_hz=5", "navigation.seed=9"}}) {
       const sim::RunResult r = sim::RunScene(
-          Model(), io::LoadScene(ScenePath(t.scene + ".toml"), settings), {false, {}});
+          Model(), io::LoadScene(ScenePath(t.scene + ".toml"), settings), sim::WithoutLog());
       ASSERT_TRUE(r.passed_stop_x) << t.scene;
       EXPECT_NEAR(r.terminal.errors.dh_m, t.dh_m, 1e-12) << t.scene;
       EXPECT_NEAR(r.terminal.errors.dvx_mps, t.dvx_mps, 1e-12) << t.scene;
@@ -314,7 +314,7 @@ TEST(Disturbances, NoisyNavigationLandsWithoutLiftingOffAgainOnEveryPlant) {
       sim::SceneDef scene = LoadSceneNamed("nav-errors.toml");
       scene.sim.model = model;
       scene.navigation.seed = seed;
-      const sim::RunResult r = sim::RunScene(Model(), scene, {false, {}});
+      const sim::RunResult r = sim::RunScene(Model(), scene, sim::WithoutLog());
       ASSERT_TRUE(r.touchdown) << seed;
       EXPECT_EQ(r.status, sim::RunStatus::kLanded) << seed << ": " << r.reason;
       EXPECT_LT(r.touchdown->max_bounce_m, 0.1) << seed;

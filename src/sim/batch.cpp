@@ -31,12 +31,18 @@ void ForEachIndex(std::size_t n, int jobs, const std::atomic<bool>& stop,
 
 std::vector<RunResult> RunScenes(const SimModel& model, const std::vector<SceneDef>& scenes,
                                  int jobs, const RunOptions& options) {
+  return RunScenes(std::vector<const SimModel*>(scenes.size(), &model), scenes, jobs, options);
+}
+
+std::vector<RunResult> RunScenes(const std::vector<const SimModel*>& models,
+                                 const std::vector<SceneDef>& scenes, int jobs,
+                                 const RunOptions& options) {
   std::vector<RunResult> results(scenes.size());
   std::exception_ptr error;
   std::atomic<bool> failed{false};
   ForEachIndex(scenes.size(), jobs, failed, [&](std::size_t i) {
     try {
-      results[i] = RunScene(model, scenes[i], options);
+      results[i] = RunScene(*models.at(i), scenes[i], options);
     } catch (...) {
       if (!failed.exchange(true)) error = std::current_exception();
     }

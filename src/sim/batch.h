@@ -14,6 +14,10 @@ namespace vtol::sim {
 // The first exception of any run is rethrown once all workers have stopped.
 std::vector<RunResult> RunScenes(const SimModel& model, const std::vector<SceneDef>& scenes,
                                  int jobs, const RunOptions& options = {});
+// The same, scenes[i] flown with *models[i] (scenes of different vehicles in one batch).
+std::vector<RunResult> RunScenes(const std::vector<const SimModel*>& models,
+                                 const std::vector<SceneDef>& scenes, int jobs,
+                                 const RunOptions& options = {});
 
 // One run of TryRunScenes: its result, or why it could not be flown.
 struct TriedRun {

@@ -120,6 +120,10 @@ RunStatus FaultStatus(Fault f) {
 
 }  // namespace
 
+LogRow LogRowOf(const Simulation& sim) {
+  return MakeRow(sim, WindAt(sim.scene().wind, 0, kWindsockHeight_m).wx_mps);
+}
+
 const char* ToString(RunStatus status) {
   switch (status) {
     case RunStatus::kReachedStop:
@@ -256,6 +260,11 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
   if (options.keep_log) r.log.reserve(static_cast<std::size_t>(scene.sim.max_time_s / dt * 0.25));
   // The windsock by the runway (its wind taken at x = 0) shows the steady wind at its height.
   const double windsock_wx_mps = WindAt(scene.wind, 0, kWindsockHeight_m).wx_mps;
+  // The caller's guidance law, asked at every state before its row is made.
+  const auto command = [&] {
+    if (options.command_law) sim.SetCommand(options.command_law(sim));
+  };
+  command();
   LogRow now = MakeRow(sim, windsock_wx_mps),
          before = now;  // the rows of the last step's end and start
   const auto keep = [&] {
@@ -291,6 +300,7 @@ RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOption
       break;
     }
     ++r.steps;
+    command();
     before = now;
     now = MakeRow(sim, windsock_wx_mps);
     keep();

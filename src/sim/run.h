@@ -2,12 +2,15 @@
 // figures its summary reports.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "base/log_schema.h"
+#include "guidance/guidance_law.h"
 #include "guidance/schedule.h"
 #include "sim/envelope.h"
 #include "sim/flying_qualities.h"
@@ -68,12 +71,27 @@ struct TouchdownReport {
   std::string outcome_reason;                        // the limits exceeded
 };
 
+class Simulation;
+
+// A guidance law of the caller's: the velocity command to fly from the simulation's current
+// state, or none for the built-in guidance's (Simulation::SetCommand).
+using CommandLaw = std::function<std::optional<guidance::VelocityCommand>(const Simulation&)>;
+
 // What a run keeps besides its figures. A study's cases keep no log, only the rows at its
 // range stations: every step's row written to fresh memory costs a case a fifth of its time.
 struct RunOptions {
   bool keep_log = true;              // RunResult::log: every step
   std::vector<double> stations_x_m;  // increasing; RunResult::at_stations
+  CommandLaw command_law;            // none: the scene's guidance flies
 };
+
+// What a study's case keeps: no log, the rows at `stations_x_m`.
+inline RunOptions WithoutLog(std::vector<double> stations_x_m = {}) {
+  RunOptions options;
+  options.keep_log = false;
+  options.stations_x_m = std::move(stations_x_m);
+  return options;
+}
 
 struct RunResult {
   RunStatus status = RunStatus::kReachedStop;
@@ -98,6 +116,9 @@ struct RunResult {
 // to exactly that range) or, with stop = touchdown, until it has landed and come to rest;
 // or until the state goes non-finite or scene.sim.max_time_s passes.
 RunResult RunScene(const SimModel& model, const SceneDef& scene, const RunOptions& options = {});
+
+// The log row of the simulation's current state (what RunScene logs there).
+LogRow LogRowOf(const Simulation& sim);
 
 const char* ToString(RunStatus status);
 // The status ToString names so; none for any other text (a study's "invalid", "error").

@@ -82,7 +82,8 @@ SimState MakeInitialState(const SimModel& model, const SceneDef& scene,
 
 StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
                             const guidance::GuidanceModel& guidance, const plant::Kinematics& kin,
-                            const SimState& state) {
+                            const SimState& state,
+                            const std::optional<guidance::VelocityCommand>& command) {
   StepSignals s;
   s.kin = kin;
   // Sense: what the navigation system measures; the wind at the aircraft (steady, gusts,
@@ -107,6 +108,7 @@ StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
   // the current time once the terminal law flies.
   s.guidance =
       guidance::EvaluateGuidance(guidance, state.guidance, state.t_s, s.sensed.x_m, s.sensed.z_m);
+  if (command) s.guidance.command = *command;
   s.command = guidance::LimitCommand(s.guidance.command, model.command_limits);
   if (scene.sim.model != plant::PlantModel::kRigid) {
     s.loads.lookup = model.trim.Lookup(s.v_air_mps.x, s.v_air_mps.z);
@@ -166,8 +168,15 @@ plant::Kinematics Simulation::kinematics() const {
 }
 
 const StepSignals& Simulation::signals() const {
-  if (!signals_) signals_ = EvaluateSignals(model_, scene_, guidance_, kinematics(), state_);
+  if (!signals_) {
+    signals_ = EvaluateSignals(model_, scene_, guidance_, kinematics(), state_, command_);
+  }
   return *signals_;
+}
+
+void Simulation::SetCommand(const std::optional<guidance::VelocityCommand>& command) {
+  command_ = command;
+  signals_.reset();
 }
 
 bool Simulation::Step() {
@@ -243,6 +252,7 @@ bool Simulation::Step() {
   }
   state_.guidance = guidance::AdvanceGuidance(guidance_, state_.guidance, state_.t_s, sensed_x_m);
   signals_.reset();  // they were the state's before the step: `s` is gone from here on
+  command_.reset();
   return true;
 }
 

@@ -61,9 +61,12 @@ struct StepSignals {
 // For the point-mass models the FCS and the aero forces do not exist: the controls are
 // reported at their trim values for the current velocity, and the look-up still gives the
 // fuel flow and the attitude the point is shown at.
+// `command`, when set, is flown in place of the guidance's (within the same command limits):
+// a guidance law of the caller's against the same plant and FCS.
 StepSignals EvaluateSignals(const SimModel& model, const SceneDef& scene,
                             const guidance::GuidanceModel& guidance, const plant::Kinematics& kin,
-                            const SimState& state);
+                            const SimState& state,
+                            const std::optional<guidance::VelocityCommand>& command = {});
 
 // The aerodynamics stage of EvaluateSignals, eqs. (20)-(25): the loads at `kin` in the air
 // v_air_mps with the controls (de, dc) on a body of mass_kg (the scene's aero options).
@@ -84,8 +87,13 @@ class Simulation {
   // check (sim/health.h) fails before the step (nothing advanced), when the physics engine
   // fails, or when the step ends in a non-finite state.
   bool Step();
+  // The velocity command to fly from the current state in place of the guidance's, for the
+  // next Step only (none: the guidance's again). It passes the vehicle's command limits as the
+  // guidance's does, and signals() and the log show it.
+  void SetCommand(const std::optional<guidance::VelocityCommand>& command);
 
   const SimModel& model() const { return model_; }  // with the scene's vehicle settings
+  const SceneDef& scene() const { return scene_; }
   const SimState& state() const { return state_; }
   plant::Kinematics kinematics() const;  // of the state (plant::KinematicsOf)
   // The signals at the current state (what the next Step flies on), computed once per state.
@@ -108,6 +116,7 @@ class Simulation {
   mutable std::optional<plant::Kinematics> kinematics_;
   mutable std::optional<StepSignals> signals_;
   std::optional<HealthFault> fault_;
+  std::optional<guidance::VelocityCommand> command_;  // SetCommand's, until the next Step
 };
 
 }  // namespace vtol::sim

@@ -50,7 +50,7 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const
       }
     }
     const std::vector<sim::TriedRun> runs =
-        sim::TryRunScenes(model, scenes, jobs, {false, study.stations_m});
+        sim::TryRunScenes(model, scenes, jobs, sim::WithoutLog(study.stations_m));
     std::string case_rows, station_rows;
     std::size_t flown = 0;
     for (std::size_t k = 0; k < ids.size(); ++k) {

@@ -58,7 +58,7 @@ void BM_Landing(benchmark::State& state, const char* scene_file) {
   const auto scene = Scene(scene_file);
   long steps = 0;
   for (auto _ : state) {
-    const auto r = vtol::sim::RunScene(Model(), scene, {false, {}});
+    const auto r = vtol::sim::RunScene(Model(), scene, vtol::sim::WithoutLog());
     steps = r.steps;
     benchmark::DoNotOptimize(r.steps);
   }

@@ -20,6 +20,7 @@ declare -A below=(
   [plot]="base tables aero fcs guidance plant sim io analysis"
   [study]="base tables aero fcs guidance plant sim io"
   [cli]="base tables aero fcs guidance plant sim io analysis plot study render"
+  [python]="base tables aero fcs guidance plant sim io study"
   [render]="base"
 )
 
@@ -36,7 +37,7 @@ check() {  # FOLDER LAYER
   done < <(grep -rHE '^#include "[a-z_]+/' "$folder" --include='*.h' --include='*.cpp' || true)
 }
 
-for layer in base tables aero fcs guidance plant sim io analysis plot study cli; do
+for layer in base tables aero fcs guidance plant sim io analysis plot study cli python; do
   check "$root/src/$layer" "$layer"
 done
 # The renderer's own sources (its asset generator and benchmark are programs of their own).

@@ -1,0 +1,101 @@
+// vtolsim.Scene: a scene file (or keys alone) read and checked by the scene reader itself, so
+// that Python meets the same keys, ranges and messages as the command line.
+#include <pybind11/stl.h>
+
+#include "base/checked_file.h"
+#include "io/scene_file.h"
+#include "io/scene_writer.h"
+#include "io/vehicle_file.h"
+#include "python/bindings.h"
+
+namespace vtol::python {
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+std::shared_ptr<Scene> MakeScene(const std::string& text, const fs::path& origin,
+                                 const std::vector<std::string>& settings,
+                                 const fs::path& data_dir) {
+  auto scene = std::make_shared<Scene>();
+  scene->def = io::ParseScene(text, origin, settings);
+  scene->model = std::make_shared<const sim::SimModel>(io::LoadSceneModel(data_dir, scene->def));
+  scene->data_dir = data_dir;
+  scene->provenance = io::MakeProvenance(*scene->model, data_dir, scene->def);
+  scene->provenance.command = "python: vtolsim.run(" + origin.string() + ")";
+  scene->text = text;
+  scene->origin = origin;
+  scene->settings = settings;
+  return scene;
+}
+
+namespace {
+
+// Keyword overrides as settings (python/vtolsim/_keys.py).
+std::vector<std::string> SettingsOf(const py::kwargs& overrides) {
+  return py::module_::import("vtolsim._keys")
+      .attr("settings_of")(overrides)
+      .cast<std::vector<std::string>>();
+}
+
+std::string DataDir() {
+  return py::module_::import("vtolsim._locate").attr("data_dir")().cast<std::string>();
+}
+
+// Scene(path=None, **overrides): the file, or the defaults, with the overrides over it.
+std::shared_ptr<Scene> NewScene(const py::object& path, const py::kwargs& overrides) {
+  const std::vector<std::string> settings = SettingsOf(overrides);
+  if (path.is_none()) return MakeScene("", "<keys>", settings, DataDir());
+  const std::string file = py::str(py::module_::import("os").attr("fspath")(path));
+  if (!fs::is_regular_file(file)) {
+    PyErr_SetString(PyExc_FileNotFoundError, ("no scene file " + file).c_str());
+    throw py::error_already_set();
+  }
+  return MakeScene(base::ReadWholeFile(file, "scene file"), file, settings, DataDir());
+}
+
+py::object ExpectOf(const Scene& s) {
+  if (!s.def.expect) return py::none();
+  py::dict d;
+  d["dh_m"] = s.def.expect->dh_m;
+  d["dvx_mps"] = s.def.expect->dvx_mps;
+  d["dvz_mps"] = s.def.expect->dvz_mps;
+  return d;
+}
+
+}  // namespace
+
+void BindScene(py::module_& m) {
+  py::class_<Scene, std::shared_ptr<Scene>>(m, "Scene")
+      .def_property_readonly("name", [](const Scene& s) { return s.def.name; })
+      .def_property_readonly("description", [](const Scene& s) { return s.def.description; })
+      .def_property_readonly("report_run", [](const Scene& s) { return s.def.report_run; })
+      .def_property_readonly("expect", &ExpectOf)
+      .def_property_readonly("vehicle", [](const Scene& s) { return s.model->vehicle_name; })
+      .def_property_readonly("path", [](const Scene& s) { return s.origin.string(); })
+      .def_property_readonly("settings", [](const Scene& s) { return s.settings; })
+      .def_property_readonly("data_dir", [](const Scene& s) { return s.data_dir.string(); })
+      .def("to_toml", [](const Scene& s) { return io::FormatResolvedScene(s.def, *s.model); })
+      .def("replace",
+           [](const Scene& s, const py::kwargs& overrides) {
+             std::vector<std::string> settings = s.settings;
+             for (std::string& more : SettingsOf(overrides)) settings.push_back(std::move(more));
+             return MakeScene(s.text, s.origin, settings, s.data_dir);
+           })
+      .def(py::init(&NewScene), py::arg("path") = py::none());
+  m.def("scene_keys", [] {
+    py::list keys;
+    for (const io::SceneKey& k : io::SceneKeys()) {
+      py::dict d;
+      d["name"] = k.name;
+      d["default"] = k.fallback ? py::cast(*k.fallback) : py::none();
+      d["min"] = k.lo;
+      d["max"] = k.hi;
+      d["min_open"] = k.lo_open;
+      d["max_open"] = k.hi_open;
+      keys.append(d);
+    }
+    return keys;
+  });
+}
+
+}  // namespace vtol::python
