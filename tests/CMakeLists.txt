@@ -55,3 +55,18 @@ add_test(NAME ParallelShardedSweepEqualsOneProcess
 set_tests_properties(SlurmShardedSweepEqualsOneProcess ParallelShardedSweepEqualsOneProcess
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS sweep
              ENVIRONMENT "SWEEP_ARGS=--keep-worst 3 --by terminal.dh_m")
+
+# The Python package (docs/PYTHON.md): its pytest suite against the vtolsim program of the same
+# build, and the example notebook executed headless, failing on any cell's error.
+if(TARGET vtolsim_python)
+  set(VTOL_PYTHON_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1"
+                      "VTOLSIM_EXE=$<TARGET_FILE:vtolsim>")
+  add_test(NAME PythonPackage
+    COMMAND "${VTOL_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python")
+  add_test(NAME ExampleNotebookExecutes
+    COMMAND "${VTOL_PYTHON_EXECUTABLE}" -m nbconvert --to notebook --execute
+            "${CMAKE_SOURCE_DIR}/examples/dispersion.ipynb"
+            --output-dir "${CMAKE_CURRENT_BINARY_DIR}/notebook" --output dispersion-executed)
+  set_tests_properties(PythonPackage ExampleNotebookExecutes PROPERTIES
+    ENVIRONMENT "${VTOL_PYTHON_ENV}" TIMEOUT 600 LABELS python)
+endif()

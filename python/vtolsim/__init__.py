@@ -22,11 +22,13 @@ from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
 from . import _vtolsim
-from ._locate import data_dir, executable
+from ._locate import data_dir, executable, shipped_data_dir
 from ._study import Study, sweep
 from ._vtolsim import Result, Scene, Simulation
 
 __version__: str = _vtolsim.__version__
+if shipped_data_dir() is not None:
+    _vtolsim.set_shipped_data_dir(shipped_data_dir())
 __all__ = [
     "Result", "Scene", "Simulation", "Study", "data_dir", "gains", "load_scene", "render",
     "run", "run_many", "scene_keys", "sweep", "table4", "trim",

@@ -18,19 +18,25 @@ def _prefix() -> Path | None:
     return None
 
 
+def shipped_data_dir() -> str | None:
+    """The share/vtolsim of the prefix the package lies in (None if there is none)."""
+    prefix = _prefix()
+    return str(prefix / "share" / "vtolsim") if prefix is not None else None
+
+
 def data_dir() -> str:
     """$VTOLSIM_DATA if set, else the share/vtolsim of the prefix the package lies in."""
     env = os.environ.get("VTOLSIM_DATA")
     if env:
         return env
-    prefix = _prefix()
-    if prefix is None:
+    shipped = shipped_data_dir()
+    if shipped is None:
         raise RuntimeError(
             "vtolsim: cannot find the shipped data (share/vtolsim above "
             f"{Path(__file__).parent}); set VTOLSIM_DATA to the folder holding vehicles/ "
             "and tables/"
         )
-    return str(prefix / "share" / "vtolsim")
+    return shipped
 
 
 def executable() -> str:

@@ -12,6 +12,10 @@ namespace vtol::base {
 // <prefix>/bin/vtolsim -> <prefix>/share/vtolsim.
 std::filesystem::path ShippedDataDir();
 
+// For a program that is not vtolsim's own executable (the Python extension, loaded into
+// python3): where its shipped data is instead. Set once, before any other call.
+void SetShippedDataDir(const std::filesystem::path& dir);
+
 // $VTOLSIM_DATA if set and not empty, else ShippedDataDir().
 std::filesystem::path DefaultDataDir();
 

@@ -15,6 +15,8 @@ if(NOT pybind11_FOUND OR NOT Python3_FOUND)
   return()
 endif()
 
+# The interpreter the tests run the package with (tests/CMakeLists.txt).
+set(VTOL_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE INTERNAL "")
 set(VTOL_PYTHON_PACKAGE_DIR "${CMAKE_BINARY_DIR}/python/vtolsim")
 pybind11_add_module(vtolsim_python MODULE NO_EXTRAS
   module.cpp run_binding.cpp scene_binding.cpp simulation_binding.cpp tools_binding.cpp)

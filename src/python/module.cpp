@@ -3,6 +3,7 @@
 // a FileExistsError).
 #include <pybind11/pybind11.h>
 
+#include "base/data_dir.h"
 #include "base/input_error.h"
 #include "base/output_errors.h"
 #include "base/version.h"
@@ -24,6 +25,9 @@ PYBIND11_MODULE(_vtolsim, m) {
     }
   });
   m.attr("__version__") = vtol::base::Version();
+  // The data this package was installed with, which provenance compares a run's tables to.
+  m.def("set_shipped_data_dir",
+        [](const std::string& dir) { vtol::base::SetShippedDataDir(dir); });
   vtol::python::BindScene(m);
   vtol::python::BindRun(m);
   vtol::python::BindSimulation(m);

@@ -3,6 +3,7 @@
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <map>
 
@@ -118,7 +119,7 @@ py::object TerminalOf(const Result& r) {
   return JsonToPython(r.summary["terminal"]);
 }
 
-std::string Write(const Result& r, const std::string& dir, int log_every, bool force) {
+fs::path Write(const Result& r, const fs::path& dir, int log_every, bool force) {
   base::OutputSet out(dir, "run", base::Placement::kOwnDirectory, {force});
   for (const std::string& file : io::RunFileNames()) out.Stage(file);
   io::WriteRunFiles(out.staging(), *r.scene->model, r.scene->def, r.run, log_every,
