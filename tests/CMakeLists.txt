@@ -38,7 +38,7 @@ add_test(NAME LayersIncludeOnlyBelow
 # finding their data in the prefix (tests/scripts/check_installed_package.sh).
 add_test(NAME InstalledPackageBuildsTheExample
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_installed_package.sh"
-          "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+          "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}" "${VTOL_PYTHON_EXECUTABLE}")
 set_tests_properties(InstalledPackageBuildsTheExample PROPERTIES TIMEOUT 600)
 
 # Sharded studies write what one process writes, byte for byte: 4 shards as a job array on a

@@ -51,6 +51,13 @@ def _read_columns(path: str) -> dict[str, numpy.ndarray]:
     columns: dict[str, numpy.ndarray] = {}
     for i, name in enumerate(header):
         values = [row[i] for row in body]
+        # Integers (case, steps) as int64, other numbers as float64 (an empty cell is NaN:
+        # a quantity the case did not have), the rest (status, touchdown.outcome) as str.
+        try:
+            columns[name] = numpy.array([int(v) for v in values], dtype=numpy.int64)
+            continue
+        except ValueError:
+            pass
         try:
             columns[name] = numpy.array([float(v) if v != "" else numpy.nan for v in values])
         except ValueError:

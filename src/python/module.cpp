@@ -26,8 +26,7 @@ PYBIND11_MODULE(_vtolsim, m) {
   });
   m.attr("__version__") = vtol::base::Version();
   // The data this package was installed with, which provenance compares a run's tables to.
-  m.def("set_shipped_data_dir",
-        [](const std::string& dir) { vtol::base::SetShippedDataDir(dir); });
+  m.def("set_shipped_data_dir", [](const std::string& dir) { vtol::base::SetShippedDataDir(dir); });
   vtol::python::BindScene(m);
   vtol::python::BindRun(m);
   vtol::python::BindSimulation(m);

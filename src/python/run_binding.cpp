@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <chrono>
 #include <map>
 
 #include "base/log_schema.h"
@@ -157,27 +158,59 @@ py::dict ScheduleDict(const guidance::GuidanceSchedule& schedule) {
   return d;
 }
 
+// The benchmark's baseline (tests/bench/bench_python.py): seconds of `repeats` runs of the
+// scene in C++ alone, nothing made for Python.
+double TimeNativeRuns(const std::shared_ptr<Scene>& scene, int repeats) {
+  py::gil_scoped_release release;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < repeats; ++i) sim::RunScene(*scene->model, scene->def);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 void BindRun(py::module_& m) {
-  py::class_<Result, std::shared_ptr<Result>>(m, "Result")
-      .def_property_readonly("status", [](const Result& r) { return sim::ToString(r.run.status); })
-      .def_property_readonly("succeeded",
-                             [](const Result& r) { return sim::Succeeded(r.run.status); })
-      .def_property_readonly("reason", [](const Result& r) { return r.run.reason; })
-      .def_property_readonly("summary", [](const Result& r) { return JsonToPython(r.summary); })
-      .def_property_readonly("terminal", &TerminalOf)
-      .def_property_readonly("warnings", [](const Result& r) { return r.run.warnings; })
-      .def_property_readonly("steps", [](const Result& r) { return r.run.steps; })
-      .def_property_readonly("scene", [](const Result& r) { return r.scene; })
-      .def_property_readonly("schedule",
-                             [](const Result& r) { return ScheduleDict(r.run.schedule); })
-      .def_property_readonly("log",
-                             [](Result& r) -> py::object {
-                               if (!r.log_cache) r.log_cache = LogDict(r.run.log);
-                               return r.log_cache;
-                             })
-      .def("write", &Write, py::arg("dir"), py::arg("log_every") = 1, py::arg("force") = false);
+  py::class_<Result, std::shared_ptr<Result>>(
+      m, "Result", "One run's outcome (vtolsim.run): its status, summary and log")
+      .def_property_readonly(
+          "status", [](const Result& r) { return sim::ToString(r.run.status); },
+          "reached-stop, landed, hard-landing, crashed, diverged, ground-impact, left-envelope "
+          "or timeout")
+      .def_property_readonly(
+          "succeeded", [](const Result& r) { return sim::Succeeded(r.run.status); },
+          "reached-stop or landed")
+      .def_property_readonly(
+          "reason", [](const Result& r) { return r.run.reason; },
+          "Why it ended so (the fault, the landing limits exceeded), or ''")
+      .def_property_readonly(
+          "summary", [](const Result& r) { return JsonToPython(r.summary); },
+          "summary.json as a dict (docs/OUTPUTS.md)")
+      .def_property_readonly("terminal", &TerminalOf,
+                             "The state and the errors dh_m, dvx_mps, dvz_mps at the stop range, "
+                             "or None if the run did not reach it")
+      .def_property_readonly(
+          "warnings", [](const Result& r) { return r.run.warnings; },
+          "What the run's numbers should be read with")
+      .def_property_readonly(
+          "steps", [](const Result& r) { return r.run.steps; }, "Steps flown")
+      .def_property_readonly(
+          "scene", [](const Result& r) { return r.scene; }, "The Scene flown")
+      .def_property_readonly(
+          "schedule", [](const Result& r) { return ScheduleDict(r.run.schedule); },
+          "The approach schedule flown (Table 3 or synthesized): x_m, zn_m, vxcn_mps, vzcn_mps, "
+          "cvx_per_s, cvz_per_s as numpy arrays")
+      .def_property_readonly(
+          "log",
+          [](Result& r) -> py::object {
+            if (!r.log_cache) r.log_cache = LogDict(r.run.log);
+            return r.log_cache;
+          },
+          "The log: a numpy array per log.csv column (docs/OUTPUTS.md), the phase as str")
+      .def("write", &Write, py::arg("dir"), py::arg("log_every") = 1, py::arg("force") = false,
+           "Writes log.csv, summary.json, scene.toml and schedule.csv into dir as vtolsim run "
+           "does: a new or empty directory, or one vtolsim wrote. A file of yours in the way is "
+           "a FileExistsError (force: replace it; nothing is ever deleted). Returns dir.");
   m.def("run", &Run, py::arg("scene"), py::arg("guidance") = py::none(),
         py::arg("keep_log") = true);
+  m.def("time_native_runs", &TimeNativeRuns, py::arg("scene"), py::arg("repeats"));
   m.def("run_many", &RunMany, py::arg("scenes"), py::arg("jobs") = 0, py::arg("keep_log") = true);
 }
 

@@ -65,22 +65,44 @@ py::object ExpectOf(const Scene& s) {
 }  // namespace
 
 void BindScene(py::module_& m) {
-  py::class_<Scene, std::shared_ptr<Scene>>(m, "Scene")
-      .def_property_readonly("name", [](const Scene& s) { return s.def.name; })
-      .def_property_readonly("description", [](const Scene& s) { return s.def.description; })
-      .def_property_readonly("report_run", [](const Scene& s) { return s.def.report_run; })
-      .def_property_readonly("expect", &ExpectOf)
-      .def_property_readonly("vehicle", [](const Scene& s) { return s.model->vehicle_name; })
-      .def_property_readonly("path", [](const Scene& s) { return s.origin.string(); })
-      .def_property_readonly("settings", [](const Scene& s) { return s.settings; })
-      .def_property_readonly("data_dir", [](const Scene& s) { return s.data_dir.string(); })
-      .def("to_toml", [](const Scene& s) { return io::FormatResolvedScene(s.def, *s.model); })
-      .def("replace",
-           [](const Scene& s, const py::kwargs& overrides) {
-             std::vector<std::string> settings = s.settings;
-             for (std::string& more : SettingsOf(overrides)) settings.push_back(std::move(more));
-             return MakeScene(s.text, s.origin, settings, s.data_dir);
-           })
+  py::class_<Scene, std::shared_ptr<Scene>>(
+      m, "Scene", R"doc(A scene: one run's definition, read and checked by the scene reader.
+
+Scene(path=None, **overrides): the scene file at `path` (or the defaults) with keyword
+overrides of its keys: sections as dicts (initial={"altitude_offset_m": 15}), dotted keys
+(**{"sim.dt_s": 0.005}), vehicle={"fcs": {"k_vz": 1.2}}, gust=[{...}]. Raises
+FileNotFoundError for a missing file, ValueError naming the file, line and key for what the
+reader refuses (docs/SCENES.md lists the keys and ranges).)doc")
+      .def_property_readonly(
+          "name", [](const Scene& s) { return s.def.name; }, "The scene's name")
+      .def_property_readonly(
+          "description", [](const Scene& s) { return s.def.description; }, "Its description")
+      .def_property_readonly(
+          "report_run", [](const Scene& s) { return s.def.report_run; },
+          "Its TR-64 Table 4 run number, 0 if none")
+      .def_property_readonly("expect", &ExpectOf,
+                             "Table 4's terminal errors (dh_m, dvx_mps, dvz_mps), or None")
+      .def_property_readonly(
+          "vehicle", [](const Scene& s) { return s.model->vehicle_name; }, "The vehicle's name")
+      .def_property_readonly(
+          "path", [](const Scene& s) { return s.origin.string(); }, "The scene file, or '<keys>'")
+      .def_property_readonly(
+          "settings", [](const Scene& s) { return s.settings; },
+          "The overrides as KEY=VALUE settings (as --set)")
+      .def_property_readonly(
+          "data_dir", [](const Scene& s) { return s.data_dir.string(); },
+          "Where its vehicle and tables were read")
+      .def(
+          "to_toml", [](const Scene& s) { return io::FormatResolvedScene(s.def, *s.model); },
+          "The resolved scene as TOML: every key, defaults and vehicle numbers included")
+      .def(
+          "replace",
+          [](const Scene& s, const py::kwargs& overrides) {
+            std::vector<std::string> settings = s.settings;
+            for (std::string& more : SettingsOf(overrides)) settings.push_back(std::move(more));
+            return MakeScene(s.text, s.origin, settings, s.data_dir);
+          },
+          "A new scene: this one with more keyword overrides over it")
       .def(py::init(&NewScene), py::arg("path") = py::none());
   m.def("scene_keys", [] {
     py::list keys;

@@ -30,23 +30,40 @@ bool Step(Simulation& s, std::optional<double> vxc, std::optional<double> vzc) {
 }  // namespace
 
 void BindSimulation(py::module_& m) {
-  py::class_<Simulation>(m, "Simulation")
+  py::class_<Simulation>(m, "Simulation",
+                         R"doc(One approach a step at a time, for guidance laws of your own.
+
+sim = Simulation(scene); while sim.state["x_m"] < -600: sim.step(vxc, vzc).
+The state is the log row of the current instant (a dict of log.csv's columns). step() flies
+the scene's guidance for one step, step(vxc, vzc) your command (m/s, V_z positive descending),
+within the vehicle's command limits. When to stop is yours; vtolsim.run(scene, guidance=law)
+flies a law to the scene's stop and gives its summary.)doc")
       .def(py::init<std::shared_ptr<Scene>>(), py::arg("scene"))
-      .def("step", &Step, py::arg("vxc") = py::none(), py::arg("vzc") = py::none())
-      .def_property_readonly("state",
-                             [](const Simulation& s) { return RowDict(sim::LogRowOf(s.sim)); })
-      .def_property_readonly("t_s", [](const Simulation& s) { return s.sim.state().t_s; })
-      .def_property_readonly("steps", [](const Simulation& s) { return s.sim.state().steps; })
+      .def("step", &Step, py::arg("vxc") = py::none(), py::arg("vzc") = py::none(),
+           "Advances one step of sim.dt_s; False, with fault set, if the health check or the "
+           "physics engine failed (the state is then the last good one)")
       .def_property_readonly(
-          "on_ground", [](const Simulation& s) { return s.sim.state().touchdown.has_value(); })
-      .def_property_readonly("fault",
-                             [](const Simulation& s) -> py::object {
-                               if (!s.sim.fault()) return py::none();
-                               return py::str(s.sim.fault()->reason);
-                             })
+          "state", [](const Simulation& s) { return RowDict(sim::LogRowOf(s.sim)); },
+          "The current instant as a log row: a dict of log.csv's columns")
       .def_property_readonly(
-          "schedule", [](const Simulation& s) { return ScheduleDict(s.sim.guidance().approach); })
-      .def_property_readonly("scene", [](const Simulation& s) { return s.scene; });
+          "t_s", [](const Simulation& s) { return s.sim.state().t_s; }, "Time flown, s")
+      .def_property_readonly(
+          "steps", [](const Simulation& s) { return s.sim.state().steps; }, "Steps flown")
+      .def_property_readonly(
+          "on_ground", [](const Simulation& s) { return s.sim.state().touchdown.has_value(); },
+          "Whether the gear has met the runway")
+      .def_property_readonly(
+          "fault",
+          [](const Simulation& s) -> py::object {
+            if (!s.sim.fault()) return py::none();
+            return py::str(s.sim.fault()->reason);
+          },
+          "Why the last step failed, or None")
+      .def_property_readonly(
+          "schedule", [](const Simulation& s) { return ScheduleDict(s.sim.guidance().approach); },
+          "The approach schedule flown (as Result.schedule), for a law to interpolate")
+      .def_property_readonly(
+          "scene", [](const Simulation& s) { return s.scene; }, "The Scene flown");
 }
 
 }  // namespace vtol::python

@@ -3,9 +3,12 @@
 # (find_package(vtolsim), linking vtolsim::io for the vehicle file and the core beneath it)
 # and runs it; then runs the installed
 # vtolsim, which must find its tables in the prefix and nothing of the source tree.
-# Usage: check_installed_package.sh SOURCE_DIR BUILD_DIR
+# With PYTHON (the interpreter the build's Python package is for), the installed package
+# imports from the moved prefix and from a virtual environment installed into, as
+# docs/PYTHON.md says.
+# Usage: check_installed_package.sh SOURCE_DIR BUILD_DIR [PYTHON]
 set -euo pipefail
-src=$1 build=$2
+src=$1 build=$2 python=${3:-}
 work=$(mktemp -d "${TMPDIR:-/tmp}/vtolsim-install.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 prefix=$work/prefix
@@ -44,4 +47,23 @@ if grep -qF "$src" "$work/strings"; then
   echo "the installed vtolsim has the source path $src compiled in" >&2
   exit 1
 fi
-echo "installed package: example built and run, installed vtolsim reads $work/moved/share/vtolsim"
+[ -z "$python" ] && {
+  echo "installed package: example built and run, installed vtolsim reads $work/moved/share/vtolsim"
+  exit 0
+}
+
+# The Python package: from the moved prefix's site-packages, and from a virtual environment
+# (--system-site-packages, for Debian's numpy) that the build was installed into.
+fly='import vtolsim; r = vtolsim.run(vtolsim.load_scene(vtolsim.data_dir() + "/scenes/run11-high50.toml")); print(r.status, vtolsim.data_dir(), r.summary["provenance"]["schedule_flown"]["label"])'
+site=$(ls -d "$work"/moved/lib/python3*/site-packages)
+py_out=$(env -u VTOLSIM_DATA PYTHONPATH="$site" "$python" -c "$fly")
+echo "python from the prefix: $py_out"
+[[ $py_out == "reached-stop $work/moved/share/vtolsim nominal (Table 3)" ]] || {
+  echo "the installed Python package did not fly on the installed tables" >&2; exit 1; }
+"$python" -m venv --system-site-packages "$work/venv"
+cmake --install "$build" --prefix "$work/venv" >/dev/null
+venv_out=$(env -u VTOLSIM_DATA "$work/venv/bin/python" -c "$fly")
+echo "python from a virtual environment: $venv_out"
+[[ $venv_out == "reached-stop $work/venv/share/vtolsim nominal (Table 3)" ]] || {
+  echo "the Python package installed into a virtual environment did not fly" >&2; exit 1; }
+echo "installed package: example built and run, installed vtolsim and Python package read the prefix's data"
