@@ -30,8 +30,8 @@ __version__: str = _vtolsim.__version__
 if shipped_data_dir() is not None:
     _vtolsim.set_shipped_data_dir(shipped_data_dir())
 __all__ = [
-    "Result", "Scene", "Simulation", "Study", "data_dir", "gains", "load_scene", "render",
-    "run", "run_many", "scene_keys", "sweep", "table4", "trim",
+    "Result", "Scene", "Simulation", "Study", "data_dir", "executable", "gains", "load_scene",
+    "render", "run", "run_many", "scene_keys", "sweep", "table4", "trim",
 ]
 
 GuidanceLaw = Callable[[dict], "tuple[float, float] | None"]
@@ -47,23 +47,35 @@ def load_scene(path: str | os.PathLike, **overrides: Any) -> Scene:
     return Scene(path, **overrides)
 
 
-def run(scene: Scene, *, guidance: GuidanceLaw | None = None, keep_log: bool = True) -> Result:
-    """Flies the scene to its stop (start-flare range or touchdown) and returns its Result.
+def run(
+    scene: Scene | str | os.PathLike,
+    *,
+    guidance: GuidanceLaw | None = None,
+    keep_log: bool = True,
+) -> Result:
+    """Flies the scene (a Scene, or a scene file's path) to its stop and returns its Result.
 
+    The stop is the start-flare range, or touchdown and rest for ``sim.stop = "touchdown"``.
     The GIL is released while it flies, so runs in several threads fly in parallel.
-    ``guidance(state) -> (vxc_mps, vzc_mps) | None`` replaces the scene's guidance law: it is
-    called at every step with the state's log row (a dict of log.csv's columns; measured
-    values in x_nav_m, h_nav_m, ...) and returns the velocity command to fly (within the
-    vehicle's command limits), or None for the built-in guidance's. ``keep_log=False`` keeps
-    no log (a fifth faster; the summary is the same).
+    ``guidance(state) -> (vxc_mps, vzc_mps) | None`` replaces the scene's guidance: it is
+    asked at every instant of the run with the instant's log row (a dict of log.csv's
+    columns, measured values in x_nav_m, h_nav_m, ...; its vxc_mps, vzc_mps are the built-in
+    guidance's command) and returns the velocity command to fly, within the vehicle's command
+    limits, or None for the built-in guidance's. It flies every phase, the flare and the
+    terminal law included: return None outside the phases it is meant for (``state["phase"]``).
+    ``keep_log=False`` keeps no log (a fifth faster; the summary is the same).
     """
+    if isinstance(scene, (str, os.PathLike)):
+        scene = Scene(scene)
     return _vtolsim.run(scene, guidance, keep_log)
 
 
 def run_many(scenes: Iterable[Scene], *, jobs: int = 0, keep_log: bool = True) -> list[Result]:
     """Flies the scenes on ``jobs`` threads (0: one per core); results in the scenes' order.
 
-    Each run is deterministic, so the results do not depend on ``jobs``.
+    Each run is deterministic, so the results do not depend on ``jobs``. A kept log costs
+    about 170 bytes a step (6 MB for a landing): ``keep_log=False`` for many long runs whose
+    summaries are enough. Ctrl-C stops the list between batches of runs.
     """
     return _vtolsim.run_many(list(scenes), jobs, keep_log)
 
@@ -148,12 +160,21 @@ def _scene_as_dict(self: Scene) -> dict:
     return tomllib.loads(self.to_toml())
 
 
-def _scene_get(self: Scene, key: str) -> Any:
-    """One key of the resolved scene, dotted as in a file: ``scene.get("sim.stop_x_m")``."""
+_MISSING = object()
+
+
+def _scene_get(self: Scene, key: str, default: Any = _MISSING) -> Any:
+    """One key of the resolved scene, dotted as in a file: ``scene.get("sim.stop_x_m")``.
+
+    A key the scene does not have is ``default`` if given, else a KeyError. Each call resolves
+    the scene anew (about 0.4 ms): take what a loop needs before it.
+    """
     value: Any = _scene_as_dict(self)
     for part in key.split("."):
         if not isinstance(value, Mapping) or part not in value:
-            raise KeyError(key)
+            if default is _MISSING:
+                raise KeyError(key)
+            return default
         value = value[part]
     return value
 

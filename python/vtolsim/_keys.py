@@ -15,6 +15,8 @@ from typing import Any
 
 
 def _toml_value(value: Any, key: str) -> str:
+    if hasattr(value, "tolist"):  # numpy scalars and arrays: Python's own
+        value = value.tolist()
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, numbers.Integral):

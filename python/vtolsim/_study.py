@@ -42,6 +42,12 @@ class Study:
         return pandas.DataFrame(self.cases)
 
 
+# cases.csv's columns that are not real numbers (docs/STUDIES.md); every other column is, an
+# empty cell being NaN (a quantity the case did not have, e.g. touchdown.* before the flare).
+_INTEGER_COLUMNS = {"case", "steps"}
+_TEXT_COLUMNS = {"status", "touchdown.outcome"}
+
+
 def _read_columns(path: str) -> dict[str, numpy.ndarray]:
     import numpy
 
@@ -51,17 +57,12 @@ def _read_columns(path: str) -> dict[str, numpy.ndarray]:
     columns: dict[str, numpy.ndarray] = {}
     for i, name in enumerate(header):
         values = [row[i] for row in body]
-        # Integers (case, steps) as int64, other numbers as float64 (an empty cell is NaN:
-        # a quantity the case did not have), the rest (status, touchdown.outcome) as str.
-        try:
+        if name in _INTEGER_COLUMNS:
             columns[name] = numpy.array([int(v) for v in values], dtype=numpy.int64)
-            continue
-        except ValueError:
-            pass
-        try:
+        elif name in _TEXT_COLUMNS:
+            columns[name] = numpy.array(values, dtype=object)
+        else:
             columns[name] = numpy.array([float(v) if v != "" else numpy.nan for v in values])
-        except ValueError:
-            columns[name] = numpy.array(values)
     return columns
 
 

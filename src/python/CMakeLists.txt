@@ -10,8 +10,14 @@ endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 CONFIG)
 if(NOT pybind11_FOUND OR NOT Python3_FOUND)
-  message(STATUS "vtolsim: no pybind11 or Python 3 headers (Debian: pybind11-dev python3-dev): "
-                 "the Python package is not built")
+  # CI must not pass by leaving the package (and its tests) out.
+  if("$ENV{CI}" STREQUAL "true")
+    set(level FATAL_ERROR)
+  else()
+    set(level WARNING)
+  endif()
+  message(${level} "vtolsim: no pybind11 or Python 3 headers (Debian: pybind11-dev python3-dev): "
+                   "the Python package is not built (-DVTOL_BUILD_PYTHON=OFF says so on purpose)")
   return()
 endif()
 
@@ -19,7 +25,8 @@ endif()
 set(VTOL_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE INTERNAL "")
 set(VTOL_PYTHON_PACKAGE_DIR "${CMAKE_BINARY_DIR}/python/vtolsim")
 pybind11_add_module(vtolsim_python MODULE NO_EXTRAS
-  module.cpp run_binding.cpp scene_binding.cpp simulation_binding.cpp tools_binding.cpp)
+  module.cpp convert.cpp run_binding.cpp scene_binding.cpp simulation_binding.cpp
+  study_binding.cpp tools_binding.cpp)
 target_link_libraries(vtolsim_python PRIVATE vtolsim::study vtolsim::io)
 target_compile_options(vtolsim_python PRIVATE ${VTOL_WARNINGS})
 set_target_properties(vtolsim_python PROPERTIES

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "guidance/schedule.h"
 #include "io/provenance.h"
 #include "sim/model.h"
-#include "sim/run.h"
 #include "sim/scene.h"
 
 namespace vtol::python {
@@ -35,15 +35,14 @@ std::shared_ptr<Scene> MakeScene(const std::string& text, const std::filesystem:
                                  const std::vector<std::string>& settings,
                                  const std::filesystem::path& data_dir);
 
-// A log row as Python sees it: a dict of every log.csv column, the phase a str.
-pybind11::dict RowDict(const sim::LogRow& row);
-
-// The approach schedule flown, a numpy array per quantity of guidance::GuidancePoint.
-pybind11::dict ScheduleDict(const guidance::GuidanceSchedule& schedule);
+// A velocity command from Python, refused (ValueError naming the time) if not finite: a NaN
+// would only surface steps later as non-finite loads.
+guidance::VelocityCommand CheckedCommand(double vxc_mps, double vzc_mps, double t_s);
 
 void BindScene(pybind11::module_& m);
 void BindRun(pybind11::module_& m);
 void BindSimulation(pybind11::module_& m);
+void BindStudy(pybind11::module_& m);
 void BindTools(pybind11::module_& m);
 
 }  // namespace vtol::python

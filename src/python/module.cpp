@@ -30,5 +30,6 @@ PYBIND11_MODULE(_vtolsim, m) {
   vtol::python::BindScene(m);
   vtol::python::BindRun(m);
   vtol::python::BindSimulation(m);
+  vtol::python::BindStudy(m);
   vtol::python::BindTools(m);
 }

@@ -7,6 +7,7 @@
 #include "io/scene_writer.h"
 #include "io/vehicle_file.h"
 #include "python/bindings.h"
+#include "python/convert.h"
 
 namespace vtol::python {
 
@@ -30,7 +31,9 @@ std::shared_ptr<Scene> MakeScene(const std::string& text, const fs::path& origin
 
 namespace {
 
-// Keyword overrides as settings (python/vtolsim/_keys.py).
+// Keyword overrides as settings (python/vtolsim/_keys.py), and where the data is
+// (_locate.py): taken from the package, so that vtolsim.Scene is this class itself, with the
+// one constructor a user calls.
 std::vector<std::string> SettingsOf(const py::kwargs& overrides) {
   return py::module_::import("vtolsim._keys")
       .attr("settings_of")(overrides)
@@ -41,25 +44,27 @@ std::string DataDir() {
   return py::module_::import("vtolsim._locate").attr("data_dir")().cast<std::string>();
 }
 
-// Scene(path=None, **overrides): the file, or the defaults, with the overrides over it.
+// Scene(path=None, **overrides): the file, or the defaults, with the overrides over it. The
+// file is kept by its absolute path, so that replace() after a chdir finds it, and the
+// vehicle file it names, again.
 std::shared_ptr<Scene> NewScene(const py::object& path, const py::kwargs& overrides) {
   const std::vector<std::string> settings = SettingsOf(overrides);
   if (path.is_none()) return MakeScene("", "<keys>", settings, DataDir());
-  const std::string file = py::str(py::module_::import("os").attr("fspath")(path));
-  if (!fs::is_regular_file(file)) {
-    PyErr_SetString(PyExc_FileNotFoundError, ("no scene file " + file).c_str());
+  const py::object os = py::module_::import("os");
+  const std::string file = py::str(os.attr("fsdecode")(os.attr("fspath")(path)));
+  const auto missing = [&](PyObject* type, const char* why) {
+    PyErr_SetString(type, (why + file).c_str());
     throw py::error_already_set();
-  }
-  return MakeScene(base::ReadWholeFile(file, "scene file"), file, settings, DataDir());
+  };
+  if (fs::is_directory(file)) missing(PyExc_IsADirectoryError, "a directory, not a scene file: ");
+  if (!fs::exists(file)) missing(PyExc_FileNotFoundError, "no scene file ");
+  return MakeScene(base::ReadWholeFile(file, "scene file"), fs::absolute(file), settings,
+                   DataDir());
 }
 
 py::object ExpectOf(const Scene& s) {
   if (!s.def.expect) return py::none();
-  py::dict d;
-  d["dh_m"] = s.def.expect->dh_m;
-  d["dvx_mps"] = s.def.expect->dvx_mps;
-  d["dvz_mps"] = s.def.expect->dvz_mps;
-  return d;
+  return ErrorsDict(*s.def.expect);
 }
 
 }  // namespace
@@ -103,7 +108,10 @@ reader refuses (docs/SCENES.md lists the keys and ranges).)doc")
             return MakeScene(s.text, s.origin, settings, s.data_dir);
           },
           "A new scene: this one with more keyword overrides over it")
-      .def(py::init(&NewScene), py::arg("path") = py::none());
+      .def(py::init(&NewScene), py::arg("path") = py::none())
+      .def("__repr__", [](const Scene& s) {
+        return "<vtolsim.Scene " + s.def.name + " (" + s.origin.string() + ")>";
+      });
   m.def("scene_keys", [] {
     py::list keys;
     for (const io::SceneKey& k : io::SceneKeys()) {

@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "python/bindings.h"
+#include "python/convert.h"
 #include "sim/simulation.h"
 
 namespace vtol::python {
@@ -20,10 +21,16 @@ struct Simulation {
 };
 
 bool Step(Simulation& s, std::optional<double> vxc, std::optional<double> vzc) {
+  // A failed step ends the run, as it ends vtolsim.run: after a physics engine's failure its
+  // world is only fit to be destroyed, and a non-finite state has nowhere to go.
+  if (s.sim.fault()) {
+    throw py::value_error("step: the simulation has failed (" + s.sim.fault()->reason +
+                          "); make a new Simulation");
+  }
   if (vxc.has_value() != vzc.has_value()) {
     throw py::value_error("step: give both vxc and vzc (m/s), or neither for the guidance's");
   }
-  if (vxc) s.sim.SetCommand(guidance::VelocityCommand{*vxc, *vzc});
+  if (vxc) s.sim.SetCommand(CheckedCommand(*vxc, *vzc, s.sim.state().t_s));
   return s.sim.Step();
 }
 
@@ -38,10 +45,10 @@ The state is the log row of the current instant (a dict of log.csv's columns). s
 the scene's guidance for one step, step(vxc, vzc) your command (m/s, V_z positive descending),
 within the vehicle's command limits. When to stop is yours; vtolsim.run(scene, guidance=law)
 flies a law to the scene's stop and gives its summary.)doc")
-      .def(py::init<std::shared_ptr<Scene>>(), py::arg("scene"))
+      .def(py::init<std::shared_ptr<Scene>>(), py::arg("scene").none(false))
       .def("step", &Step, py::arg("vxc") = py::none(), py::arg("vzc") = py::none(),
            "Advances one step of sim.dt_s; False, with fault set, if the health check or the "
-           "physics engine failed (the state is then the last good one)")
+           "physics engine failed: the run has ended, and another step raises ValueError")
       .def_property_readonly(
           "state", [](const Simulation& s) { return RowDict(sim::LogRowOf(s.sim)); },
           "The current instant as a log row: a dict of log.csv's columns")

@@ -1,19 +1,15 @@
-// The commands without a run of their own, as functions: Table 4, the synthesized gains, a
-// trim look-up, and a study (sweep) written to its directory as `vtolsim sweep` writes it.
+// The commands without a run of their own, as functions: Table 4, the synthesized gains and a
+// trim look-up.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "base/checked_file.h"
-#include "base/output_set.h"
 #include "base/units.h"
 #include "io/scene_file.h"
 #include "io/vehicle_file.h"
 #include "python/bindings.h"
+#include "python/convert.h"
 #include "sim/batch.h"
 #include "sim/guidance_setup.h"
-#include "study/run_study.h"
-#include "study/study_record.h"
-#include "study/study_results.h"
 
 namespace vtol::python {
 
@@ -21,14 +17,6 @@ namespace py = pybind11;
 namespace fs = std::filesystem;
 
 namespace {
-
-py::dict ErrorsDict(const sim::TerminalErrors& e) {
-  py::dict d;
-  d["dh_m"] = e.dh_m;
-  d["dvx_mps"] = e.dvx_mps;
-  d["dvz_mps"] = e.dvz_mps;
-  return d;
-}
 
 // A row per Table 4 scene of data_dir/scenes: the report's terminal errors and ours.
 py::list Table4(const std::string& data_dir, const std::vector<std::string>& settings, int jobs) {
@@ -47,11 +35,15 @@ py::list Table4(const std::string& data_dir, const std::vector<std::string>& set
     row["run"] = scenes[i].report_run;
     row["scene"] = scenes[i].name;
     row["status"] = sim::ToString(r.status);
-    const py::dict ours = ErrorsDict(r.terminal.errors), report = ErrorsDict(*scenes[i].expect);
-    for (const char* key : {"dh_m", "dvx_mps", "dvz_mps"}) {
-      row[key] = r.passed_stop_x ? ours[key] : py::float_(NAN);
-      row[py::str("report_{}").format(key)] = report[key];
-    }
+    const sim::TerminalErrors& ours = r.terminal.errors;
+    const sim::TerminalErrors& report = *scenes[i].expect;
+    const double none = NAN;  // the run did not reach the start-flare range
+    row["dh_m"] = r.passed_stop_x ? ours.dh_m : none;
+    row["dvx_mps"] = r.passed_stop_x ? ours.dvx_mps : none;
+    row["dvz_mps"] = r.passed_stop_x ? ours.dvz_mps : none;
+    row["report_dh_m"] = report.dh_m;
+    row["report_dvx_mps"] = report.dvx_mps;
+    row["report_dvz_mps"] = report.dvz_mps;
     rows.append(row);
   }
   return rows;
@@ -62,16 +54,11 @@ py::dict Gains(const std::shared_ptr<Scene>& scene) {
   const guidance::NominalTrajectory nominal(scene->def.nominal);
   const auto samples =
       sim::SynthesizeApproachGains(nominal, sim::SceneWeights(*scene->model, scene->def));
-  const auto column = [&](double guidance::RangeGainSample::*field) {
-    py::array_t<double> a(static_cast<py::ssize_t>(samples.size()));
-    double* out = a.mutable_data();
-    for (const auto& s : samples) *out++ = s.*field;
-    return a;
-  };
+  using G = guidance::RangeGainSample;
   py::dict d;
-  d["x_m"] = column(&guidance::RangeGainSample::x_m);
-  d["c_vx_per_s"] = column(&guidance::RangeGainSample::cvx_per_s);
-  d["c_vz_per_s"] = column(&guidance::RangeGainSample::cvz_per_s);
+  d["x_m"] = FieldColumn(samples, &G::x_m);
+  d["c_vx_per_s"] = FieldColumn(samples, &G::cvx_per_s);
+  d["c_vz_per_s"] = FieldColumn(samples, &G::cvz_per_s);
   d["table3"] = scene->model->has_stored_guidance ? py::object(ScheduleDict(scene->model->schedule))
                                                   : py::object(py::none());
   return d;
@@ -104,49 +91,12 @@ py::dict Trim(const std::shared_ptr<Scene>& scene, double vx_mps, double vz_mps)
   return d;
 }
 
-// `vtolsim sweep SPEC --out DIR --no-plots`: the study's files in DIR (an output set, as the
-// command's), with progress(done, total) called from the flying thread after each batch.
-py::dict Sweep(const std::string& spec_path, const std::vector<std::string>& settings,
-               const std::string& data_dir, const std::string& out_dir, int jobs, bool force,
-               py::object progress) {
-  const study::StudyInputs study =
-      study::PrepareStudy(data_dir, study::LoadStudySpec(spec_path), settings);
-  study::StudyRecord record = study::ThisBuild(study.model, data_dir);
-  record.spec_name = fs::path(spec_path).filename().string();
-  record.settings = settings;
-  record.cases = study::CaseCount(study.spec);
-  base::OutputSet out(out_dir, "sweep", base::Placement::kOwnDirectory, {force});
-  study::WriteStudyDescription(out.staging(), base::ReadWholeFile(spec_path, "study spec"),
-                               study.base_text, record);
-  study::StudyCounts counts;
-  {
-    py::gil_scoped_release release;
-    counts = study::RunStudy(study.model, study, study::Shard{}, out.staging(), jobs,
-                             [&](std::uint64_t done, const study::StudyCounts& so_far) {
-                               py::gil_scoped_acquire gil;
-                               // Ctrl-C stops the study between batches (nothing is kept).
-                               if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-                               if (!progress.is_none()) progress(done, so_far.cases);
-                             });
-    study::WriteStudyResults(out.staging(), study.model, data_dir, study, record);
-  }
-  out.Commit();
-  py::dict d;
-  d["cases"] = counts.cases;
-  d["failed"] = counts.failed;
-  d["by_status"] = counts.by_status;
-  d["refusals"] = counts.refusals;
-  return d;
-}
-
 }  // namespace
 
 void BindTools(py::module_& m) {
   m.def("table4", &Table4, py::arg("data_dir"), py::arg("settings"), py::arg("jobs"));
-  m.def("gains", &Gains, py::arg("scene"));
-  m.def("trim", &Trim, py::arg("scene"), py::arg("vx_mps"), py::arg("vz_mps"));
-  m.def("sweep", &Sweep, py::arg("spec"), py::arg("settings"), py::arg("data_dir"), py::arg("out"),
-        py::arg("jobs"), py::arg("force"), py::arg("progress"));
+  m.def("gains", &Gains, py::arg("scene").none(false));
+  m.def("trim", &Trim, py::arg("scene").none(false), py::arg("vx_mps"), py::arg("vz_mps"));
 }
 
 }  // namespace vtol::python

@@ -175,11 +175,22 @@ const StepSignals& Simulation::signals() const {
 }
 
 void Simulation::SetCommand(const std::optional<guidance::VelocityCommand>& command) {
+  if (!command && !command_) return;  // the guidance's, as before: the signals stand
   command_ = command;
   signals_.reset();
 }
 
 bool Simulation::Step() {
+  const bool advanced = Advance();
+  // SetCommand's command was for this step alone, flown or refused: the next is the guidance's.
+  if (command_) {
+    command_.reset();
+    signals_.reset();
+  }
+  return advanced;
+}
+
+bool Simulation::Advance() {
   const double dt = scene_.sim.dt_s;
   // Signals of the current state: sense, guidance, command limits, FCS, aerodynamics.
   const StepSignals& s = signals();
@@ -252,7 +263,6 @@ bool Simulation::Step() {
   }
   state_.guidance = guidance::AdvanceGuidance(guidance_, state_.guidance, state_.t_s, sensed_x_m);
   signals_.reset();  // they were the state's before the step: `s` is gone from here on
-  command_.reset();
   return true;
 }
 

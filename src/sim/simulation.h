@@ -102,6 +102,7 @@ class Simulation {
   const std::optional<HealthFault>& fault() const { return fault_; }
 
  private:
+  bool Advance();             // Step's work, whatever becomes of SetCommand's command
   struct SettingsApplied {};  // the scene's vehicle settings are already over `model`
   Simulation(SimModel model, const SceneDef& scene, SettingsApplied);
 

@@ -3,7 +3,7 @@
     PYTHONPATH=build/python python3 tests/bench/bench_python.py [--repeats N]
 
 - vtolsim.run(scene) (the run, its Result and summary dict) against the same scene flown by
-  sim::RunScene alone in C++ (_vtolsim.time_native_runs), interleaved so that the machine's
+  sim::RunScene alone in C++ (_vtolsim._time_native_runs), interleaved so that the machine's
   drift falls on both alike; then the log as numpy arrays, made when first asked for.
 - A step-wise loop from Python (Simulation.step() and its state dict), in µs per step,
   against the C++ run's µs per step.
@@ -31,7 +31,7 @@ def main() -> None:
     steps = vtolsim.run(scene).steps
     native, python, log = [], [], []
     for _ in range(args.repeats):
-        native.append(_vtolsim.time_native_runs(scene, 1))
+        native.append(_vtolsim._time_native_runs(scene, 1))
         start = time.perf_counter()
         result = vtolsim.run(scene)
         result.summary

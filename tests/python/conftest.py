@@ -48,7 +48,9 @@ def read_json(path: Path) -> dict:
 
 def report_scenes() -> list[Path]:
     """The Table 4 scenes: every scene file with a run number and the report's values."""
-    return sorted(p for p in SCENES.glob("*.toml") if vtolsim.load_scene(p).expect is not None)
+    scenes = sorted(p for p in SCENES.glob("*.toml") if vtolsim.load_scene(p).expect is not None)
+    assert len(scenes) == 15, "the 15 Table 4 scenes vtolsim ships (runs 10-16, 19-26)"
+    return scenes
 
 
 @pytest.fixture(scope="session")

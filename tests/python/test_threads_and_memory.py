@@ -5,23 +5,43 @@ from __future__ import annotations
 import threading
 
 import vtolsim
-from conftest import report_scenes
+from conftest import SCENES, report_scenes
 
 
-def test_two_threads_fly_what_a_sequence_flies():
-    scenes = [vtolsim.load_scene(p) for p in report_scenes()[:2]]
-    in_sequence = [vtolsim.run(s).summary for s in scenes]
+def test_two_threads_fly_one_scene_as_a_sequence_flies_it(run11):
+    in_sequence = vtolsim.run(run11).summary
     in_threads: list = [None, None]
 
     def fly(i: int) -> None:
-        in_threads[i] = vtolsim.run(scenes[i]).summary
+        in_threads[i] = vtolsim.run(run11).summary
 
     threads = [threading.Thread(target=fly, args=(i,)) for i in range(2)]
     for t in threads:
         t.start()
     for t in threads:
         t.join()
-    assert in_threads == in_sequence
+    assert in_threads == [in_sequence, in_sequence]
+
+
+def test_python_goes_on_while_a_run_flies():
+    # The landing flies about 0.3 s. With the GIL released the main thread counts on while it
+    # flies; held, the main thread would not even return from wait() before the run ended.
+    landing = vtolsim.load_scene(SCENES / "landing.toml")
+    about_to_fly, flown = threading.Event(), []
+
+    def fly() -> None:
+        about_to_fly.set()
+        flown.append(vtolsim.run(landing))
+
+    flying = threading.Thread(target=fly)
+    flying.start()
+    about_to_fly.wait()
+    count = 0
+    while flying.is_alive():
+        count += 1
+    flying.join()
+    assert flown[0].status == "landed"
+    assert count > 1000
 
 
 def test_run_many_gives_each_scene_its_own_result_whatever_the_jobs():
@@ -55,5 +75,26 @@ def test_ten_thousand_runs_keep_the_resident_memory_flat(run11):
     before = rss_kib()
     fly(9000)
     grown = rss_kib() - before
-    # 9,000 runs of ~25 KiB each (log, summary): a leak of even 1 % of a run would add 2 MiB.
+    # 9,000 runs of ~33 KiB each (log, summary): a leak of even 1 % of a run would add 3 MiB
+    # (holding on to the results grows it by about 300 MB).
     assert grown < 2048, f"RSS grew {grown} KiB over 9,000 runs"
+
+
+def test_laws_simulations_and_batches_keep_the_resident_memory_flat(run11):
+    scene = run11.replace(sim={"max_time_s": 0.2})
+
+    def fly(n: int) -> None:
+        for _ in range(n):
+            vtolsim.run(scene, guidance=lambda state: (state["vxc_mps"], state["vzc_mps"])).log
+            sim = vtolsim.Simulation(scene)
+            for _ in range(20):
+                sim.step(sim.state["vxc_mps"], sim.state["vzc_mps"])
+        for _ in range(n // 100):
+            for result in vtolsim.run_many([scene] * 100, jobs=2):
+                result.log
+
+    fly(300)
+    before = rss_kib()
+    fly(2000)
+    grown = rss_kib() - before
+    assert grown < 2048, f"RSS grew {grown} KiB over 2,000 of each"

@@ -82,6 +82,11 @@ def test_a_sweep_of_a_dict_writes_what_vtolsim_sweep_writes(tmp_path):
     assert len(study.cases["case"]) == 12
     assert study.stats["columns"]["terminal.dh_m"]["mean"] == pytest.approx(numpy.mean(study.cases["terminal.dh_m"]))
     assert study.to_pandas().shape[0] == 12
+    # Typed by column, not by value: the same spec gives the same types whatever it draws.
+    assert study.cases["case"].dtype == numpy.int64 and study.cases["steps"].dtype == numpy.int64
+    assert study.cases["status"].dtype == object and study.cases["touchdown.outcome"].dtype == object
+    assert study.cases["limits.collective_max_s"].dtype == numpy.float64
+    assert numpy.isnan(study.cases["touchdown.vz_mps"]).all()  # start-flare cases: no landing
 
 
 def test_a_sweep_of_a_scene_object_flies_the_scene(run11):
