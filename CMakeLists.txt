@@ -12,6 +12,26 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Our code builds warning-free with these; third-party headers are included as SYSTEM.
 set(VTOL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+# The sanitizer build (scripts/test.sh runs it under CI=true; docs/ARCHITECTURE.md):
+# clang's address, undefined-behaviour and float-to-int sanitizers over everything, every
+# report fatal. VTOL_FUZZ adds libFuzzer's coverage and the fuzz targets (tests/fuzz).
+option(VTOL_SANITIZE "Build with -fsanitize=address,undefined,float-cast-overflow (clang)" OFF)
+option(VTOL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, with VTOL_SANITIZE)" OFF)
+if(VTOL_SANITIZE OR VTOL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VTOL_SANITIZE and VTOL_FUZZ need clang: CXX=clang++ cmake ...")
+  endif()
+  set(VTOL_SANITIZERS -fsanitize=address,undefined,float-cast-overflow)
+  # Line tables for the reports' stacks, with the source root mapped away: the installed
+  # programs name no source path (InstalledPackageBuildsTheExample).
+  add_compile_options(${VTOL_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -gline-tables-only "-ffile-prefix-map=${CMAKE_SOURCE_DIR}/=")
+  add_link_options(${VTOL_SANITIZERS})
+  if(VTOL_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -15,8 +15,11 @@ if(TARGET vtolsim_render AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLis
 endif()
 
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND NOT VTOL_SANITIZE)
   add_subdirectory(bench)
+endif()
+if(VTOL_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Every numeric scene key over its documented range (a few hundred runs): each ends in a
@@ -39,7 +42,13 @@ add_test(NAME LayersIncludeOnlyBelow
 add_test(NAME InstalledPackageBuildsTheExample
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_installed_package.sh"
           "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}" "${VTOL_PYTHON_EXECUTABLE}")
-set_tests_properties(InstalledPackageBuildsTheExample PROPERTIES TIMEOUT 600)
+# The example is built by this build's compiler, with its sanitizers (it links their libraries).
+set(VTOL_EXAMPLE_ENV "CXX=${CMAKE_CXX_COMPILER}")
+if(VTOL_SANITIZE OR VTOL_FUZZ)
+  list(APPEND VTOL_EXAMPLE_ENV "CXXFLAGS=${VTOL_SANITIZERS}" "LDFLAGS=${VTOL_SANITIZERS}")
+endif()
+set_tests_properties(InstalledPackageBuildsTheExample PROPERTIES TIMEOUT 600
+  ENVIRONMENT "${VTOL_EXAMPLE_ENV}")
 
 # Sharded studies write what one process writes, byte for byte: 4 shards as a job array on a
 # throwaway one-node Slurm cluster (started and stopped by the script) with the merge as a
@@ -70,3 +79,16 @@ if(TARGET vtolsim_python)
   set_tests_properties(PythonPackage ExampleNotebookExecutes PROPERTIES
     ENVIRONMENT "${VTOL_PYTHON_ENV}" TIMEOUT 600 LABELS python)
 endif()
+
+# The command line against a few hundred mutated scenes and logs: no signal, no hang, no exit 0
+# with a non-finite output, no exit 2 leaving files (tests/scripts/mutation_test.py).
+# (Under the sanitizers, a third as many: each case is a process three times as slow.)
+if(VTOL_SANITIZE)
+  set(VTOL_MUTATION_CASES 100 20)
+else()
+  set(VTOL_MUTATION_CASES 300 60)
+endif()
+add_test(NAME CliMutationTest
+  COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/scripts/mutation_test.py" "$<TARGET_FILE:vtolsim>"
+          ${VTOL_MUTATION_CASES})
+set_tests_properties(CliMutationTest PROPERTIES TIMEOUT 1200 LABELS mutation)

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "base/input_error.h"
+#include "base/input_file.h"
 #include "base/output_errors.h"
 #include "base/temporaries.h"
 
@@ -59,7 +60,9 @@ void WriteWholeFile(const std::filesystem::path& path, std::string_view bytes) {
 }
 
 // One read into a string reserved to the file's size: a 4 MB log is never copied.
-std::string ReadWholeFile(const std::filesystem::path& path, std::string_view what) {
+std::string ReadWholeFile(const std::filesystem::path& path, std::string_view what,
+                          std::uintmax_t max_bytes) {
+  CheckInputFile(path, what, max_bytes);
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) {
     throw InputError(path, 0,

@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "base/input_file.h"
+
 namespace vtol::base {
 
 // A file written piece by piece, for text too large to build whole in memory first (a
@@ -31,8 +33,10 @@ class CheckedFile {
 void WriteWholeFile(const std::filesystem::path& path, std::string_view bytes);
 
 // The whole of `path` in one string. Throws InputError "PATH: cannot open the WHAT (reason)"
-// or "cannot read the WHAT (...)"; `what` names the kind of file ("scene file").
-std::string ReadWholeFile(const std::filesystem::path& path, std::string_view what);
+// or "cannot read the WHAT (...)"; `what` names the kind of file ("scene file"). Only a
+// regular file of at most max_bytes is read (base/input_file.h).
+std::string ReadWholeFile(const std::filesystem::path& path, std::string_view what,
+                          std::uintmax_t max_bytes = kMaxTextFileBytes);
 
 // Flushes a file that another program wrote (gnuplot, ffmpeg) to the disk before it is
 // renamed into place; throws OutputFailed.

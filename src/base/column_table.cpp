@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "base/input_error.h"
+#include "base/input_file.h"
 
 namespace vtol::base {
 namespace {
@@ -48,6 +49,7 @@ const std::vector<std::string>& ColumnTable::Texts(const std::string& name) cons
 ColumnTable ReadColumnTable(const std::filesystem::path& path,
                             const std::set<std::string>& text_columns,
                             std::optional<std::pair<std::size_t, std::size_t>> columns) {
+  CheckInputFile(path, "table", kMaxTableFileBytes);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open it");
   std::string line;

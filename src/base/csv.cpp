@@ -55,7 +55,7 @@ std::optional<std::size_t> CsvFile::FindColumn(std::string_view name) const {
 CsvFile ReadCsv(const std::filesystem::path& path, std::string_view what, CsvRows rows) {
   CsvFile csv;
   csv.path = path;
-  csv.text = std::make_shared<const std::string>(ReadWholeFile(path, what));
+  csv.text = std::make_shared<const std::string>(ReadWholeFile(path, what, kMaxTableFileBytes));
   const std::string_view text = *csv.text;
   std::vector<std::string_view> fields;
   int line_number = 0;

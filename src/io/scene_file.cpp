@@ -13,6 +13,7 @@
 #include "guidance/nominal_trajectory.h"
 #include "io/scene_schema.h"
 #include "io/toml_table_reader.h"
+#include "io/toml_text.h"
 #include "io/vehicle_file.h"
 
 namespace vtol::io {
@@ -32,6 +33,7 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& 
     }
     const std::string key = setting.substr(0, eq), text = setting.substr(eq + 1);
     toml::table value;
+    CheckTomlShape(text, origin);
     try {
       value = toml::parse("v = " + text, origin);
     } catch (const toml::parse_error&) {
@@ -458,13 +460,7 @@ const char* ToString(sim::TurbulenceIntensity i) {
 
 sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin,
                          const std::vector<std::string>& settings) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, origin.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(origin, static_cast<int>(e.source().begin.line),
-                     "malformed TOML: " + std::string(e.description()));
-  }
+  toml::table root = ParseTomlText(toml_text, origin);
   const SettingOrigins origins = ApplySettings(root, settings);
   return ReadScene(root, origin, nullptr, &origins);
 }

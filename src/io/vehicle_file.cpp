@@ -6,6 +6,7 @@
 #include "base/checked_file.h"
 #include "base/units.h"
 #include "io/toml_table_reader.h"
+#include "io/toml_text.h"
 #include "sim/vehicle_keys.h"
 
 namespace vtol::io {
@@ -68,14 +69,11 @@ void CheckTrimWithinTravel(const sim::SimModel& m, const fs::path& file) {
 }  // namespace
 
 sim::SimModel LoadVehicle(const fs::path& vehicle_file) {
-  const std::string text = base::ReadWholeFile(vehicle_file, "vehicle file");
-  toml::table root;
-  try {
-    root = toml::parse(text, vehicle_file.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(vehicle_file, static_cast<int>(e.source().begin.line),
-                     "malformed TOML: " + std::string(e.description()));
-  }
+  return ParseVehicle(base::ReadWholeFile(vehicle_file, "vehicle file"), vehicle_file);
+}
+
+sim::SimModel ParseVehicle(std::string_view text, const fs::path& vehicle_file) {
+  const toml::table root = ParseTomlText(text, vehicle_file);
   sim::SimModel m;
   TableReader top(root, vehicle_file, "");
   top.SetKeysDoc("docs/VEHICLES.md");

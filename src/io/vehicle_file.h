@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "sim/model.h"
 #include "sim/scene.h"
@@ -19,6 +20,9 @@ namespace vtol::io {
 inline constexpr const char* kDefaultVehicle = "yhc-1a";
 
 sim::SimModel LoadVehicle(const std::filesystem::path& vehicle_file);
+// The same, of a vehicle file's text (read from `vehicle_file`, which names it in errors and
+// is where its table folder is taken from).
+sim::SimModel ParseVehicle(std::string_view text, const std::filesystem::path& vehicle_file);
 
 // Whether a scene's vehicle is a path (it holds a '/' or ends in .toml) rather than a name.
 bool IsVehiclePath(const std::string& vehicle);

@@ -8,7 +8,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "base/checked_file.h"
 #include "base/input_error.h"
+#include "io/toml_text.h"
 
 namespace vtol::plot {
 namespace {
@@ -48,12 +50,7 @@ void ReadStats(const fs::path& path, StudyFiles& study) {
 
 // The grid keys and runs of spec.toml; the spec was checked when the study was flown.
 void ReadSpec(const fs::path& path, StudyFiles& study) {
-  toml::table spec;
-  try {
-    spec = toml::parse_file(path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(path, 0, std::string("not valid TOML: ") + std::string(e.description()));
-  }
+  const toml::table spec = io::ParseTomlText(base::ReadWholeFile(path, "study spec"), path);
   if (const auto runs = spec["runs"].value<std::int64_t>(); runs && *runs > 0) {
     study.runs = static_cast<std::uint64_t>(*runs);
   }

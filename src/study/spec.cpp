@@ -8,8 +8,10 @@
 #include <limits>
 #include <set>
 
+#include "base/checked_file.h"
 #include "base/input_error.h"
 #include "io/scene_schema.h"
+#include "io/toml_text.h"
 
 namespace vtol::study {
 namespace {
@@ -125,13 +127,11 @@ class SpecReader {
 }  // namespace
 
 StudySpec LoadStudySpec(const fs::path& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(path, static_cast<int>(e.source().begin.line),
-                     "malformed TOML: " + std::string(e.description()));
-  }
+  return ParseStudySpec(base::ReadWholeFile(path, "study spec"), path);
+}
+
+StudySpec ParseStudySpec(std::string_view text, const fs::path& path) {
+  const toml::table root = io::ParseTomlText(text, path);
   SpecReader reader(path);
   StudySpec spec;
   spec.path = path;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "study/distribution.h"
@@ -37,6 +38,8 @@ struct StudySpec {
 // most once, every distribution drawable, a grid's values finite. Throws InputError naming
 // the file, the line and the key.
 StudySpec LoadStudySpec(const std::filesystem::path& path);
+// The same, of a spec's text (read from `path`, which names it in errors and resolves base).
+StudySpec ParseStudySpec(std::string_view text, const std::filesystem::path& path);
 
 // How many cases the spec makes: the grid's points times `runs` (each factor 1 if absent).
 std::uint64_t CaseCount(const StudySpec& spec);

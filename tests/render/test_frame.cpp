@@ -244,8 +244,9 @@ TEST(FrameOverlay, WindLinesLengthenThePanel) {
     // The panel's layout (overlay.cpp): margin 0.8 text heights; a header and `rows` lines
     // 1.3 text heights apart, or as close as 1.1 to end a margin above the frame's bottom.
     const float text = OverlayTextPx(height), margin = 0.8f * text;
+    const float frame_height = static_cast<float>(height);  // (clang 14 captures no bindings)
     const auto bottom = [&](int rows) {
-      const float fit = (static_cast<float>(height) - 4.0f * margin) / static_cast<float>(rows + 1);
+      const float fit = (frame_height - 4.0f * margin) / static_cast<float>(rows + 1);
       const float line = std::clamp(fit, 1.1f * text, 1.3f * text);
       return static_cast<int>(3.0f * margin + line * static_cast<float>(rows + 1));
     };

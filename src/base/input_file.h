@@ -1,0 +1,25 @@
+// What vtolsim agrees to read: regular files of a bounded size. A FIFO or a device given as a
+// scene (/dev/zero, a named pipe) would block or read forever, and a file of gigabytes would
+// be read whole into memory before any parser could say it is not a scene.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string_view>
+
+namespace vtol::base {
+
+// The largest text input read whole: scene, vehicle and study spec files, study records.
+// The largest shipped one is under 10 KB.
+inline constexpr std::uintmax_t kMaxTextFileBytes = 4u << 20;  // 4 MiB
+// The largest table or log read (trim tables, cases.csv, a log.csv of sim/scene.h's most
+// rows, 4e6, at about 400 bytes a row).
+inline constexpr std::uintmax_t kMaxTableFileBytes = std::uintmax_t{2} << 30;  // 2 GiB
+
+// Throws InputError naming the file unless it is a regular file (after links) of at most
+// max_bytes: "PATH: the WHAT is a FIFO, not a regular file", "... is N bytes; vtolsim reads
+// WHATs of at most M bytes". Looks without opening, so a FIFO never blocks it.
+void CheckInputFile(const std::filesystem::path& path, std::string_view what,
+                    std::uintmax_t max_bytes);
+
+}  // namespace vtol::base

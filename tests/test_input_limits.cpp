@@ -1,0 +1,88 @@
+// What vtolsim agrees to read before any parser sees it: regular files of a bounded size, and
+// TOML of a bounded shape. Each case once crashed or hung the program (issue 17): a dotted
+// key of 50,000 parts overflowed toml++'s stack (SIGSEGV), a FIFO as a scene blocked forever,
+// /dev/zero read forever. Run through the program, so a crash is an exit code, not this test's.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <string>
+
+#include "helpers.h"
+
+namespace vtol::test {
+namespace {
+
+// `vtolsim ARGS` given 20 s at most (exit 124 if it hangs).
+CommandResult RunBounded(const std::string& args) {
+  return RunVtolsim(args, "timeout 20 ");
+}
+
+std::string Repeated(const std::string& part, int n, const std::string& separator) {
+  std::string text;
+  for (int i = 0; i < n; ++i) text += (i ? separator : "") + part;
+  return text;
+}
+
+void ExpectRefused(const CommandResult& r, const std::string& message) {
+  EXPECT_EQ(r.exit_code, 2) << r.output.substr(0, 2000);
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output.substr(0, 2000);
+  EXPECT_LT(r.output.size(), 2000u) << "the message echoes the input";
+}
+
+TEST(InputLimits, ADottedKeyOfFiftyThousandPartsIsRefusedNotACrash) {
+  TempDir dir;
+  WriteFile(dir.path() / "deep.toml", Repeated("a", 50000, ".") + " = 1\n");
+  ExpectRefused(RunBounded("run " + (dir.path() / "deep.toml").string() + " --no-plots --out " +
+                           (dir.path() / "out").string()),
+                "deep.toml:1: a key of more than 8 dotted parts");
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
+}
+
+TEST(InputLimits, DeeplyNestedHeadersAndArraysAreRefusedNotACrash) {
+  TempDir dir;
+  WriteFile(dir.path() / "header.toml", "name = \"x\"\n[" + Repeated("a", 50000, ".") + "]\n");
+  ExpectRefused(RunBounded("run " + (dir.path() / "header.toml").string() + " --no-plots"),
+                "header.toml:2: a key of more than 8 dotted parts");
+  WriteFile(dir.path() / "arrays.toml", "x = " + std::string(50000, '[') + "\n");
+  ExpectRefused(RunBounded("run " + (dir.path() / "arrays.toml").string() + " --no-plots"),
+                "arrays.toml:1: brackets nest deeper than 8 levels");
+  // Inline tables in a vehicle file, and a --set value, the same.
+  ExpectRefused(RunBounded("run " + ScenePath("run11-high50.toml") +
+                           " --no-plots --set 'wind.wx_mps=" + std::string(50000, '{') + "'"),
+                "brackets nest deeper than 8 levels");
+}
+
+TEST(InputLimits, DotsInStringsCommentsAndNumbersAreNotKeyParts) {
+  TempDir dir;
+  WriteFile(dir.path() / "ok.toml",
+            "name = \"a.b.c.d.e.f.g.h.i.j\"  # a.b.c.d.e.f.g.h.i.j\n"
+            "description = '''x.x.x.x.x.x.x.x.x.x\n[[[[[[[[[[[[\n'''\n"
+            "[initial]\naltitude_offset_m = 10.25\n[sim]\nstop_x_m = -3400.5\n");
+  const CommandResult r = RunBounded("run " + (dir.path() / "ok.toml").string() +
+                                     " --no-plots --out " + (dir.path() / "out").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST(InputLimits, AFifoOrADeviceIsNotAScene) {
+  TempDir dir;
+  const auto fifo = dir.path() / "scene.toml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ExpectRefused(RunBounded("run " + fifo.string() + " --no-plots"),
+                "the scene file is a FIFO (named pipe), not a regular file");
+  ExpectRefused(RunBounded("run /dev/zero --no-plots"), "the scene file is a device");
+  // A study spec and a vehicle file alike.
+  ExpectRefused(RunBounded("sweep " + fifo.string() + " --no-plots"), "is a FIFO");
+  WriteFile(dir.path() / "v.toml", "[vehicle]\nfile = \"" + fifo.string() + "\"\n");
+  ExpectRefused(RunBounded("run " + (dir.path() / "v.toml").string() + " --no-plots"),
+                "the vehicle file is a FIFO");
+}
+
+TEST(InputLimits, AHugeSceneFileIsRefusedBeforeItIsRead) {
+  TempDir dir;
+  WriteFile(dir.path() / "big.toml", "# " + std::string(5 << 20, 'x') + "\n");
+  ExpectRefused(RunBounded("run " + (dir.path() / "big.toml").string() + " --no-plots"),
+                "bytes; vtolsim reads one of at most 4194304 bytes");
+}
+
+}  // namespace
+}  // namespace vtol::test
