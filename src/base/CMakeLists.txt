@@ -6,6 +6,7 @@ add_library(vtolsim_base STATIC
   column_table.cpp
   csv.cpp
   data_dir.cpp
+  excerpt.cpp
   executables.cpp
   manifest.cpp
   output_set.cpp

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/common.h"
@@ -33,7 +34,8 @@ std::string CameraList() {
 int RunRender(const RenderArgs& args) {
   const std::optional<render::CameraKind> camera = render::ParseCameraKind(args.camera);
   if (!camera) {
-    throw InputError("unknown camera '" + args.camera + "' (" + CameraList() + ")");
+    throw InputError(
+        fmt::format("unknown camera {} ({})", base::QuotedExcerpt(args.camera), CameraList()));
   }
   render::VideoOptions options = args.video;
   options.camera = *camera;

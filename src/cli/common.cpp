@@ -6,6 +6,7 @@
 
 #include "base/checked_file.h"
 #include "base/data_dir.h"
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "base/output_errors.h"
 #include "base/temporaries.h"
@@ -124,10 +125,11 @@ std::filesystem::path DefaultOutputDir(const std::string& prefix, const sim::Sce
   if (n.empty() || n.size() > 200 || n.front() == '.' || n.front() == '-' ||
       n.find('/') != std::string::npos || control) {
     throw InputError(scene_file, 0,
-                     "name = \"" + n + "\" cannot name the default output directory " + prefix +
-                         "<name>: a name is a label, used as a directory only when it is one "
-                         "safe path component (no '/', not empty, not starting with '.' or "
-                         "'-'); give --out DIR, or another name");
+                     fmt::format("name = \"{}\" cannot name the default output directory "
+                                 "{}<name>: a name is a label, used as a directory only when it "
+                                 "is one safe path component (no '/', not empty, not starting "
+                                 "with '.' or '-'); give --out DIR, or another name",
+                                 base::Excerpt(n), prefix));
   }
   return prefix + n;
 }
@@ -136,8 +138,11 @@ int RunApp(CLI::App& app, int argc, char** argv, const int& exit_code) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    // --help and --version end parsing as CLI11 "errors" of exit code 0.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    // CLI11's messages quote the arguments, which may be megabytes long.
+    fmt::print(stderr, "{}\nRun with --help for more information.\n", base::Excerpt(e.what(), 300));
+    return kExitBadInput;
   }
   // A failure caused by a signal's cleanup (a write into a removed temporary) must not end
   // the process with its own exit code: wait for the cleanup, which ends it by the signal.

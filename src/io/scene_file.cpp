@@ -9,6 +9,7 @@
 #include <set>
 
 #include "base/checked_file.h"
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "guidance/nominal_trajectory.h"
 #include "io/scene_schema.h"
@@ -25,7 +26,8 @@ namespace {
 SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& settings) {
   SettingOrigins origins;
   for (const std::string& setting : settings) {
-    const std::string origin = "--set " + setting;
+    // Quoted in every message about it: an excerpt, for a setting may be long.
+    const std::string origin = fmt::format("--set {}", base::Excerpt(setting));
     const auto eq = setting.find('=');
     if (eq == std::string::npos || eq == 0) {
       throw InputError(origin + ": expected KEY=VALUE, e.g. initial.mass_factor=1.1");
@@ -44,7 +46,8 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& 
       try {
         value = toml::parse("v = " + quoted + "\"", origin);
       } catch (const toml::parse_error& e) {
-        throw InputError(origin + ": not a value: " + std::string(e.description()));
+        throw InputError(
+            fmt::format("{}: not a value: {}", origin, base::Excerpt(e.description(), 200)));
       }
     }
     toml::table* table = &root;
@@ -55,9 +58,9 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& 
       if (!root.contains("gust")) root.insert("gust", toml::array{});
       toml::array* gusts = root.get("gust")->as_array();
       if (!gusts || n > gusts->size() + 1) {
-        throw InputError(origin + fmt::format(": the scene has {} gusts: '{}' may name gust 1 "
+        throw InputError(origin + fmt::format(": the scene has {} gusts: {} may name gust 1 "
                                               "to {}",
-                                              gusts ? gusts->size() : 0, key,
+                                              gusts ? gusts->size() : 0, base::QuotedExcerpt(key),
                                               gusts ? gusts->size() + 1 : 1));
       }
       if (n == gusts->size() + 1) gusts->push_back(toml::table{});
@@ -80,7 +83,8 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& 
       }
       leaf = key.substr(from);
       if (!table || leaf.empty()) {
-        throw InputError(origin + ": '" + key + "' is not a scene key (see vtolsim scene-keys)");
+        throw InputError(fmt::format("{}: {} is not a scene key (see vtolsim scene-keys)", origin,
+                                     base::QuotedExcerpt(key)));
       }
     }
     table->insert_or_assign(leaf, *value.get("v"));
@@ -376,8 +380,8 @@ std::vector<SceneKey> SceneKeys() {
 aero::TrimVelocity ParseTrimVelocity(std::string_view text) {
   if (text == "inertial") return aero::TrimVelocity::kInertial;
   if (text == "air") return aero::TrimVelocity::kAir;
-  throw InputError("trim velocity must be \"inertial\" or \"air\", not \"" + std::string(text) +
-                   "\"");
+  throw InputError(fmt::format("trim velocity must be \"inertial\" or \"air\", not \"{}\"",
+                               base::Excerpt(text)));
 }
 
 const char* ToString(aero::TrimVelocity v) {
@@ -400,8 +404,9 @@ plant::PlantModel ParsePlantModel(std::string_view text) {
   if (text == "rigid") return plant::PlantModel::kRigid;
   if (text == "point-mass") return plant::PlantModel::kPointMass;
   if (text == "point-mass-lag") return plant::PlantModel::kPointMassLag;
-  throw InputError("model must be \"rigid\", \"point-mass\" or \"point-mass-lag\", not \"" +
-                   std::string(text) + "\"");
+  throw InputError(
+      fmt::format("model must be \"rigid\", \"point-mass\" or \"point-mass-lag\", not \"{}\"",
+                  base::Excerpt(text)));
 }
 
 const char* ToString(plant::PlantModel m) {
@@ -420,8 +425,9 @@ sim::TurbulenceDef::Model ParseTurbulenceModel(std::string_view text) {
   if (text == "off") return sim::TurbulenceDef::Model::kOff;
   if (text == "dryden") return sim::TurbulenceDef::Model::kDryden;
   if (text == "von-karman") return sim::TurbulenceDef::Model::kVonKarman;
-  throw InputError("turbulence model must be \"off\", \"dryden\" or \"von-karman\", not \"" +
-                   std::string(text) + "\"");
+  throw InputError(
+      fmt::format("turbulence model must be \"off\", \"dryden\" or \"von-karman\", not \"{}\"",
+                  base::Excerpt(text)));
 }
 
 const char* ToString(sim::TurbulenceDef::Model m) {
@@ -440,8 +446,9 @@ sim::TurbulenceIntensity ParseTurbulenceIntensity(std::string_view text) {
   if (text == "light") return sim::TurbulenceIntensity::kLight;
   if (text == "moderate") return sim::TurbulenceIntensity::kModerate;
   if (text == "severe") return sim::TurbulenceIntensity::kSevere;
-  throw InputError("turbulence intensity must be \"light\", \"moderate\" or \"severe\", not \"" +
-                   std::string(text) + "\"");
+  throw InputError(
+      fmt::format("turbulence intensity must be \"light\", \"moderate\" or \"severe\", not \"{}\"",
+                  base::Excerpt(text)));
 }
 
 const char* ToString(sim::TurbulenceIntensity i) {
@@ -463,7 +470,7 @@ sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path
     root = toml::parse(toml_text, origin.string());
   } catch (const toml::parse_error& e) {
     throw InputError(origin, static_cast<int>(e.source().begin.line),
-                     "malformed TOML: " + std::string(e.description()));
+                     fmt::format("malformed TOML: {}", base::Excerpt(e.description(), 200)));
   }
   const SettingOrigins origins = ApplySettings(root, settings);
   return ReadScene(root, origin, nullptr, &origins);

@@ -3,6 +3,7 @@
 // (or the --set setting it came from). Shared by the scene and the vehicle readers.
 #pragma once
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "base/range.h"
 #include "io/scene_file.h"
@@ -92,7 +94,7 @@ class TableReader {
     if (std::find(options.begin(), options.end(), v) == options.end()) {
       std::string list;
       for (const auto& o : options) list += (list.empty() ? "\"" : ", \"") + o + "\"";
-      Fail(*n, key, "must be one of " + list + ", not \"" + v + "\"");
+      Fail(*n, key, fmt::format("must be one of {}, not \"{}\"", list, base::Excerpt(v)));
     }
     return v;
   }
@@ -157,7 +159,7 @@ class TableReader {
   [[noreturn]] void FailKey(const std::string& key, const std::string& reason) const {
     const toml::node* n = table_.get(key);
     if (n) Fail(*n, key, reason);
-    throw InputError(file_, 0, "'" + prefix_ + key + "' " + reason);
+    throw InputError(file_, 0, fmt::format("{} {}", base::QuotedExcerpt(prefix_ + key), reason));
   }
 
   // A sub-table, or an empty one if absent.
@@ -181,10 +183,12 @@ class TableReader {
                          const std::string& reason) const {
     const auto setting =
         origins_ ? origins_->find(prefix_ + key) : SettingOrigins::const_iterator();
+    // The key is quoted as an excerpt: a file's unknown key may be megabytes long.
+    const std::string quoted = base::QuotedExcerpt(prefix_ + key);
     if (origins_ && setting != origins_->end()) {
-      throw InputError(setting->second + ": '" + prefix_ + key + "' " + reason);
+      throw InputError(fmt::format("{}: {} {}", setting->second, quoted, reason));
     }
-    throw InputError(file_, LineOf(n), "'" + prefix_ + key + "' " + reason);
+    throw InputError(file_, LineOf(n), fmt::format("{} {}", quoted, reason));
   }
 
  private:

@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include "base/checked_file.h"
+#include "base/excerpt.h"
 #include "base/units.h"
 #include "io/toml_table_reader.h"
 #include "sim/vehicle_keys.h"
@@ -74,7 +75,7 @@ sim::SimModel LoadVehicle(const fs::path& vehicle_file) {
     root = toml::parse(text, vehicle_file.string());
   } catch (const toml::parse_error& e) {
     throw InputError(vehicle_file, static_cast<int>(e.source().begin.line),
-                     "malformed TOML: " + std::string(e.description()));
+                     fmt::format("malformed TOML: {}", base::Excerpt(e.description(), 200)));
   }
   sim::SimModel m;
   TableReader top(root, vehicle_file, "");

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "base/checked_file.h"
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "io/provenance.h"
 #include "io/run_outputs.h"
@@ -46,7 +47,8 @@ void CheckWorstColumn(const std::string& column) {
     for (const std::string& c : outputs) {
       if (c != kOutcomeColumn) names += (names.empty() ? "" : ", ") + c;
     }
-    throw InputError("--by '" + column + "': not a numeric output of cases.csv (" + names + ")");
+    throw InputError(fmt::format("--by {}: not a numeric output of cases.csv ({})",
+                                 base::QuotedExcerpt(column), names));
   }
 }
 

@@ -8,6 +8,7 @@
 #include <limits>
 #include <set>
 
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "io/scene_schema.h"
 
@@ -47,20 +48,22 @@ class SpecReader {
   double Field(const toml::table& t, const toml::node& owner, const std::string& key,
                const std::string& field) const {
     const toml::node* n = t.get(field);
-    if (!n) Fail(owner, "'" + key + "' needs " + field);
-    return Number(*n, "'" + key + "'." + field);
+    if (!n) Fail(owner, base::QuotedExcerpt(key) + " needs " + field);
+    return Number(*n, base::QuotedExcerpt(key) + "." + field);
   }
 
   // A numeric scene key, not yet used in the spec.
   void CheckKey(const std::string& key, const toml::node& n) {
     if (!io::IsNumericSceneKey(key))
-      Fail(n, "'" + key + "' is not a numeric scene key (see vtolsim scene-keys)");
-    if (!used_.insert(key).second) Fail(n, "'" + key + "' is varied twice");
+      Fail(n, base::QuotedExcerpt(key) + " is not a numeric scene key (see vtolsim scene-keys)");
+    if (!used_.insert(key).second) Fail(n, base::QuotedExcerpt(key) + " is varied twice");
   }
 
   Distribution ReadDistribution(const std::string& key, const toml::node& n) const {
     const toml::table* t = n.as_table();
-    if (!t) Fail(n, "'" + key + "' must be a table, { dist = \"normal\", mean = 0, sd = 1 }");
+    if (!t)
+      Fail(n,
+           base::QuotedExcerpt(key) + " must be a table, { dist = \"normal\", mean = 0, sd = 1 }");
     const toml::node* dist = t->get("dist");
     const auto name = dist && dist->as_string() ? dist->as_string()->get() : std::string();
     Distribution d;
@@ -73,17 +76,19 @@ class SpecReader {
                               Field(*t, n, key, "low"), Field(*t, n, key, "high"));
     } else if (name == "choice") {
       const toml::node* values = t->get("values");
-      if (!values || !values->as_array()) Fail(n, "'" + key + "' needs values = [...]");
+      if (!values || !values->as_array())
+        Fail(n, base::QuotedExcerpt(key) + " needs values = [...]");
       std::vector<double> list;
-      for (const toml::node& v : *values->as_array()) list.push_back(Number(v, "'" + key + "'"));
+      for (const toml::node& v : *values->as_array())
+        list.push_back(Number(v, base::QuotedExcerpt(key)));
       d = MakeChoice(std::move(list));
     } else {
-      Fail(n, "'" + key +
-                  "'.dist must be \"uniform\", \"normal\", \"truncated-normal\" or "
+      Fail(n, base::QuotedExcerpt(key) +
+                  ".dist must be \"uniform\", \"normal\", \"truncated-normal\" or "
                   "\"choice\"");
     }
     try {
-      ValidateDistribution(d, "'" + key + "'");
+      ValidateDistribution(d, base::QuotedExcerpt(key));
     } catch (const InputError& e) {
       Fail(n, e.what());
     }
@@ -92,21 +97,24 @@ class SpecReader {
 
   std::vector<double> ReadGridValues(const std::string& key, const toml::node& n) const {
     const toml::table* t = n.as_table();
-    if (!t) Fail(n, "'" + key + "' must be a table, { values = [...] } or { from, to, steps }");
+    if (!t)
+      Fail(n, base::QuotedExcerpt(key) +
+                  " must be a table, { values = [...] } or { from, to, steps }");
     std::vector<double> values;
     if (const toml::node* list = t->get("values")) {
       if (!list->as_array() || list->as_array()->empty()) {
-        Fail(n, "'" + key + "'.values must be a list of numbers");
+        Fail(n, base::QuotedExcerpt(key) + ".values must be a list of numbers");
       }
-      for (const toml::node& v : *list->as_array()) values.push_back(Number(v, "'" + key + "'"));
+      for (const toml::node& v : *list->as_array())
+        values.push_back(Number(v, base::QuotedExcerpt(key)));
       return values;
     }
     const double from = Field(*t, n, key, "from"), to = Field(*t, n, key, "to");
     const double steps = Field(*t, n, key, "steps");
     if (steps < 1 || steps != std::floor(steps) || steps > 1e6) {
-      Fail(n, "'" + key + "'.steps must be a whole number from 1 to 1000000");
+      Fail(n, base::QuotedExcerpt(key) + ".steps must be a whole number from 1 to 1000000");
     }
-    if (steps > 1 && !(from < to)) Fail(n, "'" + key + "': from must be below to");
+    if (steps > 1 && !(from < to)) Fail(n, base::QuotedExcerpt(key) + ": from must be below to");
     const auto count = static_cast<std::size_t>(steps);
     // Endpoints exact; the points between evenly spaced, as from + i * spacing, so that a
     // whole-number spacing gives whole numbers (seeds 1 to 500 are 1, 2, ... 500).
@@ -130,7 +138,7 @@ StudySpec LoadStudySpec(const fs::path& path) {
     root = toml::parse_file(path.string());
   } catch (const toml::parse_error& e) {
     throw InputError(path, static_cast<int>(e.source().begin.line),
-                     "malformed TOML: " + std::string(e.description()));
+                     fmt::format("malformed TOML: {}", base::Excerpt(e.description(), 200)));
   }
   SpecReader reader(path);
   StudySpec spec;
@@ -139,7 +147,8 @@ StudySpec LoadStudySpec(const fs::path& path) {
     const std::string k(key.str());
     if (k != "base" && k != "runs" && k != "seed" && k != "vary" && k != "grid" &&
         k != "envelope") {
-      reader.Fail(node, "'" + k + "' unknown key (base, runs, seed, [vary], [grid], [envelope])");
+      reader.Fail(node, base::QuotedExcerpt(k) +
+                            " unknown key (base, runs, seed, [vary], [grid], [envelope])");
     }
   }
   const toml::node* base = root.get("base");

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/checked_file.h"
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "io/provenance.h"
 #include "study/case_directory.h"
@@ -43,10 +44,11 @@ Shard ParseShard(const std::string& text) {
   Shard s;
   if (slash == std::string::npos || !ParseWhole(std::string_view(text).substr(0, slash), s.index) ||
       !ParseWhole(std::string_view(text).substr(slash + 1), s.count)) {
-    throw InputError("--shard '" + text + "': expected K/N, e.g. 2/8");
+    throw InputError(fmt::format("--shard {}: expected K/N, e.g. 2/8", base::QuotedExcerpt(text)));
   }
   if (s.count < 1 || s.index < 1 || s.index > s.count) {
-    throw InputError("--shard '" + text + "': K must be from 1 to N (shards are numbered 1..N)");
+    throw InputError(fmt::format("--shard {}: K must be from 1 to N (shards are numbered 1..N)",
+                                 base::QuotedExcerpt(text)));
   }
   return s;
 }
