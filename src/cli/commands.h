@@ -22,7 +22,9 @@ inline constexpr const char* kHelpFooter =
     "(docs/OUTPUTS.md).";
 
 // Parses the command line, which runs the subcommand's callback, and returns the exit code
-// it set (kExitBadInput for bad options; 0 for --help). Call at the end of main().
+// it set (kExitBadInput for bad options; 0 for --help). Every floating-point option of every
+// subcommand is first given the FiniteNumber() check (cli/common.h). Call at the end of
+// main().
 int RunApp(CLI::App& app, int argc, char** argv, const int& exit_code);
 
 // Each Add*Command registers a subcommand; its callback stores its exit code in *exit_code.

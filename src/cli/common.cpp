@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "base/checked_file.h"
 #include "base/data_dir.h"
@@ -15,6 +16,38 @@
 #include "io/scene_schema.h"
 
 namespace vtol::cli {
+namespace {
+
+// Gives every floating-point option of `app` and of its subcommands the FiniteNumber() check:
+// one check, which no option added later can miss. CLI11 names the type of every float, and
+// of a list or an optional of them, FLOAT. It goes first, before an option's own range, so
+// that every non-finite number gets the one message: CLI11 puts a transform in front of the
+// checks (this one changes nothing).
+void RefuseNonFiniteNumbers(CLI::App& app) {
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_type_name().rfind("FLOAT", 0) == 0) {
+      option->transform(FiniteNumber().non_modifying());
+    }
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    RefuseNonFiniteNumbers(*sub);
+  }
+}
+
+}  // namespace
+
+CLI::Validator FiniteNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        // Not a number at all: the option's conversion says so.
+        if (!CLI::detail::lexical_cast(text, value)) return {};
+        if (std::isfinite(value)) return {};
+        return fmt::format("{} is not a finite number (NaN and infinities are refused)",
+                           base::Excerpt(text));
+      },
+      "", "FINITE");
+}
 
 void SceneOverrides::AddTo(CLI::App* cmd, bool with_model) {
   cmd->add_option("--set", settings,
@@ -135,6 +168,7 @@ std::filesystem::path DefaultOutputDir(const std::string& prefix, const sim::Sce
 }
 
 int RunApp(CLI::App& app, int argc, char** argv, const int& exit_code) {
+  RefuseNonFiniteNumbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

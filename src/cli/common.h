@@ -80,6 +80,11 @@ std::filesystem::path DefaultOutputDir(const std::string& prefix, const sim::Sce
 // any touchdown was hard or a crash, else kExitOk.
 int ExitCodeOf(const std::vector<sim::RunStatus>& statuses);
 
+// The check of every floating-point option, which RunApp gives each of them: the value is a
+// finite number. NaN passes every range check (each comparison with it is false), and an
+// infinity or a NaN reaches arithmetic that does not expect it (a step count, a grid).
+CLI::Validator FiniteNumber();
+
 // Runs `body`, mapping InputError and base::OutputRefused to exit code 2 and other
 // exceptions to 1, with the message on stderr.
 int Guarded(const std::function<int()>& body);
