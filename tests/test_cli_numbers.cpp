@@ -1,5 +1,6 @@
 // Hostile numbers on the command line (issue 17): every floating-point option of every
-// command refuses NaN and infinities with exit code 2, naming the option, writing nothing.
+// command refuses NaN and infinities, and --jobs is 1 or more. Each refusal is exit code 2,
+// names the option and writes nothing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -84,6 +85,30 @@ TEST(CliNumbers, EveryFloatingPointOptionRefusesNanAndInfinities) {
   // trim and linearize: --kts, --fpm (trim --disk-area, linearize --at-x); render: --fps,
   // --start-x, --end-x. Fewer means the help's format changed, not that the options went.
   EXPECT_GE(tested, 18u);
+}
+
+TEST(CliNumbers, JobsMustBeOneOrMore) {
+  std::size_t tested = 0;
+  for (const std::string& command : Commands()) {
+    const auto options = OptionsOfType(command, "INT");
+    if (std::find(options.begin(), options.end(), "--jobs") == options.end()) continue;
+    for (const char* value : {"0", "-1", "100000"}) {
+      TempDir tmp;
+      const std::string args =
+          command + " " + ValidArguments(command, "--jobs", tmp.path()) + " --jobs=" + value;
+      const auto r = RunVtolsim(args, kTimeout);
+      EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;  // 0 and -1 meant one per core
+      EXPECT_NE(r.output.find("--jobs: "), std::string::npos) << args << "\n" << r.output;
+      EXPECT_NE(r.output.find("give 1 to 1024, or leave out --jobs for one per core"),
+                std::string::npos)
+          << r.output;
+      EXPECT_FALSE(fs::exists(tmp.path() / "out")) << args;
+    }
+    ++tested;
+  }
+  EXPECT_EQ(tested, 2u);  // table4, sweep
+  const auto one = RunVtolsim("table4 --jobs 1", kTimeout);
+  EXPECT_EQ(one.exit_code, 0) << one.output;
 }
 
 }  // namespace

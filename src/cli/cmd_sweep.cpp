@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 struct SweepOptions {
   std::string spec_path;
   std::string out_dir;
-  int jobs = 0;
+  JobsOption jobs;
   std::string shard;
   std::optional<std::uint64_t> case_index;
   std::uint64_t keep_worst = 0;
@@ -111,7 +111,7 @@ int Sweep(const SweepOptions& o) {
     if (done == so_far.cases) fmt::print(stderr, "\n");
   };
   const study::StudyCounts counts = study::RunStudy(model, study, shard.value_or(study::Shard{}),
-                                                    out.staging(), o.jobs, progress);
+                                                    out.staging(), o.jobs.count, progress);
   if (!shard) {
     study::WriteStudyResults(out.staging(), model, data_dir, study, record);
   }
@@ -143,8 +143,7 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--out", opts->out_dir,
                   "Output directory: new, empty, or written by vtolsim (default: runs/<spec "
                   "name>, runs/<spec name>-shard-K-of-N, runs/<spec name>-case-NNNN)");
-  cmd->add_option("--jobs,-j", opts->jobs, "Parallel runs (default: one per core)")
-      ->check(CLI::PositiveNumber);
+  opts->jobs.AddTo(cmd);
   cmd->add_option("--shard", opts->shard,
                   "Fly only every N-th case, from case K-1 on (K from 1 to N), into a shard "
                   "directory for `vtolsim merge`, e.g. --shard $SLURM_ARRAY_TASK_ID/8");

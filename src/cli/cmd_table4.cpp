@@ -25,7 +25,7 @@ struct Table4Options {
   std::string json_path;
   std::string scenes_dir;
   std::string plots_dir;
-  int jobs = 0;
+  JobsOption jobs;
   SceneOverrides overrides;
   DataOption data;
   OutputOptions output;
@@ -152,7 +152,7 @@ int Table4(const Table4Options& o) {
     s.sim.model = plant::PlantModel::kRigid;
     s.guidance.schedule = sim::SceneDef::Guidance::Schedule::kTable3;
   }
-  const std::vector<sim::RunResult> results = sim::RunScenes(model, scenes, o.jobs);
+  const std::vector<sim::RunResult> results = sim::RunScenes(model, scenes, o.jobs.count);
   std::string other_name;
   if (variant.front().sim.model != plant::PlantModel::kRigid) {
     other_name = io::ToString(variant.front().sim.model);
@@ -161,7 +161,7 @@ int Table4(const Table4Options& o) {
     other_name += other_name.empty() ? "synthesized" : ", synthesized";
   }
   std::vector<sim::RunResult> other;
-  if (!other_name.empty()) other = sim::RunScenes(model, variant, o.jobs);
+  if (!other_name.empty()) other = sim::RunScenes(model, variant, o.jobs.count);
   const auto* other_ptr = other.empty() ? nullptr : &other;
   PrintTable(scenes, results, other_ptr, other_name);
   if (scenes.front().sim.stop == sim::SceneDef::Sim::Stop::kTouchdown) {
@@ -202,7 +202,7 @@ void AddTable4Command(CLI::App& app, int* exit_code) {
       "table4", "Fly every run of TR-64 Table 4 and print the report's terminal errors and ours");
   cmd->add_option("--json", opts->json_path, "Also write the comparison as JSON to FILE");
   cmd->add_option("--scenes", opts->scenes_dir, "Scenes directory (default: <data>/scenes)");
-  cmd->add_option("--jobs,-j", opts->jobs, "Parallel runs (default: one per core)");
+  opts->jobs.AddTo(cmd);
   cmd->add_option("--plots", opts->plots_dir,
                   "Also draw a contact sheet of every run and a bar chart of the terminal errors "
                   "beside the report's into DIR (needs gnuplot)");

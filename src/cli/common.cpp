@@ -49,6 +49,21 @@ CLI::Validator FiniteNumber() {
       "", "FINITE");
 }
 
+void JobsOption::AddTo(CLI::App* cmd) {
+  cmd->add_option("--jobs,-j", count,
+                  fmt::format("Parallel runs, 1 to {} (default: one per core)", kMaxJobs))
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            long long n = 0;
+            if (!CLI::detail::lexical_cast(text, n)) return {};  // the conversion says so
+            if (n >= 1 && n <= kMaxJobs) return {};
+            return fmt::format(
+                "{} parallel runs: give 1 to {}, or leave out --jobs for one per core",
+                base::Excerpt(text), kMaxJobs);
+          },
+          "", "JOBS"));
+}
+
 void SceneOverrides::AddTo(CLI::App* cmd, bool with_model) {
   cmd->add_option("--set", settings,
                   "Override any scene key, KEY=VALUE with the scene file's dotted key: "

@@ -29,6 +29,13 @@ struct SceneOverrides {
   void ApplyTo(sim::SceneDef& scene) const;  // throws InputError on a bad value
 };
 
+// --jobs N, -j N: parallel runs, 1 to kMaxJobs; left out, one per core.
+struct JobsOption {
+  static constexpr int kMaxJobs = 1024;  // more is a typo: a study batches 4 cases a job
+  int count = 0;                         // 0: not given, one per core (sim/batch.h)
+  void AddTo(CLI::App* cmd);
+};
+
 // --data DIR: where tables/ (and scenes/) are found.
 struct DataOption {
   std::string dir;
