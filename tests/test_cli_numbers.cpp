@@ -1,6 +1,7 @@
 // Hostile numbers on the command line (issue 17): every floating-point option of every
-// command refuses NaN and infinities, and --jobs is 1 or more. Each refusal is exit code 2,
-// names the option and writes nothing.
+// command refuses NaN and infinities, --jobs is 1 or more, and the scene options are checked
+// as their scene keys (with the cap on log rows). Each refusal is exit code 2, names the
+// option and writes nothing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -109,6 +110,56 @@ TEST(CliNumbers, JobsMustBeOneOrMore) {
   EXPECT_EQ(tested, 2u);  // table4, sweep
   const auto one = RunVtolsim("table4 --jobs 1", kTimeout);
   EXPECT_EQ(one.exit_code, 0) << one.output;
+}
+
+// `run SCENE OPTION VALUE` and `run SCENE --set KEY=VALUE` end alike: the option is a setting
+// of the key, with the key's range and the scene's limits, and its refusal names the option.
+void ExpectCheckedAsTheKey(const std::string& option, const std::string& key,
+                           const std::string& value, const std::string& more = "") {
+  TempDir tmp;
+  const std::string scene = ScenePath("run10-nominal.toml") + " --no-plots " + more;
+  const auto by_option = RunVtolsim(
+      "run " + scene + " " + option + " " + value + " --out " + (tmp.path() / "a").string(),
+      kTimeout);
+  const auto by_set = RunVtolsim(
+      "run " + scene + " --set " + key + "=" + value + " --out " + (tmp.path() / "b").string(),
+      kTimeout);
+  EXPECT_EQ(by_option.exit_code, by_set.exit_code) << option << " " << value << "\n"
+                                                   << by_option.output << "\n"
+                                                   << by_set.output;
+  if (by_set.exit_code != 2) return;
+  // The same message after the origin each names: "--dt 0: 'sim.dt_s' ...".
+  const std::string set_origin = "--set " + key + "=" + value + ": ";
+  const auto at = by_set.output.find(set_origin);
+  ASSERT_NE(at, std::string::npos) << by_set.output;
+  const std::string reason = by_set.output.substr(at + set_origin.size());
+  EXPECT_NE(by_option.output.find(option + " "), std::string::npos) << by_option.output;
+  EXPECT_NE(by_option.output.find(reason), std::string::npos)
+      << "option: " << by_option.output << "\nsetting: " << by_set.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "a"));
+}
+
+TEST(CliNumbers, SceneOptionsAreCheckedAsTheirScenesKeys) {
+  // --dt 1e-6 was let through by the option's own range: 6e8 steps, about 18 GB of log.
+  ExpectCheckedAsTheKey("--dt", "sim.dt_s", "1e-06");
+  const auto r = RunVtolsim("run " + ScenePath("run10-nominal.toml") + " --no-plots --dt 1e-6");
+  EXPECT_NE(r.output.find("--dt 1e-06: 'sim.dt_s': max_time_s / dt_s = 6e+08 steps, more than "
+                          "the 4000000 a run may log: raise dt_s or lower max_time_s"),
+            std::string::npos)
+      << r.output;
+  ExpectCheckedAsTheKey("--dt", "sim.dt_s", "0");
+  ExpectCheckedAsTheKey("--dt", "sim.dt_s", "0.2");
+  // The key allows (0, 10]; the option once allowed [0.001, 10] only.
+  ExpectCheckedAsTheKey("--lag", "sim.lag_time_constant_s", "0.0005", "--model point-mass-lag");
+  ExpectCheckedAsTheKey("--lag", "sim.lag_time_constant_s", "0");
+  ExpectCheckedAsTheKey("--lag", "sim.lag_time_constant_s", "11");
+  // An option wins over a --set of its key, as the later of two settings would.
+  TempDir tmp;
+  const auto both =
+      RunVtolsim("run " + ScenePath("run10-nominal.toml") +
+                 " --no-plots --dt 0.1 --set sim.dt_s=1e-6 --out " + (tmp.path() / "o").string());
+  EXPECT_EQ(both.exit_code, 0) << both.output;
+  EXPECT_NE(ReadFile(tmp.path() / "o/scene.toml").find("dt_s = 0.1\n"), std::string::npos);
 }
 
 }  // namespace

@@ -148,8 +148,7 @@ void PrintAgainstTime(const std::vector<sim::RunResult>& results, const sim::Pla
 }
 
 int Compare(const CompareOptions& o) {
-  sim::SceneDef base = io::LoadScene(o.scene_path, o.overrides.settings);
-  o.overrides.ApplyTo(base);
+  const sim::SceneDef base = io::LoadSceneWith(o.scene_path, o.overrides.Settings());
   const fs::path data_dir = o.data.Resolve();
   const sim::SimModel model = io::LoadSceneModel(data_dir, base);
   const guidance::GuidanceModel guidance = sim::BuildGuidance(model, base);

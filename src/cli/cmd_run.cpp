@@ -97,8 +97,7 @@ void PrintResult(const sim::SceneDef& scene, const sim::RunResult& r) {
 }
 
 int Run(const RunOptions& o) {
-  sim::SceneDef scene = io::LoadScene(o.scene_path, o.overrides.settings);
-  o.overrides.ApplyTo(scene);
+  const sim::SceneDef scene = io::LoadSceneWith(o.scene_path, o.overrides.Settings());
   const fs::path data_dir = o.data.Resolve();
   const sim::SimModel model = io::LoadSceneModel(data_dir, scene);
   const io::Provenance provenance = io::MakeProvenance(model, data_dir, scene);

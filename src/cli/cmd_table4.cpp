@@ -129,10 +129,9 @@ nlohmann::json MakeJson(const std::vector<sim::SceneDef>& scenes,
 
 int Table4(const Table4Options& o) {
   const std::filesystem::path data = o.data.Resolve();
-  std::vector<sim::SceneDef> scenes = io::LoadReportScenes(
+  std::vector<sim::SceneDef> scenes = io::LoadReportScenesWith(
       o.scenes_dir.empty() ? data / "scenes" : std::filesystem::path(o.scenes_dir),
-      o.overrides.settings);
-  for (auto& s : scenes) o.overrides.ApplyTo(s);
+      o.overrides.Settings());
   const sim::SimModel model = io::LoadDefaultModel(data);
   // Every output is checked before flying. Without --json, the JSON goes with the plots.
   std::optional<base::OutputSet> plots;

@@ -18,6 +18,14 @@
 namespace vtol::cli {
 namespace {
 
+// The interval a numeric scene key must lie in, as the reader checks it: "(0, 0.1]".
+std::string KeyRange(std::string_view name) {
+  for (const io::SceneNumber& k : io::SceneNumbers()) {
+    if (k.Name() == name) return k.range.Text();
+  }
+  return "?";
+}
+
 // Gives every floating-point option of `app` and of its subcommands the FiniteNumber() check:
 // one check, which no option added later can miss. CLI11 names the type of every float, and
 // of a list or an optional of them, FLOAT. It goes first, before an option's own range, so
@@ -76,8 +84,11 @@ void SceneOverrides::AddTo(CLI::App* cmd, bool with_model) {
                     "(eqs. 1-3, velocity = command) or 'point-mass-lag'")
         ->check(CLI::IsMember({"rigid", "point-mass", "point-mass-lag"}));
   }
-  cmd->add_option("--lag", lag_s, "Time constant of the point-mass-lag model [s] (default 1)")
-      ->check(CLI::Range(1e-3, 10.0));
+  // --lag and --dt are checked as the scene's keys, by the reader (Settings()).
+  cmd->add_option("--lag", lag_s,
+                  fmt::format("Time constant of the point-mass-lag model [s], in {} (default 1; "
+                              "sets sim.lag_time_constant_s)",
+                              KeyRange("sim.lag_time_constant_s")));
   cmd->add_option("--trim-velocity", trim_velocity,
                   "Velocity resolved into U_o, W_o (eqs. 24-25): 'inertial' (the report's "
                   "literal reading, default) or 'air' (wind counted once)")
@@ -90,27 +101,30 @@ void SceneOverrides::AddTo(CLI::App* cmd, bool with_model) {
                   "Where the run ends: 'start-flare' (x = stop_x_m) or 'touchdown' (landed, at "
                   "rest)")
       ->check(CLI::IsMember({"start-flare", "touchdown"}));
-  cmd->add_option("--dt", dt_s, "Override the scene's fixed step [s], 0 < dt <= 0.1")
-      ->check(CLI::Range(1e-6, 0.1));
+  cmd->add_option("--dt", dt_s,
+                  fmt::format("Override the scene's fixed step [s], in {}, and sim.max_time_s / "
+                              "dt at most {:.0f} steps (sets sim.dt_s)",
+                              KeyRange("sim.dt_s"), sim::kMaxLogRows));
 }
 
-void SceneOverrides::ApplyTo(sim::SceneDef& scene) const {
-  if (!trim_velocity.empty()) scene.aero.trim_velocity = io::ParseTrimVelocity(trim_velocity);
-  if (!model.empty()) scene.sim.model = io::ParsePlantModel(model);
-  if (lag_s) scene.sim.lag_time_constant_s = *lag_s;
-  if (dt_s) scene.sim.dt_s = *dt_s;
-  using Guidance = sim::SceneDef::Guidance;
-  if (!schedule.empty()) {
-    scene.guidance.schedule =
-        schedule == "table3" ? Guidance::Schedule::kTable3 : Guidance::Schedule::kSynthesized;
-  }
-  if (!stop.empty()) {
-    scene.sim.stop = stop == "touchdown" ? sim::SceneDef::Sim::Stop::kTouchdown
-                                         : sim::SceneDef::Sim::Stop::kStartFlare;
-  }
-  // The scene file was valid; with the overrides it must still be (e.g. --dt against its
-  // max_time_s).
-  io::ValidateScene(scene, scene.name + " with the command-line overrides");
+std::vector<io::SceneSetting> SceneOverrides::Settings() const {
+  std::vector<io::SceneSetting> out = io::SetOptions(settings);
+  const auto add = [&](const char* option, const char* key, const std::string& value) {
+    if (value.empty()) return;
+    out.push_back(
+        {fmt::format("{}={}", key, value), fmt::format("{} {}", option, base::Excerpt(value))});
+  };
+  // The shortest text that reads back as the same double, which TOML reads as a number.
+  const auto number = [](const std::optional<double>& v) {
+    return v ? fmt::format("{}", *v) : std::string();
+  };
+  add("--trim-velocity", "aero.trim_velocity", trim_velocity);
+  add("--model", "sim.model", model);
+  add("--lag", "sim.lag_time_constant_s", number(lag_s));
+  add("--dt", "sim.dt_s", number(dt_s));
+  add("--schedule", "guidance.schedule", schedule);
+  add("--stop", "sim.stop", stop);
+  return out;
 }
 
 void DataOption::AddTo(CLI::App* cmd) {

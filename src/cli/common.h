@@ -9,24 +9,30 @@
 #include <vector>
 
 #include "base/output_set.h"
+#include "io/scene_file.h"
 #include "sim/model.h"
 #include "sim/run.h"
 #include "sim/scene.h"
 
 namespace vtol::cli {
 
-// Overrides of a scene's settings from the command line.
+// Overrides of a scene's settings from the command line. Each is a setting of the scene
+// file's key, read with the file (io::LoadSceneWith's settings): one check for a key however it
+// is given, its range and the limits of the scene as a whole (sim::kMaxLogRows) included, and
+// a refusal names the option.
 struct SceneOverrides {
-  std::vector<std::string> settings;  // --set KEY=VALUE, applied as the scene is read
-  std::string trim_velocity;          // "", "inertial" or "air"
-  std::string model;                  // "", "rigid", "point-mass" or "point-mass-lag"
-  std::optional<double> lag_s;
-  std::optional<double> dt_s;
-  std::string schedule;  // "", "table3" or "synthesized"
-  std::string stop;      // "", "start-flare" or "touchdown"
+  std::vector<std::string> settings;  // --set KEY=VALUE
+  std::string trim_velocity;          // aero.trim_velocity: "", "inertial" or "air"
+  std::string model;                  // sim.model: "", "rigid", "point-mass" or "point-mass-lag"
+  std::optional<double> lag_s;        // sim.lag_time_constant_s
+  std::optional<double> dt_s;         // sim.dt_s
+  std::string schedule;               // guidance.schedule: "", "table3" or "synthesized"
+  std::string stop;                   // sim.stop: "", "start-flare" or "touchdown"
   // with_model: also offer --model (commands that fly every model leave it out).
   void AddTo(CLI::App* cmd, bool with_model = true);
-  void ApplyTo(sim::SceneDef& scene) const;  // throws InputError on a bad value
+  // The --set settings, then the options' own: an option wins over a --set of its key, as
+  // a later --set wins over an earlier one.
+  std::vector<io::SceneSetting> Settings() const;
 };
 
 // --jobs N, -j N: parallel runs, 1 to kMaxJobs; left out, one per core.

@@ -23,11 +23,9 @@ namespace {
 // "aero.trim_velocity=air") into the parsed file, as if it had said so, so that the reader
 // checks them as it checks the file's own keys. A VALUE that is not a TOML value is a
 // string.
-SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& settings) {
+SettingOrigins ApplySettings(toml::table& root, const std::vector<SceneSetting>& settings) {
   SettingOrigins origins;
-  for (const std::string& setting : settings) {
-    // Quoted in every message about it: an excerpt, for a setting may be long.
-    const std::string origin = fmt::format("--set {}", base::Excerpt(setting));
+  for (const auto& [setting, origin] : settings) {
     const auto eq = setting.find('=');
     if (eq == std::string::npos || eq == 0) {
       throw InputError(origin + ": expected KEY=VALUE, e.g. initial.mass_factor=1.1");
@@ -463,8 +461,8 @@ const char* ToString(sim::TurbulenceIntensity i) {
   return "?";
 }
 
-sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin,
-                         const std::vector<std::string>& settings) {
+sim::SceneDef ParseSceneWith(std::string_view toml_text, const std::filesystem::path& origin,
+                             const std::vector<SceneSetting>& settings) {
   toml::table root;
   try {
     root = toml::parse(toml_text, origin.string());
@@ -476,9 +474,26 @@ sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path
   return ReadScene(root, origin, nullptr, &origins);
 }
 
+sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin,
+                         const std::vector<std::string>& settings) {
+  return ParseSceneWith(toml_text, origin, SetOptions(settings));
+}
+
+sim::SceneDef LoadSceneWith(const std::filesystem::path& path,
+                            const std::vector<SceneSetting>& settings) {
+  return ParseSceneWith(base::ReadWholeFile(path, "scene file"), path, settings);
+}
+
 sim::SceneDef LoadScene(const std::filesystem::path& path,
                         const std::vector<std::string>& settings) {
-  return ParseScene(base::ReadWholeFile(path, "scene file"), path, settings);
+  return LoadSceneWith(path, SetOptions(settings));
+}
+
+std::vector<SceneSetting> SetOptions(const std::vector<std::string>& settings) {
+  std::vector<SceneSetting> out;
+  for (const std::string& s : settings)
+    out.push_back({s, fmt::format("--set {}", base::Excerpt(s))});
+  return out;
 }
 
 }  // namespace vtol::io
@@ -487,11 +502,16 @@ namespace vtol::io {
 
 std::vector<sim::SceneDef> LoadReportScenes(const std::filesystem::path& dir,
                                             const std::vector<std::string>& settings) {
+  return LoadReportScenesWith(dir, SetOptions(settings));
+}
+
+std::vector<sim::SceneDef> LoadReportScenesWith(const std::filesystem::path& dir,
+                                                const std::vector<SceneSetting>& settings) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir, 0, "not a scenes directory");
   std::vector<sim::SceneDef> scenes;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".toml") continue;
-    sim::SceneDef scene = LoadScene(entry.path(), settings);
+    sim::SceneDef scene = LoadSceneWith(entry.path(), settings);
     if (scene.report_run > 0 && scene.expect) scenes.push_back(std::move(scene));
   }
   if (scenes.empty()) throw InputError(dir, 0, "no scene with a 'run' number and [expect]");

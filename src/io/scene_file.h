@@ -32,10 +32,23 @@
 
 namespace vtol::io {
 
+// A "KEY=VALUE" override with the file's dotted key, and what a message calls it: the
+// option that gave it ("--set initial.mass_factor=1.1", "--dt 0.001").
+struct SceneSetting {
+  std::string key_value;
+  std::string origin;
+};
+// Each --set KEY=VALUE as a setting of that origin.
+std::vector<SceneSetting> SetOptions(const std::vector<std::string>& settings);
+
 // `settings` are "KEY=VALUE" overrides with the file's dotted keys (--set), applied as if
-// the file had them and checked as its own keys are; an error names the setting.
+// the file had them and checked as its own keys are; an error names the setting. A later
+// setting of a key wins over an earlier one.
 sim::SceneDef LoadScene(const std::filesystem::path& path,
                         const std::vector<std::string>& settings = {});
+// The same with settings of other origins (SetOptions for --set).
+sim::SceneDef LoadSceneWith(const std::filesystem::path& path,
+                            const std::vector<SceneSetting>& settings);
 
 // A numeric key as the reader checks it: its default (none for the optional Table 2
 // overrides) and the interval it must lie in.
@@ -53,10 +66,14 @@ std::vector<SceneKey> SceneKeys();
 // ordered by run number. Throws InputError if there is none or one is bad.
 std::vector<sim::SceneDef> LoadReportScenes(const std::filesystem::path& dir,
                                             const std::vector<std::string>& settings = {});
+std::vector<sim::SceneDef> LoadReportScenesWith(const std::filesystem::path& dir,
+                                                const std::vector<SceneSetting>& settings);
 
 // The same, from text (for tests and for --set style overrides); `origin` names it in errors.
 sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin,
                          const std::vector<std::string>& settings = {});
+sim::SceneDef ParseSceneWith(std::string_view toml_text, const std::filesystem::path& origin,
+                             const std::vector<SceneSetting>& settings);
 
 // "inertial" | "air"; throws InputError otherwise.
 aero::TrimVelocity ParseTrimVelocity(std::string_view text);
