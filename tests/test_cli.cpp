@@ -80,6 +80,22 @@ TEST(Cli, EverySubcommandHasHelp) {
   }
 }
 
+TEST(Cli, AnUnknownCommandIsNamedAsSuch) {
+  // It was "A subcommand is required", which the command line had given.
+  for (const char* args : {"nosuchcommand", "rnu scenes/run10-nominal.toml"}) {
+    const auto r = RunVtolsim(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    const std::string word = std::string(args).substr(0, std::string(args).find(' '));
+    EXPECT_NE(r.output.find("'" + word + "' is not a vtolsim command (the commands: run, table4,"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("Run vtolsim --help"), std::string::npos) << r.output;
+  }
+  const auto none = RunVtolsim("");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.output.find("A subcommand is required"), std::string::npos) << none.output;
+}
+
 TEST(Cli, GainsPrintsTable3BesideTheSynthesisAndWritesJson) {
   TempDir tmp;
   const auto r = RunVtolsim("gains --at -3200,-1000 --json " + (tmp.path() / "g.json").string());

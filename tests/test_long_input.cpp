@@ -113,6 +113,7 @@ TEST(LongInput, CommandLineArgumentsAreQuotedAsExcerpts) {
                      "not \"kkkk", out);
   ExpectShortRefusal(run + " \"$(cat " + arg.string() + ")\"", "was not expected: kkkk", out);
   ExpectShortRefusal(run + " --dt \"$(cat " + arg.string() + ")\"", "--dt", out);
+  ExpectShortRefusal("\"$(cat " + arg.string() + ")\"", "is not a vtolsim command", out);
   const std::string sweep =
       "sweep " + (DataDir() / "studies/mc1000.toml").string() + " --no-plots --out " + out.string();
   ExpectShortRefusal(sweep + " --shard \"$(cat " + arg.string() + ")\"", "--shard 'kkkk", out);

@@ -42,6 +42,25 @@ void RefuseNonFiniteNumbers(CLI::App& app) {
   }
 }
 
+// The message of a command line that does not parse. A first word that is no command is
+// said to be one (CLI11 says "A subcommand is required"); CLI11's own messages quote the
+// arguments, which may be megabytes long, so they are cut to an excerpt.
+std::string ParseErrorMessage(CLI::App& app, const CLI::ParseError& e) {
+  const std::vector<std::string> rest = app.remaining();
+  if (app.get_subcommands().empty() && !rest.empty() && !rest.front().empty() &&
+      rest.front().front() != '-') {
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      names += fmt::format("{}{}", names.empty() ? "" : ", ", sub->get_name());
+    }
+    return fmt::format(
+        "vtolsim: error: {} is not a vtolsim command (the commands: {})\nRun vtolsim --help for "
+        "what each does.",
+        base::QuotedExcerpt(rest.front()), names);
+  }
+  return fmt::format("{}\nRun with --help for more information.", base::Excerpt(e.what(), 300));
+}
+
 }  // namespace
 
 CLI::Validator FiniteNumber() {
@@ -203,8 +222,7 @@ int RunApp(CLI::App& app, int argc, char** argv, const int& exit_code) {
   } catch (const CLI::ParseError& e) {
     // --help and --version end parsing as CLI11 "errors" of exit code 0.
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
-    // CLI11's messages quote the arguments, which may be megabytes long.
-    fmt::print(stderr, "{}\nRun with --help for more information.\n", base::Excerpt(e.what(), 300));
+    fmt::print(stderr, "{}\n", ParseErrorMessage(app, e));
     return kExitBadInput;
   }
   // A failure caused by a signal's cleanup (a write into a removed temporary) must not end
