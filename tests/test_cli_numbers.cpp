@@ -1,7 +1,7 @@
 // Hostile numbers on the command line (issue 17): every floating-point option of every
-// command refuses NaN and infinities, --jobs is 1 or more, and the scene options are checked
-// as their scene keys (with the cap on log rows). Each refusal is exit code 2, names the
-// option and writes nothing.
+// command refuses NaN and infinities, --jobs is 1 or more, the scene options are checked as
+// their scene keys (with the cap on log rows), and render --samples accepts what its help says.
+// Each refusal is exit code 2, names the option and writes nothing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -160,6 +160,29 @@ TEST(CliNumbers, SceneOptionsAreCheckedAsTheirScenesKeys) {
                  " --no-plots --dt 0.1 --set sim.dt_s=1e-6 --out " + (tmp.path() / "o").string());
   EXPECT_EQ(both.exit_code, 0) << both.output;
   EXPECT_NE(ReadFile(tmp.path() / "o/scene.toml").find("dt_s = 0.1\n"), std::string::npos);
+}
+
+TEST(CliNumbers, RenderSamplesAcceptWhatTheHelpSays) {
+  const auto help = RunVtolsim("render --help");
+  if (help.exit_code != 0) GTEST_SKIP() << "built without the renderer";
+  // OSMesa's llvmpipe draws at most 4 samples; the help once offered up to 16.
+  EXPECT_NE(help.output.find("--samples INT:INT in [1 - 4]"), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("Samples per pixel, 1 to 4"), std::string::npos) << help.output;
+  TempDir tmp;
+  const std::string render = "render " + (tmp.path() / "no-such-run").string() + " --frames " +
+                             (tmp.path() / "out").string() + " --samples ";
+  for (const char* refused : {"0", "5", "16"}) {
+    const auto r = RunVtolsim(render + refused, kTimeout);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("--samples: Value " + std::string(refused) + " not in range 1 to 4"),
+              std::string::npos)
+        << r.output;
+  }
+  // An accepted count gets as far as the log, which is missing.
+  const auto four = RunVtolsim(render + "4", kTimeout);
+  EXPECT_EQ(four.exit_code, 2) << four.output;
+  EXPECT_NE(four.output.find("no-such-run"), std::string::npos) << four.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "out"));
 }
 
 }  // namespace

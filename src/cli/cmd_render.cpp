@@ -102,10 +102,13 @@ void AddRenderCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--assets", v.asset_dir, "Directory holding helicopter.glb and airfield.glb");
   cmd->add_option("--ffmpeg", v.ffmpeg, "ffmpeg program (name on PATH or path)")
       ->capture_default_str();
+  // OSMesa's llvmpipe offers GL_MAX_SAMPLES = 4 and rounds 2 and 3 up to 4 (the same frames,
+  // measured): the renderer refuses more only after the log is read, so this says it first.
   cmd->add_option("--samples", v.samples,
-                  "MSAA samples per pixel (1: edges smoothed by FXAA instead; 4: MSAA, ~2x slower)")
+                  "Samples per pixel, 1 to 4: 1 smooths the edges by FXAA instead (default); 2 "
+                  "to 4 are MSAA, which OSMesa draws with 4 samples, ~2x slower")
       ->capture_default_str()
-      ->check(CLI::Range(1, 16));
+      ->check(CLI::Range(1, 4));
   cmd->add_option("--threads", v.render_threads, "Renderers drawing alternate frames")
       ->capture_default_str()
       ->check(CLI::Range(1, 16));
