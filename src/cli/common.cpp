@@ -3,9 +3,11 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "base/checked_file.h"
 #include "base/data_dir.h"
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "base/output_errors.h"
 #include "base/temporaries.h"
@@ -14,6 +16,80 @@
 #include "io/scene_schema.h"
 
 namespace vtol::cli {
+namespace {
+
+// The interval a numeric scene key must lie in, as the reader checks it: "(0, 0.1]".
+std::string KeyRange(std::string_view name) {
+  for (const io::SceneNumber& k : io::SceneNumbers()) {
+    if (k.Name() == name) return k.range.Text();
+  }
+  return "?";
+}
+
+// Gives every floating-point option of `app` and of its subcommands the FiniteNumber() check:
+// one check, which no option added later can miss. CLI11 names the type of every float, and
+// of a list or an optional of them, FLOAT. It goes first, before an option's own range, so
+// that every non-finite number gets the one message: CLI11 puts a transform in front of the
+// checks (this one changes nothing).
+void RefuseNonFiniteNumbers(CLI::App& app) {
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_type_name().rfind("FLOAT", 0) == 0) {
+      option->transform(FiniteNumber().non_modifying());
+    }
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    RefuseNonFiniteNumbers(*sub);
+  }
+}
+
+// The message of a command line that does not parse. A first word that is no command is
+// said to be one (CLI11 says "A subcommand is required"); CLI11's own messages quote the
+// arguments, which may be megabytes long, so they are cut to an excerpt.
+std::string ParseErrorMessage(CLI::App& app, const CLI::ParseError& e) {
+  const std::vector<std::string> rest = app.remaining();
+  if (app.get_subcommands().empty() && !rest.empty() && !rest.front().empty() &&
+      rest.front().front() != '-') {
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      names += fmt::format("{}{}", names.empty() ? "" : ", ", sub->get_name());
+    }
+    return fmt::format(
+        "vtolsim: error: {} is not a vtolsim command (the commands: {})\nRun vtolsim --help for "
+        "what each does.",
+        base::QuotedExcerpt(rest.front()), names);
+  }
+  return fmt::format("{}\nRun with --help for more information.", base::Excerpt(e.what(), 300));
+}
+
+}  // namespace
+
+CLI::Validator FiniteNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        // Not a number at all: the option's conversion says so.
+        if (!CLI::detail::lexical_cast(text, value)) return {};
+        if (std::isfinite(value)) return {};
+        return fmt::format("{} is not a finite number (NaN and infinities are refused)",
+                           base::Excerpt(text));
+      },
+      "", "FINITE");
+}
+
+void JobsOption::AddTo(CLI::App* cmd) {
+  cmd->add_option("--jobs,-j", count,
+                  fmt::format("Parallel runs, 1 to {} (default: one per core)", kMaxJobs))
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            long long n = 0;
+            if (!CLI::detail::lexical_cast(text, n)) return {};  // the conversion says so
+            if (n >= 1 && n <= kMaxJobs) return {};
+            return fmt::format(
+                "{} parallel runs: give 1 to {}, or leave out --jobs for one per core",
+                base::Excerpt(text), kMaxJobs);
+          },
+          "", "JOBS"));
+}
 
 void SceneOverrides::AddTo(CLI::App* cmd, bool with_model) {
   cmd->add_option("--set", settings,
@@ -27,8 +103,11 @@ void SceneOverrides::AddTo(CLI::App* cmd, bool with_model) {
                     "(eqs. 1-3, velocity = command) or 'point-mass-lag'")
         ->check(CLI::IsMember({"rigid", "point-mass", "point-mass-lag"}));
   }
-  cmd->add_option("--lag", lag_s, "Time constant of the point-mass-lag model [s] (default 1)")
-      ->check(CLI::Range(1e-3, 10.0));
+  // --lag and --dt are checked as the scene's keys, by the reader (Settings()).
+  cmd->add_option("--lag", lag_s,
+                  fmt::format("Time constant of the point-mass-lag model [s], in {} (default 1; "
+                              "sets sim.lag_time_constant_s)",
+                              KeyRange("sim.lag_time_constant_s")));
   cmd->add_option("--trim-velocity", trim_velocity,
                   "Velocity resolved into U_o, W_o (eqs. 24-25): 'inertial' (the report's "
                   "literal reading, default) or 'air' (wind counted once)")
@@ -41,27 +120,30 @@ void SceneOverrides::AddTo(CLI::App* cmd, bool with_model) {
                   "Where the run ends: 'start-flare' (x = stop_x_m) or 'touchdown' (landed, at "
                   "rest)")
       ->check(CLI::IsMember({"start-flare", "touchdown"}));
-  cmd->add_option("--dt", dt_s, "Override the scene's fixed step [s], 0 < dt <= 0.1")
-      ->check(CLI::Range(1e-6, 0.1));
+  cmd->add_option("--dt", dt_s,
+                  fmt::format("Override the scene's fixed step [s], in {}, and sim.max_time_s / "
+                              "dt at most {:.0f} steps (sets sim.dt_s)",
+                              KeyRange("sim.dt_s"), sim::kMaxLogRows));
 }
 
-void SceneOverrides::ApplyTo(sim::SceneDef& scene) const {
-  if (!trim_velocity.empty()) scene.aero.trim_velocity = io::ParseTrimVelocity(trim_velocity);
-  if (!model.empty()) scene.sim.model = io::ParsePlantModel(model);
-  if (lag_s) scene.sim.lag_time_constant_s = *lag_s;
-  if (dt_s) scene.sim.dt_s = *dt_s;
-  using Guidance = sim::SceneDef::Guidance;
-  if (!schedule.empty()) {
-    scene.guidance.schedule =
-        schedule == "table3" ? Guidance::Schedule::kTable3 : Guidance::Schedule::kSynthesized;
-  }
-  if (!stop.empty()) {
-    scene.sim.stop = stop == "touchdown" ? sim::SceneDef::Sim::Stop::kTouchdown
-                                         : sim::SceneDef::Sim::Stop::kStartFlare;
-  }
-  // The scene file was valid; with the overrides it must still be (e.g. --dt against its
-  // max_time_s).
-  io::ValidateScene(scene, scene.name + " with the command-line overrides");
+std::vector<io::SceneSetting> SceneOverrides::Settings() const {
+  std::vector<io::SceneSetting> out = io::SetOptions(settings);
+  const auto add = [&](const char* option, const char* key, const std::string& value) {
+    if (value.empty()) return;
+    out.push_back(
+        {fmt::format("{}={}", key, value), fmt::format("{} {}", option, base::Excerpt(value))});
+  };
+  // The shortest text that reads back as the same double, which TOML reads as a number.
+  const auto number = [](const std::optional<double>& v) {
+    return v ? fmt::format("{}", *v) : std::string();
+  };
+  add("--trim-velocity", "aero.trim_velocity", trim_velocity);
+  add("--model", "sim.model", model);
+  add("--lag", "sim.lag_time_constant_s", number(lag_s));
+  add("--dt", "sim.dt_s", number(dt_s));
+  add("--schedule", "guidance.schedule", schedule);
+  add("--stop", "sim.stop", stop);
+  return out;
 }
 
 void DataOption::AddTo(CLI::App* cmd) {
@@ -124,20 +206,24 @@ std::filesystem::path DefaultOutputDir(const std::string& prefix, const sim::Sce
   if (n.empty() || n.size() > 200 || n.front() == '.' || n.front() == '-' ||
       n.find('/') != std::string::npos || control) {
     throw InputError(scene_file, 0,
-                     "name = \"" + n + "\" cannot name the default output directory " + prefix +
-                         "<name>: a name is a label, used as a directory only when it is one "
-                         "safe path component (no '/', not empty, not starting with '.' or "
-                         "'-'); give --out DIR, or another name");
+                     fmt::format("name = \"{}\" cannot name the default output directory "
+                                 "{}<name>: a name is a label, used as a directory only when it "
+                                 "is one safe path component (no '/', not empty, not starting "
+                                 "with '.' or '-'); give --out DIR, or another name",
+                                 base::Excerpt(n), prefix));
   }
   return prefix + n;
 }
 
 int RunApp(CLI::App& app, int argc, char** argv, const int& exit_code) {
+  RefuseNonFiniteNumbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    // --help and --version end parsing as CLI11 "errors" of exit code 0.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    fmt::print(stderr, "{}\n", ParseErrorMessage(app, e));
+    return kExitBadInput;
   }
   // A failure caused by a signal's cleanup (a write into a removed temporary) must not end
   // the process with its own exit code: wait for the cleanup, which ends it by the signal.

@@ -9,24 +9,37 @@
 #include <vector>
 
 #include "base/output_set.h"
+#include "io/scene_file.h"
 #include "sim/model.h"
 #include "sim/run.h"
 #include "sim/scene.h"
 
 namespace vtol::cli {
 
-// Overrides of a scene's settings from the command line.
+// Overrides of a scene's settings from the command line. Each is a setting of the scene
+// file's key, read with the file (io::LoadSceneWith's settings): one check for a key however it
+// is given, its range and the limits of the scene as a whole (sim::kMaxLogRows) included, and
+// a refusal names the option.
 struct SceneOverrides {
-  std::vector<std::string> settings;  // --set KEY=VALUE, applied as the scene is read
-  std::string trim_velocity;          // "", "inertial" or "air"
-  std::string model;                  // "", "rigid", "point-mass" or "point-mass-lag"
-  std::optional<double> lag_s;
-  std::optional<double> dt_s;
-  std::string schedule;  // "", "table3" or "synthesized"
-  std::string stop;      // "", "start-flare" or "touchdown"
+  std::vector<std::string> settings;  // --set KEY=VALUE
+  std::string trim_velocity;          // aero.trim_velocity: "", "inertial" or "air"
+  std::string model;                  // sim.model: "", "rigid", "point-mass" or "point-mass-lag"
+  std::optional<double> lag_s;        // sim.lag_time_constant_s
+  std::optional<double> dt_s;         // sim.dt_s
+  std::string schedule;               // guidance.schedule: "", "table3" or "synthesized"
+  std::string stop;                   // sim.stop: "", "start-flare" or "touchdown"
   // with_model: also offer --model (commands that fly every model leave it out).
   void AddTo(CLI::App* cmd, bool with_model = true);
-  void ApplyTo(sim::SceneDef& scene) const;  // throws InputError on a bad value
+  // The --set settings, then the options' own: an option wins over a --set of its key, as
+  // a later --set wins over an earlier one.
+  std::vector<io::SceneSetting> Settings() const;
+};
+
+// --jobs N, -j N: parallel runs, 1 to kMaxJobs; left out, one per core.
+struct JobsOption {
+  static constexpr int kMaxJobs = 1024;  // more is a typo: a study batches 4 cases a job
+  int count = 0;                         // 0: not given, one per core (sim/batch.h)
+  void AddTo(CLI::App* cmd);
 };
 
 // --data DIR: where tables/ (and scenes/) are found.
@@ -79,6 +92,11 @@ std::filesystem::path DefaultOutputDir(const std::string& prefix, const sim::Sce
 // The exit code of runs that ended so: kExitFailure if any failed, else kExitNotLanded if
 // any touchdown was hard or a crash, else kExitOk.
 int ExitCodeOf(const std::vector<sim::RunStatus>& statuses);
+
+// The check of every floating-point option, which RunApp gives each of them: the value is a
+// finite number. NaN passes every range check (each comparison with it is false), and an
+// infinity or a NaN reaches arithmetic that does not expect it (a step count, a grid).
+CLI::Validator FiniteNumber();
 
 // Runs `body`, mapping InputError and base::OutputRefused to exit code 2 and other
 // exceptions to 1, with the message on stderr.

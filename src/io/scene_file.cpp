@@ -9,6 +9,7 @@
 #include <set>
 
 #include "base/checked_file.h"
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "guidance/nominal_trajectory.h"
 #include "io/scene_schema.h"
@@ -23,10 +24,9 @@ namespace {
 // "aero.trim_velocity=air") into the parsed file, as if it had said so, so that the reader
 // checks them as it checks the file's own keys. A VALUE that is not a TOML value is a
 // string.
-SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& settings) {
+SettingOrigins ApplySettings(toml::table& root, const std::vector<SceneSetting>& settings) {
   SettingOrigins origins;
-  for (const std::string& setting : settings) {
-    const std::string origin = "--set " + setting;
+  for (const auto& [setting, origin] : settings) {
     const auto eq = setting.find('=');
     if (eq == std::string::npos || eq == 0) {
       throw InputError(origin + ": expected KEY=VALUE, e.g. initial.mass_factor=1.1");
@@ -46,7 +46,8 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& 
       try {
         value = toml::parse("v = " + quoted + "\"", origin);
       } catch (const toml::parse_error& e) {
-        throw InputError(origin + ": not a value: " + std::string(e.description()));
+        throw InputError(
+            fmt::format("{}: not a value: {}", origin, base::Excerpt(e.description(), 200)));
       }
     }
     toml::table* table = &root;
@@ -57,9 +58,9 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& 
       if (!root.contains("gust")) root.insert("gust", toml::array{});
       toml::array* gusts = root.get("gust")->as_array();
       if (!gusts || n > gusts->size() + 1) {
-        throw InputError(origin + fmt::format(": the scene has {} gusts: '{}' may name gust 1 "
+        throw InputError(origin + fmt::format(": the scene has {} gusts: {} may name gust 1 "
                                               "to {}",
-                                              gusts ? gusts->size() : 0, key,
+                                              gusts ? gusts->size() : 0, base::QuotedExcerpt(key),
                                               gusts ? gusts->size() + 1 : 1));
       }
       if (n == gusts->size() + 1) gusts->push_back(toml::table{});
@@ -82,7 +83,8 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<std::string>& 
       }
       leaf = key.substr(from);
       if (!table || leaf.empty()) {
-        throw InputError(origin + ": '" + key + "' is not a scene key (see vtolsim scene-keys)");
+        throw InputError(fmt::format("{}: {} is not a scene key (see vtolsim scene-keys)", origin,
+                                     base::QuotedExcerpt(key)));
       }
     }
     table->insert_or_assign(leaf, *value.get("v"));
@@ -378,8 +380,8 @@ std::vector<SceneKey> SceneKeys() {
 aero::TrimVelocity ParseTrimVelocity(std::string_view text) {
   if (text == "inertial") return aero::TrimVelocity::kInertial;
   if (text == "air") return aero::TrimVelocity::kAir;
-  throw InputError("trim velocity must be \"inertial\" or \"air\", not \"" + std::string(text) +
-                   "\"");
+  throw InputError(fmt::format("trim velocity must be \"inertial\" or \"air\", not \"{}\"",
+                               base::Excerpt(text)));
 }
 
 const char* ToString(aero::TrimVelocity v) {
@@ -402,8 +404,9 @@ plant::PlantModel ParsePlantModel(std::string_view text) {
   if (text == "rigid") return plant::PlantModel::kRigid;
   if (text == "point-mass") return plant::PlantModel::kPointMass;
   if (text == "point-mass-lag") return plant::PlantModel::kPointMassLag;
-  throw InputError("model must be \"rigid\", \"point-mass\" or \"point-mass-lag\", not \"" +
-                   std::string(text) + "\"");
+  throw InputError(
+      fmt::format("model must be \"rigid\", \"point-mass\" or \"point-mass-lag\", not \"{}\"",
+                  base::Excerpt(text)));
 }
 
 const char* ToString(plant::PlantModel m) {
@@ -422,8 +425,9 @@ sim::TurbulenceDef::Model ParseTurbulenceModel(std::string_view text) {
   if (text == "off") return sim::TurbulenceDef::Model::kOff;
   if (text == "dryden") return sim::TurbulenceDef::Model::kDryden;
   if (text == "von-karman") return sim::TurbulenceDef::Model::kVonKarman;
-  throw InputError("turbulence model must be \"off\", \"dryden\" or \"von-karman\", not \"" +
-                   std::string(text) + "\"");
+  throw InputError(
+      fmt::format("turbulence model must be \"off\", \"dryden\" or \"von-karman\", not \"{}\"",
+                  base::Excerpt(text)));
 }
 
 const char* ToString(sim::TurbulenceDef::Model m) {
@@ -442,8 +446,9 @@ sim::TurbulenceIntensity ParseTurbulenceIntensity(std::string_view text) {
   if (text == "light") return sim::TurbulenceIntensity::kLight;
   if (text == "moderate") return sim::TurbulenceIntensity::kModerate;
   if (text == "severe") return sim::TurbulenceIntensity::kSevere;
-  throw InputError("turbulence intensity must be \"light\", \"moderate\" or \"severe\", not \"" +
-                   std::string(text) + "\"");
+  throw InputError(
+      fmt::format("turbulence intensity must be \"light\", \"moderate\" or \"severe\", not \"{}\"",
+                  base::Excerpt(text)));
 }
 
 const char* ToString(sim::TurbulenceIntensity i) {
@@ -458,16 +463,33 @@ const char* ToString(sim::TurbulenceIntensity i) {
   return "?";
 }
 
-sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin,
-                         const std::vector<std::string>& settings) {
+sim::SceneDef ParseSceneWith(std::string_view toml_text, const std::filesystem::path& origin,
+                             const std::vector<SceneSetting>& settings) {
   toml::table root = ParseTomlText(toml_text, origin);
   const SettingOrigins origins = ApplySettings(root, settings);
   return ReadScene(root, origin, nullptr, &origins);
 }
 
+sim::SceneDef ParseScene(std::string_view toml_text, const std::filesystem::path& origin,
+                         const std::vector<std::string>& settings) {
+  return ParseSceneWith(toml_text, origin, SetOptions(settings));
+}
+
+sim::SceneDef LoadSceneWith(const std::filesystem::path& path,
+                            const std::vector<SceneSetting>& settings) {
+  return ParseSceneWith(base::ReadWholeFile(path, "scene file"), path, settings);
+}
+
 sim::SceneDef LoadScene(const std::filesystem::path& path,
                         const std::vector<std::string>& settings) {
-  return ParseScene(base::ReadWholeFile(path, "scene file"), path, settings);
+  return LoadSceneWith(path, SetOptions(settings));
+}
+
+std::vector<SceneSetting> SetOptions(const std::vector<std::string>& settings) {
+  std::vector<SceneSetting> out;
+  for (const std::string& s : settings)
+    out.push_back({s, fmt::format("--set {}", base::Excerpt(s))});
+  return out;
 }
 
 }  // namespace vtol::io
@@ -476,11 +498,16 @@ namespace vtol::io {
 
 std::vector<sim::SceneDef> LoadReportScenes(const std::filesystem::path& dir,
                                             const std::vector<std::string>& settings) {
+  return LoadReportScenesWith(dir, SetOptions(settings));
+}
+
+std::vector<sim::SceneDef> LoadReportScenesWith(const std::filesystem::path& dir,
+                                                const std::vector<SceneSetting>& settings) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir, 0, "not a scenes directory");
   std::vector<sim::SceneDef> scenes;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".toml") continue;
-    sim::SceneDef scene = LoadScene(entry.path(), settings);
+    sim::SceneDef scene = LoadSceneWith(entry.path(), settings);
     if (scene.report_run > 0 && scene.expect) scenes.push_back(std::move(scene));
   }
   if (scenes.empty()) throw InputError(dir, 0, "no scene with a 'run' number and [expect]");

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <string>
 
+#include "base/excerpt.h"
 #include "base/input_error.h"
 
 namespace vtol::io {
@@ -59,7 +60,7 @@ toml::table ParseTomlText(std::string_view text, const std::filesystem::path& or
     return toml::parse(text, origin.string());
   } catch (const toml::parse_error& e) {
     throw InputError(origin, static_cast<int>(e.source().begin.line),
-                     "malformed TOML: " + std::string(e.description()));
+                     "malformed TOML: " + base::Excerpt(e.description(), 200));
   }
 }
 

@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include "base/checked_file.h"
+#include "base/excerpt.h"
 #include "base/units.h"
 #include "io/toml_table_reader.h"
 #include "io/toml_text.h"

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "base/checked_file.h"
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "io/scene_schema.h"
 #include "io/toml_text.h"
@@ -49,20 +50,22 @@ class SpecReader {
   double Field(const toml::table& t, const toml::node& owner, const std::string& key,
                const std::string& field) const {
     const toml::node* n = t.get(field);
-    if (!n) Fail(owner, "'" + key + "' needs " + field);
-    return Number(*n, "'" + key + "'." + field);
+    if (!n) Fail(owner, base::QuotedExcerpt(key) + " needs " + field);
+    return Number(*n, base::QuotedExcerpt(key) + "." + field);
   }
 
   // A numeric scene key, not yet used in the spec.
   void CheckKey(const std::string& key, const toml::node& n) {
     if (!io::IsNumericSceneKey(key))
-      Fail(n, "'" + key + "' is not a numeric scene key (see vtolsim scene-keys)");
-    if (!used_.insert(key).second) Fail(n, "'" + key + "' is varied twice");
+      Fail(n, base::QuotedExcerpt(key) + " is not a numeric scene key (see vtolsim scene-keys)");
+    if (!used_.insert(key).second) Fail(n, base::QuotedExcerpt(key) + " is varied twice");
   }
 
   Distribution ReadDistribution(const std::string& key, const toml::node& n) const {
     const toml::table* t = n.as_table();
-    if (!t) Fail(n, "'" + key + "' must be a table, { dist = \"normal\", mean = 0, sd = 1 }");
+    if (!t)
+      Fail(n,
+           base::QuotedExcerpt(key) + " must be a table, { dist = \"normal\", mean = 0, sd = 1 }");
     const toml::node* dist = t->get("dist");
     const auto name = dist && dist->as_string() ? dist->as_string()->get() : std::string();
     Distribution d;
@@ -75,17 +78,19 @@ class SpecReader {
                               Field(*t, n, key, "low"), Field(*t, n, key, "high"));
     } else if (name == "choice") {
       const toml::node* values = t->get("values");
-      if (!values || !values->as_array()) Fail(n, "'" + key + "' needs values = [...]");
+      if (!values || !values->as_array())
+        Fail(n, base::QuotedExcerpt(key) + " needs values = [...]");
       std::vector<double> list;
-      for (const toml::node& v : *values->as_array()) list.push_back(Number(v, "'" + key + "'"));
+      for (const toml::node& v : *values->as_array())
+        list.push_back(Number(v, base::QuotedExcerpt(key)));
       d = MakeChoice(std::move(list));
     } else {
-      Fail(n, "'" + key +
-                  "'.dist must be \"uniform\", \"normal\", \"truncated-normal\" or "
+      Fail(n, base::QuotedExcerpt(key) +
+                  ".dist must be \"uniform\", \"normal\", \"truncated-normal\" or "
                   "\"choice\"");
     }
     try {
-      ValidateDistribution(d, "'" + key + "'");
+      ValidateDistribution(d, base::QuotedExcerpt(key));
     } catch (const InputError& e) {
       Fail(n, e.what());
     }
@@ -94,21 +99,24 @@ class SpecReader {
 
   std::vector<double> ReadGridValues(const std::string& key, const toml::node& n) const {
     const toml::table* t = n.as_table();
-    if (!t) Fail(n, "'" + key + "' must be a table, { values = [...] } or { from, to, steps }");
+    if (!t)
+      Fail(n, base::QuotedExcerpt(key) +
+                  " must be a table, { values = [...] } or { from, to, steps }");
     std::vector<double> values;
     if (const toml::node* list = t->get("values")) {
       if (!list->as_array() || list->as_array()->empty()) {
-        Fail(n, "'" + key + "'.values must be a list of numbers");
+        Fail(n, base::QuotedExcerpt(key) + ".values must be a list of numbers");
       }
-      for (const toml::node& v : *list->as_array()) values.push_back(Number(v, "'" + key + "'"));
+      for (const toml::node& v : *list->as_array())
+        values.push_back(Number(v, base::QuotedExcerpt(key)));
       return values;
     }
     const double from = Field(*t, n, key, "from"), to = Field(*t, n, key, "to");
     const double steps = Field(*t, n, key, "steps");
     if (steps < 1 || steps != std::floor(steps) || steps > 1e6) {
-      Fail(n, "'" + key + "'.steps must be a whole number from 1 to 1000000");
+      Fail(n, base::QuotedExcerpt(key) + ".steps must be a whole number from 1 to 1000000");
     }
-    if (steps > 1 && !(from < to)) Fail(n, "'" + key + "': from must be below to");
+    if (steps > 1 && !(from < to)) Fail(n, base::QuotedExcerpt(key) + ": from must be below to");
     const auto count = static_cast<std::size_t>(steps);
     // Endpoints exact; the points between evenly spaced, as from + i * spacing, so that a
     // whole-number spacing gives whole numbers (seeds 1 to 500 are 1, 2, ... 500).
@@ -139,7 +147,8 @@ StudySpec ParseStudySpec(std::string_view text, const fs::path& path) {
     const std::string k(key.str());
     if (k != "base" && k != "runs" && k != "seed" && k != "vary" && k != "grid" &&
         k != "envelope") {
-      reader.Fail(node, "'" + k + "' unknown key (base, runs, seed, [vary], [grid], [envelope])");
+      reader.Fail(node, base::QuotedExcerpt(k) +
+                            " unknown key (base, runs, seed, [vary], [grid], [envelope])");
     }
   }
   const toml::node* base = root.get("base");
