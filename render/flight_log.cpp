@@ -5,9 +5,10 @@
 #include <limits>
 #include <optional>
 #include <string_view>
+#include <utility>
 
-#include "base/csv.h"
 #include "base/input_error.h"
+#include "base/log_reader.h"
 #include "base/log_schema.h"
 #include "render/error.h"
 
@@ -21,80 +22,68 @@ struct Channel {
   std::string_view name;
   std::vector<double>* values;
   bool required;
-  std::optional<size_t> column;
 };
 
-FlightLog ReadLogFile(const std::filesystem::path& file) {
+// The channels the renderer draws, moved out of the log as the one log reader read it
+// (base/log_reader.h: every number finite, time increasing); the other columns are left.
+FlightLog FromColumns(base::LogColumns columns) {
   namespace column = base::log_column;
-  // Rows are counted by ValidateFlightLog, whose message says how many are needed.
-  const base::CsvFile csv = base::ReadCsv(file, "flight log", base::CsvRows::kMayBeNone);
   FlightLog log;
-  log.source = file.string();
+  log.source = columns.path.string();
   std::vector<double> z_m;
-  std::vector<Channel> channels = {
-      {column::t_s, &log.t_s, true, {}},
-      {column::x_m, &log.x_m, true, {}},
-      {column::theta_deg, &log.theta_deg, true, {}},
-      {column::h_m, &log.h_m, false, {}},
-      {column::z_m, &z_m, false, {}},
-      {column::vx_mps, &log.vx_mps, false, {}},
-      {column::vz_mps, &log.vz_mps, false, {}},
-      {column::de_cm, &log.de_cm, false, {}},
-      {column::dc_cm, &log.dc_cm, false, {}},
-      {column::hn_m, &log.hn_m, false, {}},
-      {column::wx_mps, &log.wx_mps, false, {}},
-      {column::wz_mps, &log.wz_mps, false, {}},
-      {column::gust_x_mps, &log.gust_x_mps, false, {}},
-      {column::gust_z_mps, &log.gust_z_mps, false, {}},
-      {column::windsock_wx_mps, &log.windsock_wx_mps, false, {}},
-      {column::vx_air_mps, &log.vx_air_mps, false, {}},
-      {column::vz_air_mps, &log.vz_air_mps, false, {}},
-      {column::vx_beyond_table_mps, &log.vx_beyond_table_mps, false, {}},
-      {column::vz_beyond_table_mps, &log.vz_beyond_table_mps, false, {}},
+  const Channel channels[] = {
+      {column::t_s, &log.t_s, true},
+      {column::x_m, &log.x_m, true},
+      {column::theta_deg, &log.theta_deg, true},
+      {column::h_m, &log.h_m, false},
+      {column::z_m, &z_m, false},
+      {column::vx_mps, &log.vx_mps, false},
+      {column::vz_mps, &log.vz_mps, false},
+      {column::de_cm, &log.de_cm, false},
+      {column::dc_cm, &log.dc_cm, false},
+      {column::hn_m, &log.hn_m, false},
+      {column::wx_mps, &log.wx_mps, false},
+      {column::wz_mps, &log.wz_mps, false},
+      {column::gust_x_mps, &log.gust_x_mps, false},
+      {column::gust_z_mps, &log.gust_z_mps, false},
+      {column::windsock_wx_mps, &log.windsock_wx_mps, false},
+      {column::vx_air_mps, &log.vx_air_mps, false},
+      {column::vz_air_mps, &log.vz_air_mps, false},
+      {column::vx_beyond_table_mps, &log.vx_beyond_table_mps, false},
+      {column::vz_beyond_table_mps, &log.vz_beyond_table_mps, false},
   };
-  for (Channel& channel : channels) {
-    channel.column = csv.FindColumn(channel.name);
-    if (channel.required && !channel.column) {
-      throw Error(log.source + ":1: missing required column '" + std::string(channel.name) + "'");
-    }
-  }
-  const bool has_h = channels[3].column.has_value();
-  if (!has_h && !channels[4].column) {
+  const bool has_h = columns.Find(column::h_m).has_value();
+  if (!has_h && !columns.Find(column::z_m)) {
     throw Error(log.source + ":1: missing required column 'h_m' (or 'z_m')");
   }
-  const std::optional<size_t> phase_column = csv.FindColumn(column::phase);
-
-  for (Channel& channel : channels) {
-    if (channel.column) channel.values->reserve(csv.rows.size());
-  }
-  for (const base::CsvRow& row : csv.rows) {
-    for (Channel& channel : channels) {
-      if (channel.column) channel.values->push_back(base::ParseNumber(csv, row, *channel.column));
+  for (const Channel& channel : channels) {
+    if (const std::optional<std::size_t> c = columns.Find(channel.name)) {
+      *channel.values = std::move(columns.numbers[*c]);
+    } else if (channel.required) {
+      throw Error(log.source + ":1: missing required column '" + std::string(channel.name) + "'");
+    } else {
+      channel.values->assign(columns.rows, kNaN);
     }
-    if (phase_column) log.phase.emplace_back(row.fields[*phase_column]);
-  }
-  for (Channel& channel : channels) {
-    if (!channel.column && !channel.required) channel.values->assign(log.t_s.size(), kNaN);
   }
   if (!has_h) {
     log.h_m.resize(z_m.size());
     std::transform(z_m.begin(), z_m.end(), log.h_m.begin(), [](double z) { return -z; });
   }
+  log.phase = std::move(columns.phase);
   return log;
 }
 
 }  // namespace
 
 FlightLog ReadFlightLog(const std::filesystem::path& path) {
-  std::filesystem::path file = path;
-  if (std::filesystem::is_directory(file)) file /= "log.csv";
-  FlightLog log;
+  base::LogColumns columns;
   try {
-    log = ReadLogFile(file);
+    columns = base::ReadLog(path);
   } catch (const InputError& e) {
-    // The shared reader's message (file, line, column) as the renderer's one error type.
+    // The reader's message (file, line, column) as the renderer's one error type.
     throw Error(e.what());
   }
+  FlightLog log = FromColumns(std::move(columns));
   ValidateFlightLog(log);
   return log;
 }

@@ -1,12 +1,13 @@
 // FlightLog: the time series the renderer draws, read from a run's log.csv (or filled in
 // memory by a caller), and FlightSample, the state at one instant interpolated from it.
 //
-// Columns are read by name (base/log_schema.h, the names vtolsim writes); unknown columns
-// are ignored. Required: t_s, x_m, theta_deg and h_m (or z_m, altitude = -z_m). Optional
-// columns missing from the file are NaN, and a missing phase is "", all shown as "--" in
-// the overlay. Frames (report frame): x downrange, negative before touchdown;
-// altitude h up; V_z positive in descent; theta nose-up positive; the wind's W_x positive
-// toward +x (a tailwind on the approach), W_z positive down.
+// Columns are taken by name (base/log_schema.h, the names vtolsim writes); the reader checks
+// every column, the renderer takes the ones below. Required: t_s, x_m, theta_deg and h_m
+// (or z_m, altitude = -z_m). Optional columns missing from the file are NaN, and a missing
+// phase is "", all shown as "--" in the overlay. Frames (report frame): x downrange,
+// negative before touchdown; altitude h up; V_z positive in descent; theta nose-up
+// positive; the wind's W_x positive toward +x (a tailwind on the approach), W_z positive
+// down.
 #pragma once
 
 #include <cstddef>
@@ -68,10 +69,10 @@ struct FlightSample {
   std::string phase;  // "" when the log has no phase column
 };
 
-// Reads `path` (a log.csv, or a run directory containing one) with the shared reader
-// (base/csv.h). Throws Error naming the file, line and column for a missing file, a missing
-// required column, a malformed or non-finite number, a short row, time not increasing, or fewer
-// than two rows.
+// Reads `path` (a log.csv, or a run directory containing one) with the one log reader, the
+// plots' too (base/log_reader.h: a header, rows of finite numbers, time increasing, a cap on
+// the rows). Throws Error naming the file, line and column for what that reader refuses, a
+// missing required column, or fewer than two rows.
 FlightLog ReadFlightLog(const std::filesystem::path& path);
 
 // Checks an in-memory log as ReadFlightLog checks a file (equal lengths, or none for the

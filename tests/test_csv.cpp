@@ -36,7 +36,7 @@ TEST(Csv, FieldsAreTrimmedUnquotedAndBlankLinesSkipped) {
   EXPECT_EQ(moved.rows[0].fields[0], "x");
 }
 
-TEST(Csv, NumbersAreFiniteUnlessNonFiniteIsAsked) {
+TEST(Csv, NumbersAreFinite) {
   TempDir tmp;
   WriteFile(tmp.path() / "n.csv", "a,b\nnan,inf\n1e999,0x10\n");
   const base::CsvFile csv = base::ReadCsv(tmp.path() / "n.csv", "test file");
@@ -44,17 +44,32 @@ TEST(Csv, NumbersAreFiniteUnlessNonFiniteIsAsked) {
               base::ParseNumber(csv, csv.rows[0], 1);
             }).find("n.csv:2: column 'b': 'inf' is not a finite number"),
             std::string::npos);
-  EXPECT_TRUE(std::isnan(base::ParseNumberOrNonFinite(csv, csv.rows[0], 0)));
-  EXPECT_TRUE(std::isinf(base::ParseNumberOrNonFinite(csv, csv.rows[0], 1)));
   // Out of range and hexadecimal are not numbers of a table or a log.
   EXPECT_NE(InputErrorOf([&] {
-              base::ParseNumberOrNonFinite(csv, csv.rows[1], 0);
-            }).find("n.csv:3: column 'a': '1e999' is not a number"),
+              base::ParseNumber(csv, csv.rows[1], 0);
+            }).find("n.csv:3: column 'a': '1e999' is not a finite number"),
             std::string::npos);
-  EXPECT_NE(InputErrorOf([&] {
-              base::ParseNumberOrNonFinite(csv, csv.rows[1], 1);
-            }).find("column 'b': '0x10' is not a number"),
-            std::string::npos);
+  // The parsing alone, for readers that decide on non-finite numbers themselves.
+  double value = 0;
+  EXPECT_TRUE(base::ParseCsvNumber("nan", &value) && std::isnan(value));
+  EXPECT_TRUE(base::ParseCsvNumber("-inf", &value) && std::isinf(value));
+  EXPECT_TRUE(base::ParseCsvNumber("+1.5e1", &value) && value == 15.0);
+  for (const char* text : {"1e999", "0x10", "", "+", "1.5 m", "1,5"}) {
+    EXPECT_FALSE(base::ParseCsvNumber(text, &value)) << text;
+  }
+}
+
+TEST(Csv, MessagesQuoteAnExcerptOfALongField) {
+  TempDir tmp;
+  WriteFile(tmp.path() / "long.csv", "a\n" + std::string(5'000'000, '7') + "x\n");
+  const base::CsvFile csv = base::ReadCsv(tmp.path() / "long.csv", "test file");
+  const std::string message = InputErrorOf([&] { base::ParseNumber(csv, csv.rows[0], 0); });
+  EXPECT_NE(message.find("long.csv:2: column 'a': '" + std::string(40, '7') +
+                         "... (5000001 characters)' is not a finite number"),
+            std::string::npos)
+      << message.substr(0, 200);
+  EXPECT_LT(message.size(), 200u);
+  EXPECT_EQ(base::CsvExcerpt("short"), "short");
 }
 
 TEST(Csv, EmptyAndMissingFilesNameThemselves) {

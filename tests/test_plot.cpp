@@ -273,7 +273,7 @@ TEST(Plot, CompareFiguresEveryModelAndTheDifferences) {
   WriteFile(tmp.path() / "compare.csv", csv);
   WriteFile(tmp.path() / "compare.json", R"({"scene": "run11-high50", "models": []})");
   EXPECT_EQ(plot::WriteComparePlots(tmp.path(), tmp.path(), Model().schedule).size(), 2u);
-  const auto figures = plot::CompareFigures(plot::RunLog::Read(tmp.path() / "compare.csv"),
+  const auto figures = plot::CompareFigures(plot::RunLog::ReadSeries(tmp.path() / "compare.csv"),
                                             "run11-high50", Model().schedule);
   CheckFigures(figures, tmp.path(), "point-mass");
   EXPECT_GT(CountNear(CheckPng(tmp.path() / "compare.png", 1400, 1200), kOursBlue), 300);
@@ -288,14 +288,14 @@ TEST(Plot, CompareFiguresEveryModelAndTheDifferences) {
   }
   WriteFile(tmp.path() / "compare_time.csv", timed);
   EXPECT_EQ(plot::WriteComparePlots(tmp.path(), tmp.path(), Model().schedule).size(), 4u);
-  CheckFigures(
-      plot::CompareTimeFigures(plot::RunLog::Read(tmp.path() / "compare_time.csv"), "landing"),
-      tmp.path(), "point-mass");
+  CheckFigures(plot::CompareTimeFigures(plot::RunLog::ReadSeries(tmp.path() / "compare_time.csv"),
+                                        "landing"),
+               tmp.path(), "point-mass");
   EXPECT_GT(CountNear(CheckPng(tmp.path() / "compare_time.png", 1400, 1600), kOursBlue), 300);
   WriteFile(tmp.path() / "other.csv", "x_m,other\n1,2\n");
-  EXPECT_THROW(
-      plot::CompareFigures(plot::RunLog::Read(tmp.path() / "other.csv"), "x", Model().schedule),
-      InputError);  // no model columns
+  EXPECT_THROW(plot::CompareFigures(plot::RunLog::ReadSeries(tmp.path() / "other.csv"), "x",
+                                    Model().schedule),
+               InputError);  // no model columns
 }
 
 TEST(Plot, MissingGnuplotIsAnInputErrorAndWritesNothing) {
@@ -359,12 +359,18 @@ TEST(PlotScript, TooManyPanelsForTheLayoutIsABug) {
 
 TEST(PlotLog, ReadsColumnsByNameAndRejectsBadRows) {
   TempDir tmp;
-  WriteFile(tmp.path() / "ok.csv", "t_s,x_m,new_col\n0,-3500,1\n0.5,-3490,nan\n");
+  WriteFile(tmp.path() / "ok.csv", "t_s,x_m,new_col\n0,-3500,1\n0.5,-3490,2\n");
   const plot::RunLog log = plot::RunLog::Read(tmp.path() / "ok.csv");
   EXPECT_EQ(log.rows(), 2u);
   EXPECT_EQ(log.Column("x_m")[1], -3490);
-  EXPECT_TRUE(std::isnan(log.Column("new_col")[1]));  // a non-finite run is still plotted
+  EXPECT_EQ(log.Column("new_col")[1], 2);  // a column added to the log later
   EXPECT_THROW(log.Column("h_m"), InputError);
+  // The log reader's rules, the renderer's too (base/log_reader.h): no nan, no inf.
+  WriteFile(tmp.path() / "nan.csv", "t_s,x_m\n0,-3500\n0.5,nan\n");
+  EXPECT_NE(InputErrorOf([&] {
+              plot::RunLog::Read(tmp.path() / "nan.csv");
+            }).find("nan.csv:3: column 'x_m': 'nan' is not a finite number"),
+            std::string::npos);
   WriteFile(tmp.path() / "ragged.csv", "t_s,x_m\n0,1\n2\n");
   try {
     plot::RunLog::Read(tmp.path() / "ragged.csv");

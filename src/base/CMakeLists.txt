@@ -7,6 +7,7 @@ add_library(vtolsim_base STATIC
   csv.cpp
   data_dir.cpp
   executables.cpp
+  log_reader.cpp
   manifest.cpp
   output_set.cpp
   philox.cpp

@@ -18,14 +18,15 @@ std::string_view Trimmed(std::string_view s) {
   return s;
 }
 
-// Fields of one line, trimmed; a pair of double quotes around a field is dropped (a log
-// edited in a spreadsheet). "a,b," has three fields, the last empty.
-void SplitFields(std::string_view line, std::vector<std::string_view>* fields) {
+}  // namespace
+
+void SplitCsvLine(std::string_view line, std::vector<std::string_view>* fields) {
   fields->clear();
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = line.find(',', start);
     std::string_view field = Trimmed(line.substr(start, comma - start));
+    // A pair of double quotes around a field is dropped (a log edited in a spreadsheet).
     if (field.size() >= 2 && field.front() == '"' && field.back() == '"') {
       field = field.substr(1, field.size() - 2);
     }
@@ -36,14 +37,21 @@ void SplitFields(std::string_view line, std::vector<std::string_view>* fields) {
 }
 
 // from_chars, which is locale-free and exact, plus the leading '+' it does not take.
-bool ParseDouble(std::string_view text, double* value) {
+bool ParseCsvNumber(std::string_view text, double* value) {
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   if (text.empty()) return false;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), *value);
   return error == std::errc() && end == text.data() + text.size();
 }
 
-}  // namespace
+std::string CsvExcerpt(std::string_view text) {
+  constexpr std::size_t kShown = 40;
+  if (text.size() <= kShown) return std::string(text);
+  return std::string(text.substr(0, kShown))
+      .append("... (")
+      .append(std::to_string(text.size()))
+      .append(" characters)");
+}
 
 std::optional<std::size_t> CsvFile::FindColumn(std::string_view name) const {
   for (std::size_t c = 0; c < header.size(); ++c) {
@@ -65,7 +73,7 @@ CsvFile ReadCsv(const std::filesystem::path& path, std::string_view what, CsvRow
     start = newline == std::string_view::npos ? text.size() : newline + 1;
     ++line_number;
     if (Trimmed(line).empty()) continue;
-    SplitFields(line, &fields);
+    SplitCsvLine(line, &fields);
     if (csv.header.empty()) {
       csv.header = fields;
       continue;
@@ -105,21 +113,10 @@ void RequireHeader(const CsvFile& csv, const std::vector<std::string>& expected)
 double ParseNumber(const CsvFile& csv, const CsvRow& row, std::size_t column) {
   const std::string_view text = row.fields.at(column);
   double value = 0;
-  if (!ParseDouble(text, &value) || !std::isfinite(value)) {
+  if (!ParseCsvNumber(text, &value) || !std::isfinite(value)) {
     throw InputError(csv.path, row.line,
-                     "column '" + std::string(csv.header.at(column)) + "': '" + std::string(text) +
+                     "column '" + CsvExcerpt(csv.header.at(column)) + "': '" + CsvExcerpt(text) +
                          "' is not a finite number");
-  }
-  return value;
-}
-
-double ParseNumberOrNonFinite(const CsvFile& csv, const CsvRow& row, std::size_t column) {
-  const std::string_view text = row.fields.at(column);
-  double value = 0;
-  if (!ParseDouble(text, &value)) {
-    throw InputError(csv.path, row.line,
-                     "column '" + std::string(csv.header.at(column)) + "': '" + std::string(text) +
-                         "' is not a number");
   }
   return value;
 }

@@ -1,5 +1,6 @@
-// The one reader of comma-separated files: the tables in tables/, a run's log.csv and
-// schedule.csv, `vtolsim compare`'s compare.csv, for the simulation and the renderer alike.
+// The one reader of comma-separated files: the tables in tables/, a run's schedule.csv,
+// `vtolsim compare`'s compare.csv; a run's log.csv is read a line at a time on the same
+// rules by base/log_reader.h, for the plots and the renderer alike.
 // A header row, then rows with as many fields; blank lines are skipped, fields are trimmed
 // of surrounding blanks (and of a pair of double quotes). Every error is an InputError
 // naming the file, the line and, for a field, the column.
@@ -49,8 +50,18 @@ void RequireHeader(const CsvFile& csv, const std::vector<std::string>& expected)
 // column otherwise.
 double ParseNumber(const CsvFile& csv, const CsvRow& row, std::size_t column);
 
-// As ParseNumber, but "nan" and "inf" are numbers too: a run that went non-finite logged
-// them, and its plots show it up to where it did.
-double ParseNumberOrNonFinite(const CsvFile& csv, const CsvRow& row, std::size_t column);
+// What ReadCsv does to one line, for a reader that takes a file a line at a time (the log
+// reader, base/log_reader.h, which holds no file's text whole): its fields, trimmed and
+// unquoted, into *fields ("a,b," has three, the last empty; a blank line has one, empty).
+void SplitCsvLine(std::string_view line, std::vector<std::string_view>* fields);
+
+// `text` as a number as ParseNumber reads one, into *value: decimal, a leading '+' allowed,
+// "nan" and "inf" included (the caller decides whether they may be). False for anything
+// else: hexadecimal, out of range, trailing characters, empty.
+bool ParseCsvNumber(std::string_view text, double* value);
+
+// `text` whole when it is short, else its start and its length: what a message quotes of a
+// field, so that a 5 MB field is not echoed back.
+std::string CsvExcerpt(std::string_view text);
 
 }  // namespace vtol::base

@@ -155,7 +155,7 @@ std::vector<std::filesystem::path> WriteComparePlots(const std::filesystem::path
                                                      const std::filesystem::path& out_dir,
                                                      const guidance::GuidanceSchedule& schedule,
                                                      const PlotOptions& options) {
-  const RunLog csv = RunLog::Read(dir / "compare.csv");
+  const RunLog csv = RunLog::ReadSeries(dir / "compare.csv");
   std::string scene = dir.filename().string();
   if (std::ifstream in(dir / "compare.json", std::ios::binary); in) {
     try {
@@ -167,7 +167,7 @@ std::vector<std::filesystem::path> WriteComparePlots(const std::filesystem::path
   std::vector<Figure> figures = CompareFigures(csv, scene, schedule);
   if (std::filesystem::exists(dir / "compare_time.csv")) {
     const std::vector<Figure> timed =
-        CompareTimeFigures(RunLog::Read(dir / "compare_time.csv"), scene);
+        CompareTimeFigures(RunLog::ReadSeries(dir / "compare_time.csv"), scene);
     figures.insert(figures.end(), timed.begin(), timed.end());
   }
   return WriteFigures(out_dir, figures, options);

@@ -3,29 +3,26 @@
 #include <algorithm>
 
 #include "base/csv.h"
-#include "base/input_error.h"
 #include "base/log_schema.h"
 
 namespace vtol::plot {
 
-RunLog RunLog::Read(const std::filesystem::path& csv_path) {
-  const base::CsvFile csv = base::ReadCsv(csv_path, "run log", base::CsvRows::kMayBeNone);
-  RunLog log;
-  log.source_ = csv_path.string();
-  std::vector<std::size_t> numeric_fields;  // all but the text column, the phase
+RunLog RunLog::Read(const std::filesystem::path& log_csv) {
+  return RunLog(base::ReadLog(log_csv));
+}
+
+RunLog RunLog::ReadSeries(const std::filesystem::path& csv_path) {
+  const base::CsvFile csv = base::ReadCsv(csv_path, "comparison file", base::CsvRows::kMayBeNone);
+  base::LogColumns series;
+  series.path = csv_path;
+  series.rows = csv.rows.size();
   for (std::size_t field = 0; field < csv.header.size(); ++field) {
-    if (csv.header[field] == base::log_column::phase) continue;
-    numeric_fields.push_back(field);
-    log.names_.emplace_back(csv.header[field]);
+    series.names.emplace_back(csv.header[field]);
+    std::vector<double>& column = series.numbers.emplace_back();
+    column.reserve(csv.rows.size());
+    for (const base::CsvRow& row : csv.rows) column.push_back(base::ParseNumber(csv, row, field));
   }
-  log.columns_.resize(numeric_fields.size());
-  for (std::vector<double>& column : log.columns_) column.reserve(csv.rows.size());
-  for (const base::CsvRow& row : csv.rows) {
-    for (std::size_t c = 0; c < numeric_fields.size(); ++c) {
-      log.columns_[c].push_back(base::ParseNumberOrNonFinite(csv, row, numeric_fields[c]));
-    }
-  }
-  return log;
+  return RunLog(std::move(series));
 }
 
 RunLog RunLog::FromRows(const std::vector<sim::LogRow>& rows) {
@@ -35,22 +32,16 @@ RunLog RunLog::FromRows(const std::vector<sim::LogRow>& rows) {
       {column::t_s, &sim::LogRow::t_s},       {column::x_m, &sim::LogRow::x_m},
       {column::h_m, &sim::LogRow::h_m},       {column::hn_m, &sim::LogRow::hn_m},
       {column::vx_mps, &sim::LogRow::vx_mps}, {column::vz_mps, &sim::LogRow::vz_mps}};
-  RunLog log;
-  log.source_ = "in-memory log";
+  base::LogColumns log;
+  log.path = "in-memory log";
+  log.rows = rows.size();
   for (const auto& [name, field] : fields) {
-    log.names_.emplace_back(name);
-    std::vector<double>& column = log.columns_.emplace_back();
+    log.names.emplace_back(name);
+    std::vector<double>& column = log.numbers.emplace_back();
     column.reserve(rows.size());
     for (const sim::LogRow& r : rows) column.push_back(r.*field);
   }
-  return log;
-}
-
-const std::vector<double>& RunLog::Column(std::string_view name) const {
-  for (std::size_t i = 0; i < names_.size(); ++i) {
-    if (names_[i] == name) return columns_[i];
-  }
-  throw InputError(source_ + ": no column '" + std::string(name) + "'");
+  return RunLog(std::move(log));
 }
 
 std::vector<std::size_t> ThinnedRows(std::size_t rows, std::size_t max_points) {

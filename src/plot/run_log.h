@@ -5,32 +5,37 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include "base/log_reader.h"
 #include "sim/run.h"
 
 namespace vtol::plot {
 
 class RunLog {
  public:
-  // Reads log.csv (base/csv.h). Non-finite numbers (nan, inf) are kept: a run that went
-  // non-finite is plotted up to where it did. The text column "phase" is skipped. Throws
-  // InputError naming file, line and column on a missing file, a ragged row or a field that
-  // is not a number.
-  static RunLog Read(const std::filesystem::path& csv);
+  // Reads a run's log.csv with the one log reader (base/log_reader.h), by the rules the
+  // renderer reads it with: every number finite, time increasing. The text column "phase"
+  // is not plotted. Throws InputError naming file, line and column.
+  static RunLog Read(const std::filesystem::path& log_csv);
+
+  // Reads compare.csv or compare_time.csv (base/csv.h): a header, then rows of finite
+  // numbers. Throws InputError naming file, line and column.
+  static RunLog ReadSeries(const std::filesystem::path& csv);
 
   // The columns the plots use, from an in-memory log (e.g. `vtolsim table4`'s results).
   static RunLog FromRows(const std::vector<sim::LogRow>& rows);
 
   // Throws InputError naming the source and the column when there is no such column.
-  const std::vector<double>& Column(std::string_view name) const;
-  std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().size(); }
-  const std::vector<std::string>& names() const { return names_; }
+  const std::vector<double>& Column(std::string_view name) const { return log_.Column(name); }
+  std::size_t rows() const { return log_.rows; }
+  const std::vector<std::string>& names() const { return log_.names; }
 
  private:
-  std::string source_;  // file name, for error messages
-  std::vector<std::string> names_;
-  std::vector<std::vector<double>> columns_;
+  explicit RunLog(base::LogColumns log) : log_(std::move(log)) {}
+
+  base::LogColumns log_;
 };
 
 // Indices of at most about `max_points` rows, evenly spaced, always with the first and the

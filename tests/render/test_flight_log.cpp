@@ -24,11 +24,12 @@ std::string ErrorOf(const std::filesystem::path& path) {
 
 TEST(FlightLog, ReadsColumnsByNameIgnoringUnknownOnes) {
   ScratchDir dir;
-  // Columns out of the contract's order, plus ones the renderer does not know.
+  // Columns out of the contract's order, plus ones the renderer does not know (numbers, as
+  // every column but the phase is: base/log_reader.h).
   WriteText(dir / "log.csv",
-            "mass_kg,x_m,t_s,extra_text,theta_deg,h_m,vz_mps,hn_m,vx_mps,de_cm,dc_cm\n"
-            "8600,-3500,0,abc,1.5,250,0,250,25,0.1,-0.2\n"
-            "8600,-3499,0.04,def,1.6,249.5,2.5e0,249.9,25,0.2,-0.3\n");
+            "mass_kg,x_m,t_s,extra,theta_deg,h_m,vz_mps,hn_m,vx_mps,de_cm,dc_cm\n"
+            "8600,-3500,0,7,1.5,250,0,250,25,0.1,-0.2\n"
+            "8600,-3499,0.04,8,1.6,249.5,2.5e0,249.9,25,0.2,-0.3\n");
   const FlightLog log = ReadFlightLog(dir.path());  // a run directory
   ASSERT_EQ(log.size(), 2u);
   EXPECT_DOUBLE_EQ(log.x_m[1], -3499.0);
@@ -105,8 +106,7 @@ TEST(FlightLog, InMemoryLogsMayLeaveTheWindOut) {
 TEST(FlightLog, RejectsCorruptFilesNamingLineAndColumn) {
   ScratchDir dir;
   const std::string missing = ErrorOf(dir / "missing.csv");
-  EXPECT_NE(missing.find("missing.csv: cannot open the flight log (No such file"),
-            std::string::npos)
+  EXPECT_NE(missing.find("missing.csv: cannot open the run log (No such file"), std::string::npos)
       << missing;
 
   WriteText(dir / "no_x.csv", "t_s,h_m,theta_deg\n0,1,2\n1,1,2\n");
@@ -125,13 +125,18 @@ TEST(FlightLog, RejectsCorruptFilesNamingLineAndColumn) {
   EXPECT_NE(ErrorOf(dir / "nan.csv").find("not a finite number"), std::string::npos);
 
   WriteText(dir / "time.csv", "t_s,x_m,h_m,theta_deg\n0,-10,5,1\n0,-9,5,1\n");
-  EXPECT_NE(ErrorOf(dir / "time.csv").find("not increasing"), std::string::npos);
+  EXPECT_NE(ErrorOf(dir / "time.csv").find("time.csv:3: t_s = 0 does not come after"),
+            std::string::npos);
+
+  WriteText(dir / "text.csv", "t_s,x_m,h_m,theta_deg,note\n0,-10,5,1,a\n0.1,-9,5,1,b\n");
+  EXPECT_NE(ErrorOf(dir / "text.csv").find("text.csv:2: column 'note': 'a' is not a finite"),
+            std::string::npos);
 
   WriteText(dir / "one_row.csv", "t_s,x_m,h_m,theta_deg\n0,-10,5,1\n");
   EXPECT_NE(ErrorOf(dir / "one_row.csv").find("at least two data rows"), std::string::npos);
 
   WriteText(dir / "binary.csv", std::string("\x7f\x45\x4c\x46\x00\x01", 6));
-  EXPECT_NE(ErrorOf(dir / "binary.csv").find("missing required column"), std::string::npos);
+  EXPECT_NE(ErrorOf(dir / "binary.csv").find("the header has no column 't_s'"), std::string::npos);
 }
 
 TEST(FlightLog, SamplesInterpolateBetweenRowsAndClampAtTheEnds) {

@@ -241,7 +241,7 @@ TEST_F(RenderCommand, BadOptionsExitTwo) {
   EXPECT_NE(out.find("unknown camera"), std::string::npos) << out;
   out = Render((dir_ / "missing").string() + " --video " + (dir_ / "a.mp4").string(), &code);
   EXPECT_EQ(code, 2);
-  EXPECT_NE(out.find("missing: cannot open the flight log (No such file or directory)"),
+  EXPECT_NE(out.find("missing: cannot open the run log (No such file or directory)"),
             std::string::npos)
       << out;
   out = Render(dir_.path().string(), &code);

@@ -1,0 +1,198 @@
+#include "base/log_reader.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "base/checked_file.h"
+#include "base/csv.h"
+#include "base/input_error.h"
+#include "base/log_schema.h"
+
+namespace vtol::base {
+namespace {
+
+// The lines of an open file, read in chunks: a line is held only until the next one is
+// asked for, and one longer than kMaxLogLineBytes is refused before it is held whole.
+class LineReader {
+ public:
+  LineReader(std::FILE* file, const std::filesystem::path& path) : file_(file), path_(path) {}
+
+  // The next line, without its '\n'; false at the end of the file.
+  bool Next(std::string_view* line) {
+    for (;;) {
+      const std::size_t newline = buffer_.find('\n', start_);
+      const std::size_t end = newline != std::string::npos ? newline : buffer_.size();
+      if (end - start_ > kMaxLogLineBytes) TooLong();
+      if (newline != std::string::npos || at_end_) {
+        if (newline == std::string::npos && start_ == end) return false;
+        *line = std::string_view(buffer_).substr(start_, end - start_);  // the last may lack '\n'
+        start_ = newline != std::string::npos ? newline + 1 : end;
+        ++number_;
+        return true;
+      }
+      Fill();  // a line not yet whole: at most one chunk more than kMaxLogLineBytes is held
+    }
+  }
+
+  int number() const { return number_; }  // the line Next returned last, 1-based
+
+ private:
+  void Fill() {
+    buffer_.erase(0, start_);
+    start_ = 0;
+    char chunk[1 << 16];
+    const std::size_t n = std::fread(chunk, 1, sizeof chunk, file_);
+    buffer_.append(chunk, n);
+    if (n < sizeof chunk) {
+      if (std::ferror(file_) != 0) {
+        throw InputError(path_, 0, "cannot read the run log (" + SystemMessage(errno) + ")");
+      }
+      at_end_ = true;
+    }
+  }
+
+  [[noreturn]] void TooLong() const {
+    throw InputError(path_, number_ + 1,
+                     "a line longer than " + std::to_string(kMaxLogLineBytes) +
+                         " bytes: not a log vtolsim wrote (a row of one is under 1 KB)");
+  }
+
+  std::FILE* file_;
+  const std::filesystem::path& path_;
+  std::string buffer_;
+  std::size_t start_ = 0;  // where the next line begins in buffer_
+  int number_ = 0;
+  bool at_end_ = false;
+};
+
+bool IsBlank(const std::vector<std::string_view>& fields) {
+  return fields.size() == 1 && fields.front().empty();
+}
+
+// The shortest text that reads back as `value`, as vtolsim writes its numbers.
+std::string NumberText(double value) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+
+// The header's names: none empty, none twice, the time among them. Returns the phase's
+// column, if there is one.
+std::optional<std::size_t> CheckHeader(const std::vector<std::string_view>& header,
+                                       const std::filesystem::path& path, int line) {
+  std::optional<std::size_t> phase;
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    if (header[c].empty()) {
+      throw InputError(path, line,
+                       "column " + std::to_string(c + 1) + " of the header has no name");
+    }
+    for (std::size_t before = 0; before < c; ++before) {
+      if (header[before] == header[c]) {
+        throw InputError(path, line,
+                         "column '" + CsvExcerpt(header[c]) + "' appears twice in the header");
+      }
+    }
+    if (header[c] == log_column::phase) phase = c;
+  }
+  bool has_time = false;
+  for (const std::string_view name : header) has_time = has_time || name == log_column::t_s;
+  if (!has_time) {
+    throw InputError(path, line,
+                     "the header has no column 't_s': the first line of a log names its "
+                     "columns (t_s, x_m, ..., phase)");
+  }
+  return phase;
+}
+
+}  // namespace
+
+std::optional<std::size_t> LogColumns::Find(std::string_view name) const {
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (names[c] == name) return c;
+  }
+  return std::nullopt;
+}
+
+const std::vector<double>& LogColumns::Column(std::string_view name) const {
+  const std::optional<std::size_t> c = Find(name);
+  if (!c) throw InputError(path, 0, "no column '" + std::string(name) + "'");
+  return numbers[*c];
+}
+
+LogColumns ReadLog(const std::filesystem::path& path, std::size_t max_rows) {
+  LogColumns log;
+  log.path = path;
+  std::error_code error;
+  if (std::filesystem::is_directory(log.path, error)) log.path /= "log.csv";
+  const std::filesystem::file_status status = std::filesystem::status(log.path, error);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    // A FIFO would block and a device (/dev/zero) never end.
+    throw InputError(log.path, 0, "not a regular file: a run log is a file vtolsim wrote");
+  }
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(log.path.c_str(), "rb"),
+                                                             &std::fclose);
+  if (!file) {
+    throw InputError(log.path, 0, "cannot open the run log (" + SystemMessage(errno) + ")");
+  }
+  LineReader lines(file.get(), log.path);
+  std::string_view line;
+  std::vector<std::string_view> fields;
+  std::vector<std::string> header;
+  std::optional<std::size_t> phase_column;
+  std::vector<std::size_t> number_fields;  // the header's field of each of log.numbers
+  std::size_t time = 0;                    // t_s's index in log.numbers
+  while (lines.Next(&line)) {
+    SplitCsvLine(line, &fields);
+    if (IsBlank(fields)) continue;
+    if (header.empty()) {
+      phase_column = CheckHeader(fields, log.path, lines.number());
+      for (std::size_t c = 0; c < fields.size(); ++c) {
+        header.emplace_back(fields[c]);
+        if (c == phase_column) continue;
+        if (fields[c] == log_column::t_s) time = number_fields.size();
+        number_fields.push_back(c);
+        log.names.emplace_back(fields[c]);
+      }
+      log.numbers.resize(number_fields.size());
+      continue;
+    }
+    if (fields.size() != header.size()) {
+      throw InputError(log.path, lines.number(),
+                       "expected " + std::to_string(header.size()) + " fields, found " +
+                           std::to_string(fields.size()));
+    }
+    if (log.rows == max_rows) {
+      throw InputError(log.path, lines.number(),
+                       "more than " + std::to_string(max_rows) +
+                           " data rows, the most a log may have (a run logs a row per step and "
+                           "takes at most 4e6 steps): thin it, `vtolsim run --log-every N` "
+                           "logs every Nth step");
+    }
+    for (std::size_t n = 0; n < number_fields.size(); ++n) {
+      const std::string_view text = fields[number_fields[n]];
+      double value = 0;
+      if (!ParseCsvNumber(text, &value) || !std::isfinite(value)) {
+        throw InputError(log.path, lines.number(),
+                         "column '" + CsvExcerpt(log.names[n]) + "': '" + CsvExcerpt(text) +
+                             "' is not a finite number");
+      }
+      log.numbers[n].push_back(value);
+    }
+    const std::vector<double>& t_s = log.numbers[time];
+    if (log.rows > 0 && !(t_s[log.rows] > t_s[log.rows - 1])) {
+      throw InputError(log.path, lines.number(),
+                       "t_s = " + NumberText(t_s[log.rows]) +
+                           " does not come after the row before's " +
+                           NumberText(t_s[log.rows - 1]) + ": time increases down a log");
+    }
+    if (phase_column) log.phase.emplace_back(fields[*phase_column]);
+    ++log.rows;
+  }
+  if (header.empty()) throw InputError(log.path, 0, "the run log is empty (no header line)");
+  return log;
+}
+
+}  // namespace vtol::base
