@@ -34,6 +34,7 @@ add_library(vtolsim_render STATIC
   video.cpp
   video_encoder.cpp
   windsock.cpp
+  work_limits.cpp
   ycbcr.cpp
 )
 add_library(vtolsim::render ALIAS vtolsim_render)

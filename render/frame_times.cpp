@@ -7,6 +7,7 @@
 #include <string>
 
 #include "render/error.h"
+#include "render/work_limits.h"
 
 namespace vtol::render {
 
@@ -32,10 +33,20 @@ FrameSchedule ScheduleFrames(const FlightLog& log, double fps, std::optional<dou
     throw Error(fmt::format("the end (t = {:.2f} s) comes before the start (t = {:.2f} s)", end_s,
                             start_s));
   }
+  // Counted in double first: past 9.2e18 frames llround's int64_t overflows (a log ending at
+  // t = 1e18 s once came out as one frame), and long before that the render would not end.
+  const double frames = std::round((end_s - start_s) * fps);
+  if (!(frames <= static_cast<double>(kMaxFrames))) {
+    throw Error(fmt::format(
+        "{}: {:.3g} frames ({:.3g} s of flight at {} frames/s), and a video has at most {} "
+        "(an hour at 240 frames/s, render/work_limits.h): lower --fps, or render a part of the "
+        "flight with --start-x/--end-x",
+        log.source.empty() ? "flight log" : log.source, frames, end_s - start_s, fps, kMaxFrames));
+  }
   FrameSchedule schedule;
   schedule.start_s = start_s;
   schedule.fps = fps;
-  schedule.frame_count = std::max<int64_t>(1, std::llround((end_s - start_s) * fps));
+  schedule.frame_count = std::max<int64_t>(1, static_cast<int64_t>(frames));
   return schedule;
 }
 

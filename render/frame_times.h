@@ -22,8 +22,8 @@ struct FrameSchedule {
 double TimeAtX(const FlightLog& log, double x_m);
 
 // Frames covering the log from start_x_m (default: its first row) to end_x_m (default:
-// its last row): round(duration * fps) frames, at least one. Throws Error for fps <= 0 or
-// an end before the start.
+// its last row): round(duration * fps) frames, at least one. Throws Error for fps <= 0, an
+// end before the start, or more than kMaxFrames frames (render/work_limits.h).
 FrameSchedule ScheduleFrames(const FlightLog& log, double fps, std::optional<double> start_x_m,
                              std::optional<double> end_x_m);
 

@@ -18,11 +18,11 @@
 #include "render/progress.h"
 #include "render/strip_chart.h"
 #include "render/video_encoder.h"
+#include "render/work_limits.h"
 
 namespace vtol::render {
-namespace {
 
-void CheckOptions(const VideoOptions& o) {
+void CheckVideoOptions(const VideoOptions& o) {
   if (o.video_path.empty() && o.frames_dir.empty()) {
     throw Error("nothing to write: give a video file, a frames directory, or both");
   }
@@ -35,19 +35,18 @@ void CheckOptions(const VideoOptions& o) {
     throw Error(fmt::format("H.264 video needs an even width and height, got {}x{}", o.width_px,
                             o.height_px));
   }
+  CheckRenderMemory(o);
 }
-
-}  // namespace
 
 RenderStats RenderVideo(const std::filesystem::path& log_csv_or_run_dir,
                         const VideoOptions& options) {
-  CheckOptions(options);
+  CheckVideoOptions(options);
   return RenderVideo(ReadFlightLog(log_csv_or_run_dir), options);
 }
 
 RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
   // Everything that can be checked is checked before the first frame.
-  CheckOptions(options);
+  CheckVideoOptions(options);
   ValidateFlightLog(log);
   std::optional<std::filesystem::path> ffmpeg;
   if (!options.video_path.empty()) {

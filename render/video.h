@@ -58,9 +58,15 @@ struct RenderStats {
   std::string gl;       // the GL implementation used
 };
 
-// Throws Error (with a message for the user) on bad options, an unreadable or corrupt
-// log, a missing asset or font, or no ffmpeg; base::OutputFailed when a frame cannot be
-// written or ffmpeg fails (a full disk).
+// Throws Error when the options cannot make a video: nothing to write, an fps out of range,
+// an odd size for H.264, or frames beyond the memory cap (render/work_limits.h). From the
+// options alone, so a caller checks them before it reads the log or stages any output.
+void CheckVideoOptions(const VideoOptions& options);
+
+// Throws Error (with a message for the user) on bad options (CheckVideoOptions), an
+// unreadable or corrupt log, more frames than render/work_limits.h allows, a missing asset
+// or font, or no ffmpeg; base::OutputFailed when a frame cannot be written or ffmpeg fails
+// (a full disk).
 RenderStats RenderVideo(const std::filesystem::path& log_csv_or_run_dir,
                         const VideoOptions& options);
 RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options);

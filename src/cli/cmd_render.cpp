@@ -50,12 +50,15 @@ int RunRender(const RenderArgs& args) {
   }
   render::RenderStats stats;
   try {
+    // What the options alone decide (the memory of the frames) before the log is read.
+    render::CheckVideoOptions(options);
     const render::FlightLog log = render::ReadFlightLog(args.log);
     if (!args.video.frames_dir.empty()) {
       frames.emplace(args.video.frames_dir, "render --frames", base::Placement::kOwnDirectory,
                      args.output.policy());
       options.frames_dir = frames->staging();
-      // Each frame's file checked now, not after a render of minutes.
+      // Each frame's file checked now, not after a render of minutes; the schedule refuses
+      // more frames than a video may have before any is staged.
       const int64_t count =
           render::ScheduleFrames(log, options.fps, options.start_x_m, options.end_x_m).frame_count;
       for (int64_t i = 0; i < count; ++i) frames->Stage(render::PngSequence::FileName(i));

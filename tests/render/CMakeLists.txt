@@ -7,6 +7,7 @@ add_executable(render_tests
   test_frame.cpp
   test_frame_times.cpp
   test_overlay_parts.cpp
+  test_render_limits.cpp
   test_render_outputs.cpp
   test_video.cpp
   test_windsock.cpp
