@@ -192,6 +192,14 @@ TEST(LogReader, TheHeaderNamesItsColumnsOnceEachWithTheTime) {
             std::string::npos);
   EXPECT_NE(error_of("\n\nx_m\n1\n").find("log.csv:3: the header has no column 't_s'"),
             std::string::npos);
+  // Columns and rows together bound what a log holds: a header of 65 columns is refused.
+  std::string wide = "t_s";
+  for (int c = 1; c < 64; ++c) wide += ",c" + std::to_string(c);
+  EXPECT_EQ(error_of(wide + "\n"), "");
+  EXPECT_NE(error_of(wide + ",c64\n")
+                .find("log.csv:1: the header has 65 columns, more than the 64 a log may have "
+                      "(vtolsim writes 31)"),
+            std::string::npos);
 }
 
 TEST(LogReader, RowsOfFiniteNumbersInIncreasingTime) {
@@ -217,6 +225,12 @@ TEST(LogReader, RowsOfFiniteNumbersInIncreasingTime) {
                 .find("log.csv:4: t_s = 1.5 does not come after the row before's 2"),
             std::string::npos);
   EXPECT_NE(error_of("0,1,a\n0,1,b\n").find("log.csv:3: t_s = 0 does not come after"),
+            std::string::npos);
+  // A phase is a short label, so that 4 million of them stay small.
+  EXPECT_EQ(error_of("0,1," + std::string(64, 'p') + "\n"), "");
+  EXPECT_NE(error_of("0,1," + std::string(65, 'p') + "\n")
+                .find("log.csv:2: phase '" + std::string(40, 'p') +
+                      "... (65 characters)' is longer than 64 characters"),
             std::string::npos);
   // A message quotes an excerpt of a long field, not the field.
   const std::string long_field = error_of("0," + std::string(50'000, '9') + "x,level\n");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <set>
 
 #include "base/checked_file.h"
 #include "base/csv.h"
@@ -79,21 +80,27 @@ std::string NumberText(double value) {
   return std::string(text, result.ptr);
 }
 
-// The header's names: none empty, none twice, the time among them. Returns the phase's
-// column, if there is one.
+// The header's names: none empty, none twice, the time among them, not too many. Returns
+// the phase's column, if there is one.
 std::optional<std::size_t> CheckHeader(const std::vector<std::string_view>& header,
                                        const std::filesystem::path& path, int line) {
+  if (header.size() > kMaxLogColumns) {
+    throw InputError(path, line,
+                     "the header has " + std::to_string(header.size()) +
+                         " columns, more than the " + std::to_string(kMaxLogColumns) +
+                         " a log may have (vtolsim writes " + std::to_string(kLogColumns.size()) +
+                         ")");
+  }
   std::optional<std::size_t> phase;
+  std::set<std::string_view> seen;
   for (std::size_t c = 0; c < header.size(); ++c) {
     if (header[c].empty()) {
       throw InputError(path, line,
                        "column " + std::to_string(c + 1) + " of the header has no name");
     }
-    for (std::size_t before = 0; before < c; ++before) {
-      if (header[before] == header[c]) {
-        throw InputError(path, line,
-                         "column '" + CsvExcerpt(header[c]) + "' appears twice in the header");
-      }
+    if (!seen.insert(header[c]).second) {
+      throw InputError(path, line,
+                       "column '" + CsvExcerpt(header[c]) + "' appears twice in the header");
     }
     if (header[c] == log_column::phase) phase = c;
   }
@@ -188,7 +195,16 @@ LogColumns ReadLog(const std::filesystem::path& path, std::size_t max_rows) {
                            " does not come after the row before's " +
                            NumberText(t_s[log.rows - 1]) + ": time increases down a log");
     }
-    if (phase_column) log.phase.emplace_back(fields[*phase_column]);
+    if (phase_column) {
+      const std::string_view phase = fields[*phase_column];
+      if (phase.size() > kMaxLogPhaseBytes) {
+        throw InputError(log.path, lines.number(),
+                         "phase '" + CsvExcerpt(phase) + "' is longer than " +
+                             std::to_string(kMaxLogPhaseBytes) +
+                             " characters: not a phase vtolsim logs (level, glide, ...)");
+      }
+      log.phase.emplace_back(phase);
+    }
     ++log.rows;
   }
   if (header.empty()) throw InputError(log.path, 0, "the run log is empty (no header line)");

@@ -6,8 +6,9 @@
 // The rules (docs/OUTPUTS.md, "Reading a log back"), the same for every reader, each refusal
 // an InputError naming the file, the line and, for a field, the column:
 //   - a regular file (a run directory means its log.csv); not a FIFO or a device;
-//   - the first non-blank line is the header: names not empty, none twice, t_s among them;
-//     columns it does not know are read too (a newer log), `phase` is the one text column;
+//   - the first non-blank line is the header: names not empty, none twice, t_s among them,
+//     at most kMaxLogColumns; columns it does not know are read too (a newer log), `phase`
+//     is the one text column, its labels at most kMaxLogPhaseBytes long;
 //   - every row has as many fields as the header; blank lines are skipped, fields trimmed
 //     and unquoted as base/csv.h does;
 //   - every field but the phase is a finite number (no nan, no inf);
@@ -35,6 +36,13 @@ inline constexpr std::size_t kMaxLogRows = 4'000'002;
 // No line of a log vtolsim writes comes near this (a row of 31 numbers is under 1 KB); a
 // longer one is refused before it is held, so that a file of one endless line is not.
 inline constexpr std::size_t kMaxLogLineBytes = 64 * 1024;
+
+// The rows' cap bounds the memory only with the columns' and the phase's: log.csv has 31
+// columns (base::kLogColumns), which leaves room for as many again, and its longest phase
+// label is 18 characters. At every cap a log holds at most about 2.4 GB; a run's own log
+// at the rows' cap, about 1.1 GB.
+inline constexpr std::size_t kMaxLogColumns = 64;
+inline constexpr std::size_t kMaxLogPhaseBytes = 64;
 
 struct LogColumns {
   std::filesystem::path path;                // the file read, for messages
