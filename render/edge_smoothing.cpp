@@ -64,9 +64,10 @@ void SmoothEdges(Image* image, const std::vector<SkipRect>& skip, std::vector<fl
           std::max(std::max(std::max(row[x], up[x]), std::max(down[x], row[x - 1])), row[x + 1]);
       const float min_l =
           std::min(std::min(std::min(row[x], up[x]), std::min(down[x], row[x - 1])), row[x + 1]);
-      is_edge[static_cast<size_t>(x)] =
-          (max_l - min_l >= std::max(kEdgeThresholdMin, max_l * kEdgeThreshold)) &
-          (skipped_row[static_cast<size_t>(x)] == 0);
+      // Both tests always evaluated (a bitwise and of 0/1 values): no branch to mispredict.
+      const uint8_t contrast = max_l - min_l >= std::max(kEdgeThresholdMin, max_l * kEdgeThreshold);
+      const uint8_t unskipped = skipped_row[static_cast<size_t>(x)] == 0;
+      is_edge[static_cast<size_t>(x)] = contrast & unskipped;
     }
     for (int x = 1; x < w - 1; ++x) {
       if (!is_edge[static_cast<size_t>(x)]) continue;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sanitizer stage (scripts/test.sh runs it under CI=true, or when asked): builds the whole
+# The sanitizer stage (scripts/test.sh runs it with VTOL_SANITIZER_STAGE=1): builds the whole
 # project with clang's address, undefined-behaviour and float-cast-overflow sanitizers and
 # libFuzzer's coverage into build-sanitize/, runs the whole test suite there with every
 # report fatal (LeakSanitizer on, OSMesa's own leaks suppressed: tests/sanitizers/lsan.supp),
