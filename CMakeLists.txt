@@ -12,7 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Our code builds warning-free with these; third-party headers are included as SYSTEM.
 set(VTOL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
-# The sanitizer build (scripts/test.sh runs it under CI=true; docs/ARCHITECTURE.md):
+# The sanitizer build (scripts/test.sh runs it under CI=true; docs/HARDENING.md):
 # clang's address, undefined-behaviour and float-to-int sanitizers over everything, every
 # report fatal. VTOL_FUZZ adds libFuzzer's coverage and the fuzz targets (tests/fuzz).
 option(VTOL_SANITIZE "Build with -fsanitize=address,undefined,float-cast-overflow (clang)" OFF)
@@ -22,8 +22,9 @@ if(VTOL_SANITIZE OR VTOL_FUZZ)
     message(FATAL_ERROR "VTOL_SANITIZE and VTOL_FUZZ need clang: CXX=clang++ cmake ...")
   endif()
   set(VTOL_SANITIZERS -fsanitize=address,undefined,float-cast-overflow)
-  # Line tables for the reports' stacks, with the source root mapped away: the installed
-  # programs name no source path (InstalledPackageBuildsTheExample).
+  # Line tables for the reports' stacks, with the source root mapped away from them and from
+  # __FILE__ (the sanitizers' own metadata still names each source file:
+  # InstalledPackageBuildsTheExample tells those names from data paths).
   add_compile_options(${VTOL_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer
                       -gline-tables-only "-ffile-prefix-map=${CMAKE_SOURCE_DIR}/=")
   add_link_options(${VTOL_SANITIZERS})

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target of a VTOL_FUZZ build for SECONDS over a seed corpus of the
-# shipped files, after replaying every minimised finding kept under tests/fuzz/regressions/.
-# Fails on any crash, hang (a run over 10 s), out-of-memory (2 GB) or sanitizer report.
+# shipped files (and tests/fuzz/seeds/NAME), after replaying every minimised finding kept
+# under tests/fuzz/regressions/NAME. The targets run one per core at a time, each on one.
+# Fails on any crash, hang (an input over 10 s), out-of-memory (2 GB) or sanitizer report.
 # A finding's input is kept in BUILD_DIR/fuzz-findings/; minimised (`fuzz_NAME -minimize_crash=1
 # -runs=10000 INPUT`), it belongs in tests/fuzz/regressions/NAME/ with the fix.
 # Usage: scripts/fuzz.sh BUILD_DIR [SECONDS]   (default 60 s a target)
@@ -18,34 +19,50 @@ declare -A seeds=(
   [scene]="$root/scenes/*.toml $root/tests/data/scenes/*.toml"
   [vehicle]="$root/vehicles/*.toml $root/tests/data/vehicles/*.toml"
   [spec]="$root/studies/*.toml $root/tests/studies/*.toml"
+  [table]="$root/tables/*.csv"
+  [log]=""
 )
-status=0
-for target in scene vehicle spec; do
-  exe=$build/bin/fuzz_$target
-  [ -x "$exe" ] || { echo "fuzz_$target: no $exe (configure with -DVTOL_FUZZ=ON)"; status=1; continue; }
-  corpus=$work/$target
+targets="scene vehicle spec table log"
+
+# Fuzzes one target; its report goes to $work/TARGET.report, its status is the exit status.
+fuzz_one() {
+  local target=$1 exe=$build/bin/fuzz_$1 corpus=$work/$1 log=$work/$1.log report=$work/$1.report
+  [ -x "$exe" ] || { echo "fuzz_$target: no $exe (configure with -DVTOL_FUZZ=ON)" >"$report"; return 1; }
   mkdir -p "$corpus"
   # shellcheck disable=SC2086  # the globs are meant to expand
-  cp $(ls ${seeds[$target]} 2>/dev/null) "$corpus"/
-  regressions=$root/tests/fuzz/regressions/$target
+  cp $(ls ${seeds[$target]} "$root/tests/fuzz/seeds/$target"/* 2>/dev/null) "$corpus"/
+  local regressions=$root/tests/fuzz/regressions/$target
   if [ -d "$regressions" ] && [ -n "$(ls -A "$regressions")" ]; then
     "$exe" "$regressions"/* >"$work/$target-regressions.log" 2>&1 || {
-      echo "fuzz_$target: a kept finding fails again:"; tail -40 "$work/$target-regressions.log"
-      status=1; continue; }
+      { echo "fuzz_$target: a kept finding fails again:"; tail -40 "$work/$target-regressions.log"; } >"$report"
+      return 1; }
   fi
+  local start runs
   start=$(date +%s)
   if "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-      -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" >"$work/$target.log" 2>&1; then
-    runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$work/$target.log" | grep -oE '[0-9]+$')
+      -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" >"$log" 2>&1; then
+    runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$')
     echo "fuzz_$target: ${runs:-?} executions in $(( $(date +%s) - start )) s, no finding" \
-         "($(ls "$corpus" | wc -l) inputs in the corpus)"
+         "($(ls "$corpus" | wc -l) inputs in the corpus)" >"$report"
   else
-    echo "fuzz_$target: FINDING after $(( $(date +%s) - start )) s:"
-    grep -E 'ERROR|SUMMARY|Test unit written|==[0-9]+==' "$work/$target.log" | head -20
-    for artifact in "$findings/$target-"*; do
-      [ -f "$artifact" ] && { echo "  input ($(wc -c <"$artifact") bytes): $artifact"; head -c 300 "$artifact" | od -c | head -5; }
-    done
-    status=1
+    {
+      echo "fuzz_$target: FINDING after $(( $(date +%s) - start )) s:"
+      grep -E 'ERROR|SUMMARY|Test unit written|==[0-9]+==' "$log" | head -20
+      for artifact in "$findings/$target-"*; do
+        [ -f "$artifact" ] && { echo "  input ($(wc -c <"$artifact") bytes): $artifact"; head -c 300 "$artifact" | od -c | head -5; }
+      done
+    } >"$report"
+    return 1
   fi
+}
+
+status=0
+running=0
+for target in $targets; do
+  if [ "$running" -ge "$(nproc)" ]; then wait -n || status=1; running=$((running - 1)); fi
+  fuzz_one "$target" &
+  running=$((running + 1))
 done
+while [ "$running" -gt 0 ]; do wait -n || status=1; running=$((running - 1)); done
+for target in $targets; do cat "$work/$target.report"; done
 exit $status

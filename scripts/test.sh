@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
-# The README's test command: install what is missing, build, run the whole test suite (and
-# with VTOL_SANITIZER_STAGE=1 the sanitizer stage: scripts/sanitizer_stage.sh).
+# The README's test command: install what is missing, build, run the whole test suite; then,
+# under CI (CI=true) or when asked (VTOL_SANITIZER_STAGE=1), the sanitizer stage: the suite
+# again under clang's sanitizers, and the fuzz targets (scripts/sanitizer_stage.sh,
+# docs/HARDENING.md). VTOL_SANITIZER_STAGE=0 leaves it out, under CI too.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+start=$(date +%s)
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
+built=$(date +%s)
 (cd "$root/build" && ctest --output-on-failure -j"$(nproc)")
-# When asked, the same suite again under clang's sanitizers, and the fuzzers (not yet part of
-# CI: docs/HARDENING.md).
-if [ "${VTOL_SANITIZER_STAGE:-}" = "1" ]; then
+tested=$(date +%s)
+echo "test stage: dependencies and build $((built - start)) s, tests $((tested - built)) s"
+stage=${VTOL_SANITIZER_STAGE:-}
+if [ -z "$stage" ] && [ "${CI:-}" = "true" ]; then stage=1; fi
+if [ "$stage" = "1" ]; then
   "$root/scripts/sanitizer_stage.sh"
 fi

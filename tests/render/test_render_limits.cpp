@@ -24,6 +24,20 @@ namespace {
 namespace fs = std::filesystem;
 using testing::ScratchDir;
 
+// Whether this is the sanitizer build (scripts/sanitizer_stage.sh). AddressSanitizer reserves
+// terabytes of address space for its shadow memory, so no address-space cap can be set on its
+// programs, and it adds redzones, a quarantine of freed memory and the shadow itself to their
+// resident size.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 struct Outcome {
   int exit_code = -1;
   std::string output;  // stdout and stderr
@@ -87,12 +101,16 @@ TEST(RenderLimits, FramebuffersBeyondTheMemoryCapAreRefusedBeforeAnyRenderer) {
   ScratchDir dir;
   WriteLogEndingAt(dir / "log.csv", 120.0);
   // 8192x8192 with 4 samples on 16 renderers once took 10.8 GB and then failed with
-  // "framebuffer is incomplete". The address space is capped here (8 GiB) so that a
-  // regression fails this test instead of taking the machine's memory.
+  // "framebuffer is incomplete". The memory is capped here (8 GiB) so that a regression
+  // fails this test instead of taking the machine's: the address space, or under
+  // AddressSanitizer (which cannot run under that cap) what its allocator hands out.
+  const std::string cap_memory = kAddressSanitizer
+                                     ? "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:malloc_limit_mb=8192\" "
+                                     : "ulimit -v 8388608 && ";
   const Outcome o =
       Vtolsim(dir.path(),
               "render log.csv -q --frames f --width 8192 --height 8192 --samples 4 --threads 16",
-              "ulimit -v 8388608 && ");
+              cap_memory);
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("memory"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("4 GiB"), std::string::npos) << o.output;
@@ -159,6 +177,10 @@ uint64_t PeakBytes(const fs::path& dir, const std::string& size, const std::stri
 }
 
 TEST(RenderLimits, TheMemoryEstimateBoundsWhatARenderTakes) {
+  if (kAddressSanitizer) {
+    GTEST_SKIP() << "AddressSanitizer's shadow memory, redzones and quarantine are in the "
+                    "resident size: the estimate is of the renderer's own memory";
+  }
   ScratchDir dir;
   WriteLogEndingAt(dir / "log.csv", 120.0);
   // 12 frames of 768x768, enough to fill the queues: the estimate is above what was taken

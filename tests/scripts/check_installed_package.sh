@@ -43,8 +43,19 @@ grep -q "\"data_dir\": \"$work/moved/share/vtolsim\"" "$work/run/summary.json" |
   exit 1
 }
 strings "$work/moved/bin/vtolsim" >"$work/strings"
-if grep -qF "$src" "$work/strings"; then
-  echo "the installed vtolsim has the source path $src compiled in" >&2
+grep -F "$src" "$work/strings" >"$work/source-paths" || true
+# A sanitizer build names its source files for its reports (AddressSanitizer's globals,
+# UBSan's locations and its types, "(lambda at SRC/src/cli/cmd_gains.cpp:89:17)"): names of
+# .cpp, .h and .inc files, not paths vtolsim reads. Whatever else names the source tree fails.
+if [[ ${CXXFLAGS:-} == *-fsanitize=* ]]; then
+  src_pattern=$(printf '%s' "$src" | sed 's/[][\.*^$#]/\\&/g')
+  sed -E "s#${src_pattern}/[^ :)']*\.(cpp|h|inc)##g" "$work/source-paths" |
+    { grep -F "$src" || true; } >"$work/data-paths"
+  mv "$work/data-paths" "$work/source-paths"
+fi
+if [ -s "$work/source-paths" ]; then
+  echo "the installed vtolsim has the source path $src compiled in:" >&2
+  head -5 "$work/source-paths" >&2
   exit 1
 fi
 [ -z "$python" ] && {
