@@ -5,7 +5,8 @@
 # report fatal (LeakSanitizer on, OSMesa's own leaks suppressed: tests/sanitizers/lsan.supp),
 # then each fuzz target for FUZZ_SECONDS (scripts/fuzz.sh). The Python package is left out:
 # an ASan extension cannot be loaded into an uninstrumented python3.
-# Usage: scripts/sanitizer_stage.sh   (FUZZ_SECONDS=60 by default)
+# Usage: scripts/sanitizer_stage.sh   (FUZZ_SECONDS=45 by default: 5 targets, 2 at a time,
+# keep CI under its 25 minutes)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$root/build-sanitize
@@ -19,12 +20,13 @@ export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppress
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Left out here, run by the plain build's stage: the sweep of every scene key over its range
 # and the sharded studies (hundreds of whole runs through the same code the other tests
-# reach, 17 of the stage's 20 minutes under the sanitizers), and the check that the committed
+# reach, 17 of the stage's 20 minutes under the sanitizers), the check that the committed
 # assets are the bytes GCC's build of their generator writes (clang's arithmetic rounds
-# some of them otherwise).
-left_out='^(SceneRangeSweep|SlurmShardedSweepEqualsOneProcess|ParallelShardedSweepEqualsOneProcess|Assets\.CommittedFilesAreWhatTheGeneratorWrites)$'
+# some of them otherwise), and the check of the layers' includes (a script over the sources,
+# no program of the build).
+left_out='^(SceneRangeSweep|SlurmShardedSweepEqualsOneProcess|ParallelShardedSweepEqualsOneProcess|Assets\.CommittedFilesAreWhatTheGeneratorWrites|LayersIncludeOnlyBelow)$'
 (cd "$build" && ctest --output-on-failure -j"$(nproc)" -E "$left_out")
 tested=$(date +%s)
-"$root/scripts/fuzz.sh" "$build" "${FUZZ_SECONDS:-60}"
+"$root/scripts/fuzz.sh" "$build" "${FUZZ_SECONDS:-45}"
 echo "sanitizer stage: build $((built - stage_start)) s, tests $((tested - built)) s," \
      "fuzzing $(( $(date +%s) - tested )) s"
