@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <optional>
 
-#include "base/checked_file.h"
 #include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/common.h"
@@ -15,7 +14,6 @@
 #include "plot/study_plots.h"
 #include "study/case_directory.h"
 #include "study/run_study.h"
-#include "study/study_results.h"
 
 namespace vtol::cli {
 namespace {
@@ -58,13 +56,10 @@ int FlyOneCase(const SweepOptions& o, const sim::SimModel& model, const fs::path
 }
 
 // study.json's record: what makes the study this one, so that its shards can be checked.
-study::StudyRecord DescribeStudy(const SweepOptions& o, const sim::SimModel& model,
-                                 const fs::path& data_dir, const study::StudyInputs& study,
-                                 const std::optional<study::Shard>& shard) {
-  study::StudyRecord record = study::ThisBuild(model, data_dir);
-  record.spec_name = fs::path(o.spec_path).filename().string();
-  record.settings = o.settings;
-  record.cases = study::CaseCount(study.spec);
+study::StudyRecord SweepRecord(const SweepOptions& o, const fs::path& data_dir,
+                               const study::StudyInputs& study,
+                               const std::optional<study::Shard>& shard) {
+  study::StudyRecord record = study::DescribeStudy(study, data_dir, o.spec_path, o.settings);
   if (!o.worst_by.empty()) study::CheckWorstColumn(o.worst_by);
   if (o.keep_worst > 0) {
     if (o.worst_by.empty()) throw InputError("--keep-worst needs --by COLUMN (a cases.csv output)");
@@ -85,15 +80,13 @@ int Sweep(const SweepOptions& o) {
   // A whole study is plotted (a shard, by its merge): gnuplot is checked before flying.
   const bool plots = !o.no_plots && !shard;
   if (plots) plot::CheckGnuplot({});
-  const study::StudyRecord record = DescribeStudy(o, model, data_dir, study, shard);
+  const study::StudyRecord record = SweepRecord(o, data_dir, study, shard);
   const std::string stem = fs::path(o.spec_path).stem().string();
   const fs::path out_dir = !o.out_dir.empty() ? fs::path(o.out_dir)
                            : !shard           ? fs::path("runs") / stem
                                     : fs::path("runs") / fmt::format("{}-shard-{}-of-{}", stem,
                                                                      shard->index, shard->count);
   base::OutputSet out(out_dir, "sweep", base::Placement::kOwnDirectory, o.output.policy());
-  study::WriteStudyDescription(out.staging(), base::ReadWholeFile(o.spec_path, "study spec"),
-                               study.base_text, record);
   fmt::print("{}: {} cases of {}{}\n", record.spec_name, record.cases, study.spec.base.string(),
              shard ? fmt::format(", shard {}", o.shard) : "");
   // A progress line on a terminal, nothing otherwise (logs and CI stay quiet).
@@ -110,11 +103,8 @@ int Sweep(const SweepOptions& o) {
                so_far.failed);
     if (done == so_far.cases) fmt::print(stderr, "\n");
   };
-  const study::StudyCounts counts = study::RunStudy(model, study, shard.value_or(study::Shard{}),
-                                                    out.staging(), o.jobs.count, progress);
-  if (!shard) {
-    study::WriteStudyResults(out.staging(), model, data_dir, study, record);
-  }
+  const study::StudyCounts counts = study::WriteStudy(study, record, o.spec_path, data_dir,
+                                                      out.staging(), o.jobs.count, progress);
   if (plots) plot::WriteStudyPlots(out.staging(), out.staging());
   out.Commit();
   for (const std::string& why : counts.refusals) fmt::print(stderr, "vtolsim: warning: {}\n", why);

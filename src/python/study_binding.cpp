@@ -3,12 +3,9 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include "base/checked_file.h"
 #include "base/output_set.h"
 #include "python/bindings.h"
 #include "study/run_study.h"
-#include "study/study_record.h"
-#include "study/study_results.h"
 
 namespace vtol::python {
 
@@ -24,24 +21,18 @@ py::dict Sweep(const std::string& spec_path, const std::vector<std::string>& set
                py::object progress) {
   const study::StudyInputs study =
       study::PrepareStudy(data_dir, study::LoadStudySpec(spec_path), settings);
-  study::StudyRecord record = study::ThisBuild(study.model, data_dir);
-  record.spec_name = fs::path(spec_path).filename().string();
-  record.settings = settings;
-  record.cases = study::CaseCount(study.spec);
+  const study::StudyRecord record = study::DescribeStudy(study, data_dir, spec_path, settings);
   base::OutputSet out(out_dir, "sweep", base::Placement::kOwnDirectory, {force});
-  study::WriteStudyDescription(out.staging(), base::ReadWholeFile(spec_path, "study spec"),
-                               study.base_text, record);
   study::StudyCounts counts;
   {
     py::gil_scoped_release release;
-    counts = study::RunStudy(study.model, study, study::Shard{}, out.staging(), jobs,
-                             [&](std::uint64_t done, const study::StudyCounts& so_far) {
-                               py::gil_scoped_acquire gil;
-                               // Ctrl-C stops the study between batches (nothing is kept).
-                               if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-                               if (!progress.is_none()) progress(done, so_far.cases);
-                             });
-    study::WriteStudyResults(out.staging(), study.model, data_dir, study, record);
+    counts = study::WriteStudy(study, record, spec_path, data_dir, out.staging(), jobs,
+                               [&](std::uint64_t done, const study::StudyCounts& so_far) {
+                                 py::gil_scoped_acquire gil;
+                                 // Ctrl-C stops the study between batches (nothing is kept).
+                                 if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+                                 if (!progress.is_none()) progress(done, so_far.cases);
+                               });
   }
   out.Commit();
   py::dict d;

@@ -9,6 +9,7 @@
 #include "base/input_error.h"
 #include "sim/batch.h"
 #include "study/case_outputs.h"
+#include "study/study_results.h"
 
 namespace vtol::study {
 
@@ -73,6 +74,28 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const
   }
   cases.Close();
   stations.Close();
+  return counts;
+}
+
+StudyRecord DescribeStudy(const StudyInputs& study, const std::filesystem::path& data_dir,
+                          const std::filesystem::path& spec_path,
+                          const std::vector<std::string>& settings) {
+  StudyRecord record = ThisBuild(study.model, data_dir);
+  record.spec_name = spec_path.filename().string();
+  record.settings = settings;
+  record.cases = CaseCount(study.spec);
+  return record;
+}
+
+StudyCounts WriteStudy(const StudyInputs& study, const StudyRecord& record,
+                       const std::filesystem::path& spec_path,
+                       const std::filesystem::path& data_dir, const std::filesystem::path& dir,
+                       int jobs,
+                       const std::function<void(std::uint64_t, const StudyCounts&)>& progress) {
+  WriteStudyDescription(dir, base::ReadWholeFile(spec_path, "study spec"), study.base_text, record);
+  const StudyCounts counts =
+      RunStudy(study.model, study, record.shard.value_or(Shard{}), dir, jobs, progress);
+  if (!record.shard) WriteStudyResults(dir, study.model, data_dir, study, record);
   return counts;
 }
 

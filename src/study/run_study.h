@@ -32,4 +32,21 @@ StudyCounts RunStudy(const sim::SimModel& model, const StudyInputs& study, const
                      const std::filesystem::path& dir, int jobs,
                      const std::function<void(std::uint64_t, const StudyCounts&)>& progress);
 
+// A study's record as `vtolsim sweep` and vtolsim.sweep make it: this build's (ThisBuild),
+// the spec's file name, the settings and the whole study's case count. The caller adds a
+// shard or a worst-case policy.
+StudyRecord DescribeStudy(const StudyInputs& study, const std::filesystem::path& data_dir,
+                          const std::filesystem::path& spec_path,
+                          const std::vector<std::string>& settings);
+
+// A study written into `dir` (an output set's staging directory) as `vtolsim sweep` and
+// vtolsim.sweep write it: its description (WriteStudyDescription, the spec's text read from
+// spec_path again), its cases (RunStudy, of record.shard or of the whole study) and, for a
+// whole study, its results (study/study_results.h).
+StudyCounts WriteStudy(const StudyInputs& study, const StudyRecord& record,
+                       const std::filesystem::path& spec_path,
+                       const std::filesystem::path& data_dir, const std::filesystem::path& dir,
+                       int jobs,
+                       const std::function<void(std::uint64_t, const StudyCounts&)>& progress);
+
 }  // namespace vtol::study
