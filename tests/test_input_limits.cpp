@@ -63,6 +63,35 @@ TEST(InputLimits, DotsInStringsCommentsAndNumbersAreNotKeyParts) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
+// Found by review: keys of digits (whose dots the first check took for a number's), a
+// multi-line string closed by more than three quotes (the scan resumed inside a string that
+// was not there and skipped the next line), and a line break in a --set value.
+TEST(InputLimits, NoStringOrNumberHidesADeepKey) {
+  TempDir dir;
+  const std::string deep = Repeated("1", 50000, ".");
+  const auto refused = [&](const std::string& name, const std::string& text, int line) {
+    WriteFile(dir.path() / name, text);
+    ExpectRefused(RunBounded("run " + (dir.path() / name).string() + " --no-plots"),
+                  name + ":" + std::to_string(line) + ": a key of more than 8 dotted parts");
+  };
+  refused("digits.toml", deep + " = 1\n", 1);
+  refused("digit-header.toml", "[" + deep + "]\n", 1);
+  refused("literal.toml", "name = '''a''''\n" + deep + " = 1\n", 2);
+  refused("basic.toml", "name = \"\"\"a\"\"\"\"\n" + deep + " = 1\n", 2);
+  refused("unclosed.toml", "name = \"a\\\n" + deep + " = 1\n", 2);
+  ExpectRefused(RunBounded("run " + ScenePath("run11-high50.toml") +
+                           " --no-plots --set \"$(printf 'sim.dt_s=0.01\\n" + deep + "=1')\""),
+                "a setting is one line");
+  // Dotted keys of an inline table on one line are keys of their own: 10 dots in all, no key
+  // of more than 3 parts.
+  WriteFile(dir.path() / "inline.toml",
+            "vehicle = {fcs.k_ivx = 0.1, fcs.t_q = 0.5, fcs.k_theta = 50.8, fcs.k_z = 1.6, "
+            "fcs.k_itheta = 0.2}\n");
+  const CommandResult ok = RunBounded("run " + (dir.path() / "inline.toml").string() +
+                                      " --no-plots --out " + (dir.path() / "out").string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
 TEST(InputLimits, AFifoOrADeviceIsNotAScene) {
   TempDir dir;
   const auto fifo = dir.path() / "scene.toml";

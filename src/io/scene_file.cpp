@@ -31,6 +31,9 @@ SettingOrigins ApplySettings(toml::table& root, const std::vector<SceneSetting>&
     if (eq == std::string::npos || eq == 0) {
       throw InputError(origin + ": expected KEY=VALUE, e.g. initial.mass_factor=1.1");
     }
+    if (setting.find_first_of("\r\n") != std::string::npos) {
+      throw InputError(origin + ": a setting is one line: KEY=VALUE without a line break");
+    }
     const std::string key = setting.substr(0, eq), text = setting.substr(eq + 1);
     toml::table value;
     CheckTomlShape(text, origin);
