@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
+
 #include "render/error.h"
 #include "render/video.h"
 
@@ -41,6 +43,11 @@ uint64_t RenderMemoryBytes(int width_px, int height_px, int samples, int threads
   const uint64_t renderers = static_cast<uint64_t>(threads);
   const uint64_t per_pixel = renderers * RendererBytesPerPixel(static_cast<uint64_t>(samples)) +
                              4 * FramesInFlight(renderers) + kWriterBytesPerPixel;
+  // Sizes no option allows still count as too much, not as a product that wrapped around.
+  if (pixels > (UINT64_MAX - kProgramBytes) / 2 / per_pixel ||
+      renderers > UINT64_MAX / 2 / kRendererBytes) {
+    return UINT64_MAX;
+  }
   return pixels * per_pixel + kProgramBytes + renderers * kRendererBytes;
 }
 

@@ -23,6 +23,15 @@ declare -A seeds=(
   [log]=""
 )
 targets="scene vehicle spec table log"
+# The TOML targets take inputs of up to 256 KiB, and a dictionary of TOML's tokens: the
+# stack overflow once found in toml++ took a key of 30,000 parts (60 KB).
+declare -A options=(
+  [scene]="-max_len=262144 -dict=$root/tests/fuzz/toml.dict"
+  [vehicle]="-max_len=262144 -dict=$root/tests/fuzz/toml.dict"
+  [spec]="-max_len=262144 -dict=$root/tests/fuzz/toml.dict"
+  [table]="-max_len=65536"
+  [log]="-max_len=65536"
+)
 
 # Fuzzes one target; its report goes to $work/TARGET.report, its status is the exit status.
 fuzz_one() {
@@ -38,10 +47,12 @@ fuzz_one() {
       return 1; }
   fi
   local start runs
+  rm -f "$findings/$target-"*  # a finding of an earlier run is not this run's
   start=$(date +%s)
-  if "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  # shellcheck disable=SC2086  # the options are words
+  if "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 ${options[$target]} \
       -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" >"$log" 2>&1; then
-    runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$')
+    runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || true)
     echo "fuzz_$target: ${runs:-?} executions in $(( $(date +%s) - start )) s, no finding" \
          "($(ls "$corpus" | wc -l) inputs in the corpus)" >"$report"
   else

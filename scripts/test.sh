@@ -12,8 +12,15 @@ built=$(date +%s)
 (cd "$root/build" && ctest --output-on-failure -j"$(nproc)")
 tested=$(date +%s)
 echo "test stage: dependencies and build $((built - start)) s, tests $((tested - built)) s"
-stage=${VTOL_SANITIZER_STAGE:-}
-if [ -z "$stage" ] && [ "${CI:-}" = "true" ]; then stage=1; fi
+case "${VTOL_SANITIZER_STAGE:-}" in
+  1) stage=1 ;;
+  0) stage=0 ;;
+  "") if [ "${CI:-}" = "true" ]; then stage=1; else stage=0; fi ;;
+  *) echo "scripts/test.sh: VTOL_SANITIZER_STAGE is 0 or 1, not '$VTOL_SANITIZER_STAGE'" >&2
+     exit 2 ;;
+esac
 if [ "$stage" = "1" ]; then
   "$root/scripts/sanitizer_stage.sh"
+else
+  echo "test stage: the sanitizer stage left out (it runs under CI=true or VTOL_SANITIZER_STAGE=1)"
 fi

@@ -106,6 +106,24 @@ TEST(InputLimits, AFifoOrADeviceIsNotAScene) {
                 "the vehicle file is a FIFO");
 }
 
+// Found by review: a file that says it is empty and is not (/proc's) was read whole, into
+// std::bad_alloc; the JSON files beside a log were opened without the regular-file check,
+// so a FIFO as summary.json hung `plot`.
+TEST(InputLimits, WhatIsReadIsBoundedHoweverBigTheFileSaysItIs) {
+  ExpectRefused(RunBounded("run /proc/self/pagemap --no-plots"),
+                "the scene file is more than 4194304 bytes");
+  TempDir dir;
+  const CommandResult run = RunBounded("run " + ScenePath("run11-high50.toml") +
+                                       " --no-plots --out " + (dir.path() / "run").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::filesystem::remove(dir.path() / "run" / "summary.json");
+  ASSERT_EQ(::mkfifo((dir.path() / "run" / "summary.json").c_str(), 0600), 0);
+  ExpectRefused(RunBounded("plot " + (dir.path() / "run").string() + " --out " +
+                           (dir.path() / "plots").string()),
+                "the run summary is a FIFO (named pipe), not a regular file");
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "plots"));
+}
+
 TEST(InputLimits, AHugeSceneFileIsRefusedBeforeItIsRead) {
   TempDir dir;
   WriteFile(dir.path() / "big.toml", "# " + std::string(5 << 20, 'x') + "\n");

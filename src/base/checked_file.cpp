@@ -1,6 +1,7 @@
 #include "base/checked_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -59,28 +60,25 @@ void WriteWholeFile(const std::filesystem::path& path, std::string_view bytes) {
   file.Close();
 }
 
-// One read into a string reserved to the file's size: a 4 MB log is never copied.
+// The file opened once and checked (base/input_file.h), then read in chunks up to max_bytes
+// whatever its size said: a file may grow, and /proc's say they are empty.
 std::string ReadWholeFile(const std::filesystem::path& path, std::string_view what,
                           std::uintmax_t max_bytes) {
-  CheckInputFile(path, what, max_bytes);
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) {
-    throw InputError(path, 0,
-                     "cannot open the " + std::string(what) + " (" + SystemMessage(errno) + ")");
-  }
+  const InputFile file = OpenInputFile(path, what, max_bytes);
   std::string bytes;
-  std::error_code ignored;  // a size unknown (a pipe) just means no reservation
-  const auto size = std::filesystem::file_size(path, ignored);
-  if (!ignored) bytes.reserve(static_cast<std::size_t>(size));
+  struct stat opened {};
+  if (::fstat(::fileno(file.get()), &opened) == 0) {
+    bytes.reserve(static_cast<std::size_t>(opened.st_size));  // at most max_bytes: checked
+  }
   char chunk[1 << 16];
   std::size_t n = 0;
-  while ((n = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.append(chunk, n);
-  const bool failed = std::ferror(file) != 0;
-  const int error = errno;
-  std::fclose(file);
-  if (failed) {
+  while ((n = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) {
+    if (bytes.size() + n > max_bytes) RefuseTooLarge(path, what, max_bytes);
+    bytes.append(chunk, n);
+  }
+  if (std::ferror(file.get()) != 0) {
     throw InputError(path, 0,
-                     "cannot read the " + std::string(what) + " (" + SystemMessage(error) + ")");
+                     "cannot read the " + std::string(what) + " (" + SystemMessage(errno) + ")");
   }
   return bytes;
 }

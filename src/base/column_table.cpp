@@ -1,12 +1,12 @@
 #include "base/column_table.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <string_view>
 
+#include "base/csv.h"
+#include "base/excerpt.h"
 #include "base/input_error.h"
 #include "base/input_file.h"
 
@@ -64,7 +64,6 @@ ColumnTable ReadColumnTable(const std::filesystem::path& path,
     t.is_text[c] = text_columns.count(t.names[c]) > 0;
   }
   int line_number = 1;
-  std::string field;
   while (std::getline(in, line)) {
     ++line_number;
     const std::vector<std::string_view> fields = Split(line);
@@ -83,13 +82,11 @@ ColumnTable ReadColumnTable(const std::filesystem::path& path,
         t.numbers[c].push_back(std::numeric_limits<double>::quiet_NaN());
         continue;
       }
-      field.assign(fields[c]);
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(field.c_str(), &end);
-      if (end != field.c_str() + field.size() || errno == ERANGE) {
+      double v = 0;
+      if (!ParseCsvNumber(fields[c], &v) || !std::isfinite(v)) {
         throw InputError(path, line_number,
-                         "column '" + t.names[c] + "': '" + field + "' is not a number");
+                         "column '" + Excerpt(t.names[c]) + "': '" + Excerpt(fields[c]) +
+                             "' is not a finite number");
       }
       t.numbers[c].push_back(v);
     }

@@ -55,7 +55,7 @@ std::optional<std::size_t> CsvFile::FindColumn(std::string_view name) const {
 CsvFile ReadCsv(const std::filesystem::path& path, std::string_view what, CsvRows rows) {
   CsvFile csv;
   csv.path = path;
-  csv.text = std::make_shared<const std::string>(ReadWholeFile(path, what, kMaxTableFileBytes));
+  csv.text = std::make_shared<const std::string>(ReadWholeFile(path, what, kMaxCsvFileBytes));
   const std::string_view text = *csv.text;
   std::vector<std::string_view> fields;
   int line_number = 0;
@@ -75,6 +75,11 @@ CsvFile ReadCsv(const std::filesystem::path& path, std::string_view what, CsvRow
                        "expected " + std::to_string(csv.header.size()) + " fields, found " +
                            std::to_string(fields.size()));
     }
+    if ((csv.rows.size() + 1) * fields.size() > kMaxCsvFields) {
+      throw InputError(path, line_number,
+                       "more than " + std::to_string(kMaxCsvFields) + " fields: not a " +
+                           std::string(what) + " vtolsim reads (its largest have thousands)");
+    }
     csv.rows.push_back({line_number, fields});
   }
   if (csv.header.empty()) {
@@ -89,10 +94,10 @@ CsvFile ReadCsv(const std::filesystem::path& path, std::string_view what, CsvRow
 void RequireHeader(const CsvFile& csv, const std::vector<std::string>& expected) {
   for (std::size_t i = 0; i < expected.size(); ++i) {
     if (i >= csv.header.size() || csv.header[i] != expected[i]) {
-      const std::string found(i < csv.header.size() ? csv.header[i] : std::string_view());
+      const std::string_view found = i < csv.header.size() ? csv.header[i] : std::string_view();
       throw InputError(csv.path, 1,
                        "column " + std::to_string(i + 1) + " should be '" + expected[i] +
-                           "', found '" + found + "'");
+                           "', found '" + Excerpt(found) + "'");
     }
   }
   if (csv.header.size() != expected.size()) {

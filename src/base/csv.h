@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -37,9 +38,15 @@ struct CsvFile {
 // (a log of a run that stopped at once).
 enum class CsvRows { kMayBeNone, kAtLeastOne };
 
+// What ReadCsv reads: the shipped tables are a few KB, a run's schedule.csv and compare.csv
+// a few MB. Held whole with a view per field, a file costs several times its size in memory,
+// so both its size and its fields are capped.
+inline constexpr std::uintmax_t kMaxCsvFileBytes = std::uintmax_t{256} << 20;  // 256 MiB
+inline constexpr std::size_t kMaxCsvFields = std::size_t{32} << 20;            // 32 Mi
+
 // Reads `path`. `what` names the kind of file in messages ("table file", "run log").
 // Throws InputError when it cannot be opened, has no header, a row's field count differs
-// from the header's, or (kAtLeastOne) it has no data rows.
+// from the header's, it is over the caps above, or (kAtLeastOne) it has no data rows.
 CsvFile ReadCsv(const std::filesystem::path& path, std::string_view what,
                 CsvRows rows = CsvRows::kAtLeastOne);
 

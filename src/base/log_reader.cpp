@@ -136,13 +136,7 @@ LogColumns ReadLog(const std::filesystem::path& path, std::size_t max_rows) {
   log.path = path;
   std::error_code error;
   if (std::filesystem::is_directory(log.path, error)) log.path /= "log.csv";
-  CheckInputFile(log.path, "run log",
-                 kMaxTableFileBytes);  // a FIFO would block, /dev/zero never end
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(log.path.c_str(), "rb"),
-                                                             &std::fclose);
-  if (!file) {
-    throw InputError(log.path, 0, "cannot open the run log (" + SystemMessage(errno) + ")");
-  }
+  const InputFile file = OpenInputFile(log.path, "run log", kMaxTableFileBytes);
   LineReader lines(file.get(), log.path);
   std::string_view line;
   std::vector<std::string_view> fields;

@@ -7,10 +7,9 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "base/checked_file.h"
 #include "base/output_errors.h"
 
 namespace vtol::base {
@@ -67,12 +66,10 @@ std::optional<Manifest> ReadManifest(const fs::path& dir) {
                          "treat the directory as not vtolsim's, or write elsewhere");
   };
   if (!fs::is_regular_file(fs::symlink_status(path, error))) throw refuse("is not a file");
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = ReadWholeFile(path, "manifest");
   Manifest m;
   try {
-    const nlohmann::json j = nlohmann::json::parse(text.str());
+    const nlohmann::json j = nlohmann::json::parse(text);
     if (j.at("vtolsim_manifest").get<int>() != kFormat) throw refuse("has an unknown format");
     for (const auto& [name, o] : j.at("outputs").items()) {
       OutputRecord& r = m.outputs[name];

@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "base/checked_file.h"
 #include "base/input_error.h"
 #include "plot/gnuplot_script.h"
 #include "plot/schedule_series.h"
@@ -157,9 +157,10 @@ std::vector<std::filesystem::path> WriteComparePlots(const std::filesystem::path
                                                      const PlotOptions& options) {
   const RunLog csv = RunLog::ReadSeries(dir / "compare.csv");
   std::string scene = dir.filename().string();
-  if (std::ifstream in(dir / "compare.json", std::ios::binary); in) {
+  if (std::filesystem::exists(dir / "compare.json")) {
+    const std::string text = base::ReadWholeFile(dir / "compare.json", "comparison summary");
     try {
-      scene = nlohmann::json::parse(in).value("scene", scene);
+      scene = nlohmann::json::parse(text).value("scene", scene);
     } catch (const nlohmann::json::exception& e) {
       throw InputError(dir / "compare.json", 0, std::string("not valid JSON: ") + e.what());
     }

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "base/checked_file.h"
 #include "base/input_error.h"
 #include "base/log_schema.h"
 #include "io/schedule_csv.h"
@@ -105,11 +105,10 @@ std::optional<sim::TerminalErrors> ErrorsFrom(const nlohmann::json& j) {
 }  // namespace
 
 RunInfo ReadRunInfo(const std::filesystem::path& summary_json) {
-  std::ifstream in(summary_json, std::ios::binary);
-  if (!in) throw InputError(summary_json, 0, "cannot open the run summary");
+  const std::string text = base::ReadWholeFile(summary_json, "run summary");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(summary_json, 0, std::string("not valid JSON: ") + e.what());
   }

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "base/checked_file.h"
@@ -18,10 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 
 nlohmann::json ReadJson(const fs::path& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, std::string("cannot open the ") + what);
+  const std::string text = base::ReadWholeFile(path, what);
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, 0, std::string("not valid JSON: ") + e.what());
   }

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "base/checked_file.h"
 #include "base/input_error.h"
 #include "base/log_schema.h"
 #include "plot/gnuplot_script.h"
@@ -183,11 +183,10 @@ Figure ContactSheet(const std::vector<Table4Run>& runs,
 }  // namespace
 
 std::vector<Table4Run> ReadTable4Json(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the Table 4 results");
+  const std::string text = base::ReadWholeFile(path, "Table 4 results");
   std::vector<Table4Run> runs;
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = nlohmann::json::parse(text);
     for (const nlohmann::json& r : j.at("runs")) {
       Table4Run run;
       run.run = r.at("run").get<int>();

@@ -38,6 +38,7 @@ void Interleave(const std::vector<fs::path>& by_shard, const std::string& file, 
   std::vector<int> line_numbers(by_shard.size(), 1);
   std::string header, line;
   for (const fs::path& dir : by_shard) {
+    base::CheckInputFile(dir / file, "shard's file", base::kMaxTableFileBytes);
     errno = 0;
     in.push_back(std::make_unique<std::ifstream>(dir / file, std::ios::binary));
     if (!*in.back() || !std::getline(*in.back(), line)) {

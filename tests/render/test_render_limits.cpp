@@ -152,6 +152,9 @@ TEST(RenderLimits, TheMemoryEstimateGrowsWithPixelsSamplesAndThreads) {
   EXPECT_GT(RenderMemoryBytes(8192, 8192, 4, 16), 12 * kMaxRenderMemoryBytes);  // the 10.8 GB case
   EXPECT_GT(RenderMemoryBytes(1280, 720, 4, 2), nominal);
   EXPECT_GT(RenderMemoryBytes(1280, 720, 1, 3), nominal);
+  // Sizes beyond every option's range are too much, not a product that wrapped around.
+  EXPECT_EQ(RenderMemoryBytes(INT32_MAX, INT32_MAX, 4, INT32_MAX), UINT64_MAX);
+  EXPECT_GT(RenderMemoryBytes(INT32_MAX, INT32_MAX, 4, 1), kMaxRenderMemoryBytes);
   VideoOptions big;
   big.width_px = big.height_px = 8192;
   big.render_threads = 2;

@@ -48,7 +48,7 @@ grep -F "$src" "$work/strings" >"$work/source-paths" || true
 # UBSan's locations and its types, "(lambda at SRC/src/cli/cmd_gains.cpp:89:17)"): names of
 # .cpp, .h and .inc files, not paths vtolsim reads. Whatever else names the source tree fails.
 if [[ ${CXXFLAGS:-} == *-fsanitize=* ]]; then
-  src_pattern=$(printf '%s' "$src" | sed 's/[][\.*^$#]/\\&/g')
+  src_pattern=$(printf '%s' "$src" | sed 's/[][\.*^$#+?(){}|]/\\&/g')
   sed -E "s#${src_pattern}/[^ :)']*\.(cpp|h|inc)##g" "$work/source-paths" |
     { grep -F "$src" || true; } >"$work/data-paths"
   mv "$work/data-paths" "$work/source-paths"

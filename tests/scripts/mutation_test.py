@@ -61,14 +61,43 @@ def mutate(text: str, rng: random.Random) -> str:
     return text
 
 
+# The keys whose null is a value of its own (no terminal state, no touchdown, no expected
+# Table 4 row, no off-trim attitude on the ground, no file for a synthesized schedule): any
+# other null in vtolsim's JSON is a number that was not finite, which its JSON library
+# writes as null.
+NULLABLE_KEYS = {"terminal", "touchdown", "report", "theta_off_trim_max_deg", "file"}
+
+
+def null_in(value, where: str = "") -> str | None:
+    """The first null under a key not in NULLABLE_KEYS, as its path."""
+    if isinstance(value, dict):
+        for key, item in value.items():
+            if item is None and key not in NULLABLE_KEYS:
+                return f"{where}.{key}"
+            found = null_in(item, f"{where}.{key}")
+            if found:
+                return found
+    elif isinstance(value, list):
+        for i, item in enumerate(value):
+            found = "{}[{}]".format(where, i) if item is None else null_in(item, f"{where}[{i}]")
+            if found:
+                return found
+    return None
+
+
 def non_finite_in(directory: Path) -> str | None:
-    """The first output holding a non-finite number: NaN/Infinity in JSON, nan/inf in CSV."""
+    """The first output holding a non-finite number: NaN/Infinity or a null that stands for
+    one in JSON, nan/inf in CSV."""
     for path in sorted(directory.rglob("*")):
         if path.suffix == ".json":
             bad = []
-            json.loads(path.read_text(), parse_constant=bad.append)
+            value = json.loads(path.read_text(), parse_constant=bad.append)
             if bad:
                 return f"{path.name}: {bad[0]}"
+            if not path.name.startswith(".vtolsim-manifest"):
+                where = null_in(value)
+                if where:
+                    return f"{path.name}: null at {where}"
         elif path.suffix == ".csv":
             for n, line in enumerate(path.read_text().splitlines(), 1):
                 for field in line.split(","):
