@@ -6,12 +6,15 @@
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
+#include <fmt/format.h>
 #include <stb/stb_image.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "base/input_error.h"
@@ -20,8 +23,10 @@
 #include "plot/compare_plots.h"
 #include "plot/gnuplot_script.h"
 #include "plot/nominal_plots.h"
+#include "plot/overlay_plots.h"
 #include "plot/run_plots.h"
 #include "plot/table4_plots.h"
+#include "plot/time_history_plots.h"
 #include "plot/trim_plots.h"
 #include "plot/write_figures.h"
 #include "sim/run.h"
@@ -147,9 +152,12 @@ TEST(Plot, RunFiguresShowOursAndTheNominal) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RecordProperty("run_plots_ms", static_cast<int>(seconds * 1000));
   EXPECT_LT(seconds, 5.0);  // ~0.5 s on two cores; the bound only catches a pathology
-  EXPECT_EQ(files.size(), 8u);
-  const auto figures = plot::RunFigures(plot::RunLog::Read(run / "log.csv"),
-                                        plot::ReadRunInfo(run / "summary.json"), Model().schedule);
+  EXPECT_EQ(files.size(), 10u);
+  auto figures = plot::RunFigures(plot::RunLog::Read(run / "log.csv"),
+                                  plot::ReadRunInfo(run / "summary.json"), Model().schedule);
+  ASSERT_EQ(figures.back().stem, "history");
+  CheckFigures({figures.back()}, run, "time histories");
+  figures.pop_back();
   CheckFigures(figures, run, "nominal (Table 3)");
   for (const char* stem : {"altitude", "vx", "vz", "approach"}) {
     const Decoded d = CheckPng(run / (std::string(stem) + ".png"), 960,
@@ -159,6 +167,159 @@ TEST(Plot, RunFiguresShowOursAndTheNominal) {
   }
   EXPECT_NE(ReadFile(run / "altitude.svg").find("run 11 (vtolsim)"), std::string::npos);
   ExpectNoHiddenFiles(run);
+}
+
+// The panel of `fig` whose title starts with `name`.
+const plot::Panel& PanelNamed(const plot::Figure& fig, const std::string& name) {
+  for (const plot::Panel& p : fig.panels) {
+    if (p.title.rfind(name, 0) == 0) return p;
+  }
+  ADD_FAILURE() << fig.stem << " has no panel " << name;
+  return fig.panels.front();
+}
+
+const plot::Figure& FigureNamed(const std::vector<plot::Figure>& figures, const std::string& stem) {
+  for (const plot::Figure& f : figures) {
+    if (f.stem == stem) return f;
+  }
+  ADD_FAILURE() << "no figure " << stem;
+  return figures.front();
+}
+
+// Run 24 (updraft, Figure 21): the collective sits on its 0 cm stop for most of the glide.
+// The history figure draws the region beyond the vehicle's travel (Model(), from
+// vehicles/yhc-1a.toml) as a band, and the dc trace reaches its edge for as long as the log
+// and the summary say.
+TEST(Plot, TimeHistoryBandsAtTheVehiclesLimits) {
+  TempDir tmp;
+  const fs::path run = WriteRun(tmp.path() / "run24", "run24-updraft5.toml");
+  const std::vector<fs::path> files = plot::WriteRunPlots(run, run, Model().schedule);
+  EXPECT_EQ(files.size(), 10u);
+  plot::RunInfo info = plot::ReadRunInfo(run / "summary.json");
+  info.limits = plot::ReadRunLimits(run / "scene.toml");
+  const plot::RunLog log = plot::RunLog::Read(run / "log.csv");
+  const auto figures = plot::RunFigures(log, info, Model().schedule);
+  const plot::Figure& history = FigureNamed(figures, "history");
+  CheckFigures({history}, run, "time histories");
+  const fcs::ControlLimits& travel = Model().limits;
+  const plot::Panel& dc = PanelNamed(history, "Collective");
+  const plot::Series* band_below = nullptr;
+  const plot::Series* trace = nullptr;
+  for (const plot::Series& s : dc.series) {
+    if (s.style.band && s.y_upper.front() == travel.dc_min_cm) band_below = &s;
+    if (!s.style.band) trace = &s;
+  }
+  ASSERT_NE(band_below, nullptr) << "no band below the collective's min travel";
+  ASSERT_NE(trace, nullptr);
+  EXPECT_LE(band_below->y.front(), dc.y.range->min);  // from the axis to the stop
+  EXPECT_NEAR(*std::min_element(trace->y.begin(), trace->y.end()), travel.dc_min_cm, 1e-9);
+  // The log's own count of the time on the stop, and the summary's.
+  const auto& t = log.Column("t_s");
+  const auto& dc_cm = log.Column("dc_cm");
+  double on_stop_s = 0;
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    if (dc_cm[i] <= travel.dc_min_cm) on_stop_s += t[i + 1] - t[i];
+  }
+  const double summary_s =
+      nlohmann::json::parse(ReadFile(run / "summary.json"))["limits"]["collective_min_s"];
+  EXPECT_GT(on_stop_s, 60.0);
+  EXPECT_NEAR(on_stop_s, summary_s, 0.05);
+  EXPECT_NEAR(plot::SecondsAtLimit(t, dc_cm, travel.dc_min_cm, true), on_stop_s, 1e-9);
+  EXPECT_NE(dc.title.find(fmt::format("for {:.1f} s", on_stop_s)), std::string::npos) << dc.title;
+  // The stick's band above and below; the stick never reaches them in this run.
+  const plot::Panel& de = PanelNamed(history, "Longitudinal");
+  int de_bands = 0;
+  for (const plot::Series& s : de.series) {
+    if (s.style.band) {
+      ++de_bands;
+      EXPECT_TRUE(s.y_upper.front() == travel.de_min_cm || s.y.front() == travel.de_max_cm);
+    }
+  }
+  EXPECT_EQ(de_bands, 2);
+  // What gnuplot is given: the bands filled, the collective's at 0 cm.
+  const std::string script = plot::GnuplotScript({{&history, "h.png", "h.svg"}});
+  EXPECT_NE(script.find("with filledcurves fc rgb \"" + std::string(plot::kLimitBandColor)),
+            std::string::npos);
+  const Decoded png = CheckPng(run / "history.png", history.width_px, history.height_px);
+  EXPECT_GT(CountNear(png, {0xf3, 0xc9, 0xc4}, 6), 5000) << "the bands are not drawn";
+}
+
+std::size_t Occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+// Three runs on one set of axes: each named once in each figure's legend, by the scene its
+// summary.json names, and each drawn in its own colour.
+TEST(Plot, OverlayOneLegendEntryPerRun) {
+  TempDir tmp;
+  const std::vector<fs::path> dirs = {WriteRun(tmp.path() / "a", "run11-high50.toml"),
+                                      WriteRun(tmp.path() / "b", "run12-low50.toml"),
+                                      WriteRun(tmp.path() / "c", "run13-slow10.toml")};
+  const fs::path out = tmp.path() / "overlay";
+  EXPECT_EQ(plot::WriteOverlayPlots(dirs, out).size(), 4u);
+  for (const char* stem : {"overlay", "overlay_history"}) {
+    const std::string svg = ReadFile(out / (std::string(stem) + ".svg"));
+    for (const fs::path& dir : dirs) {
+      const std::string scene =
+          nlohmann::json::parse(ReadFile(dir / "summary.json"))["scene"].get<std::string>();
+      // gnuplot's SVG names a legend entry's text once, in a <tspan>.
+      EXPECT_EQ(Occurrences(svg, ">" + scene + "</tspan>"), 1u) << stem << ": " << scene;
+    }
+  }
+  // The nominal all three flew, once; the second run in the second colour.
+  EXPECT_EQ(Occurrences(ReadFile(out / "overlay.svg"), ">nominal (Table 3)</tspan>"), 1u);
+  const Decoded d = CheckPng(out / "overlay.png", 1000, 1260);
+  EXPECT_GT(CountNear(d, kOursBlue), 300);
+  EXPECT_GT(CountNear(d, {0xd5, 0x5e, 0x00}), 300) << "the second run is missing";
+  ExpectNoHiddenFiles(out);
+  // Not a run directory: named, nothing written.
+  WriteFile(tmp.path() / "cmp/compare.csv", "x_m,h_rigid_m\n1,2\n");
+  EXPECT_THROW(plot::WriteOverlayPlots({dirs[0], tmp.path() / "cmp"}, tmp.path() / "o2"),
+               InputError);
+  EXPECT_FALSE(fs::exists(tmp.path() / "o2/overlay.png"));
+}
+
+// A landing: the schedule (Table 3) ends at start-flare, x = -600 m. Past it the altitude
+// figure draws the nominal the run flew (the log's xn_m, hn_m: flare, hover, descent), not
+// Table 3's last point held flat to x = 0; the velocity figures stop their nominal there.
+TEST(Plot, LandingDrawsTheTerminalNominalFlown) {
+  TempDir tmp;
+  const fs::path run = WriteRun(tmp.path() / "landing", "landing.toml");
+  const plot::RunLog log = plot::RunLog::Read(run / "log.csv");
+  const auto figures =
+      plot::RunFigures(log, plot::ReadRunInfo(run / "summary.json"), Model().schedule);
+  const double end_m = Model().schedule.last_x_m();
+  const auto& xn = log.Column("xn_m");
+  const auto& hn = log.Column("hn_m");
+  ASSERT_GT(*std::max_element(xn.begin(), xn.end()), end_m + 500) << "not a landing";
+  for (const char* stem : {"altitude", "vx", "vz"}) {
+    const plot::Panel& p = FigureNamed(figures, stem).panels.front();
+    const plot::Series* terminal = nullptr;
+    for (const plot::Series& s : p.series) {
+      if (s.title.find("nominal (Table 3)") != std::string::npos) {
+        EXPECT_LE(*std::max_element(s.x.begin(), s.x.end()), end_m + 1e-9) << stem;
+      }
+      if (s.title.find("terminal nominal") != std::string::npos) terminal = &s;
+    }
+    if (std::string(stem) != "altitude") {
+      EXPECT_EQ(terminal, nullptr) << stem;
+      continue;
+    }
+    ASSERT_NE(terminal, nullptr);
+    // Every point is a row of the log past the schedule's end.
+    std::size_t row = 0;
+    for (std::size_t i = 0; i < terminal->x.size(); ++i) {
+      while (row < xn.size() && !(xn[row] == terminal->x[i] && hn[row] == terminal->y[i])) ++row;
+      ASSERT_LT(row, xn.size()) << "point " << i << " is not the log's";
+      EXPECT_GT(xn[row], end_m);
+    }
+    EXPECT_LT(*std::min_element(terminal->y.begin(), terminal->y.end()), 1.0)
+        << "down to the runway";
+  }
 }
 
 TEST(Plot, Table4BarChartAndContactSheet) {
@@ -178,11 +339,12 @@ TEST(Plot, Table4BarChartAndContactSheet) {
   logs.emplace("run11-high50", plot::RunLog::Read(run / "log.csv"));
   const fs::path out = tmp.path() / "plots";
   const auto files = plot::WriteTable4Plots(out, tmp.path() / "t4.json", logs, Model().schedule);
-  EXPECT_EQ(files.size(), 4u);
+  // The bars, three contact sheets, and run 11's Figure 10 a, b, c.
+  EXPECT_EQ(files.size(), 14u);
   auto runs = plot::ReadTable4Json(tmp.path() / "t4.json");
   runs[0].log = logs.at("run11-high50");
   const auto figures = plot::Table4Figures(runs, Model().schedule);
-  ASSERT_EQ(figures.size(), 2u);
+  ASSERT_EQ(figures.size(), 7u);
   CheckFigures(figures, out, "TR-64");
   const Decoded bars = CheckPng(out / "table4_errors.png", 1200, 1100);
   const Rgb bar_fill{65, 119, 181};  // our blue at the bars' fill density of 0.85
@@ -214,7 +376,8 @@ TEST(Plot, NominalFiguresWithASecondCurve) {
   for (std::size_t i = 0; i < dense.size(); ++i)
     dense[i].x_m = -3500 + 50.0 * static_cast<double>(i);
   const auto synthesized = guidance::GuidanceSchedule::FromPoints(dense, "test");
-  const plot::ScheduleCurve curve{&synthesized, "synthesized (eq. 14)"};
+  const plot::ScheduleCurve curve{&synthesized, "synthesized (eqs. 14, 18-19)",
+                                  "nominal at the synthesized points"};
   const plot::NominalPath path{
       "whole nominal", {-3500, -600, 0, 0}, {250, 30, 10, 0}, {25, 25, 0, 0}};
   const auto files = plot::WriteNominalPlots(tmp.path(), Model().schedule, curve, path);
@@ -227,6 +390,13 @@ TEST(Plot, NominalFiguresWithASecondCurve) {
     EXPECT_NE(ReadFile(tmp.path() / (std::string(stem) + ".svg")).find("synthesized"),
               std::string::npos);
   }
+  // Eq. 14 is the gains' (the Riccati equation): Figures 5-6 draw a path, labelled as one.
+  for (const char* stem : {"fig5_nominal_trajectory", "fig6_speed_altitude"}) {
+    const std::string svg = ReadFile(tmp.path() / (std::string(stem) + ".svg"));
+    EXPECT_NE(svg.find("nominal at the synthesized points"), std::string::npos) << stem;
+    EXPECT_EQ(svg.find("eqs. 14"), std::string::npos) << stem;
+  }
+  EXPECT_NE(ReadFile(tmp.path() / "fig7_gain_cvx.svg").find("eqs. 14, 18-19"), std::string::npos);
 }
 
 TEST(Plot, TrimFiguresInTheReportsUnits) {
@@ -277,6 +447,10 @@ TEST(Plot, CompareFiguresEveryModelAndTheDifferences) {
                                             "run11-high50", Model().schedule);
   CheckFigures(figures, tmp.path(), "point-mass");
   EXPECT_GT(CountNear(CheckPng(tmp.path() / "compare.png", 1400, 1200), kOursBlue), 300);
+  // The overlay's legend: the nominal, then one entry per model.
+  ASSERT_EQ(figures[0].legend.size(), 3u);
+  EXPECT_EQ(figures[0].legend[1].title, "rigid");
+  EXPECT_EQ(figures[0].legend[2].title, "point-mass");
   // A landing's compare_time.csv: x too, against the time from the hover.
   std::string timed =
       "t_s,x_rigid_m,h_rigid_m,vx_rigid_mps,vz_rigid_mps,x_point_mass_m,h_point_mass_m,"

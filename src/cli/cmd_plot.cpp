@@ -13,6 +13,7 @@
 #include "io/vehicle_file.h"
 #include "plot/compare_plots.h"
 #include "plot/nominal_plots.h"
+#include "plot/overlay_plots.h"
 #include "plot/run_plots.h"
 #include "plot/study_files.h"
 #include "plot/study_plots.h"
@@ -33,6 +34,7 @@ struct PlotCommandOptions {
   std::string table4_json;
   std::string runs_dir;
   std::string out_dir = "plots";
+  bool out_given = false;  // --out with run directories: they are overlaid into it
   std::string gnuplot = "gnuplot";
   DataOption data;
   OutputOptions output;
@@ -78,16 +80,27 @@ int Plot(const PlotCommandOptions& o) {
   // Every output is checked before anything is drawn. The figures of a run go into its
   // directory beside the log; the others into --out, an output directory of its own, as
   // one output named by what was drawn (so `plot --tables` replaces only those figures).
+  // With --out, the run directories are overlaid into it instead, each left as it is.
+  const bool overlay = o.out_given && !o.run_dirs.empty();
   std::vector<std::unique_ptr<base::OutputSet>> run_outputs;
   std::vector<fs::path> run_dirs;  // each once
   for (const std::string& dir : o.run_dirs) {
     const fs::path canonical = fs::weakly_canonical(dir);
     if (std::find(run_dirs.begin(), run_dirs.end(), canonical) != run_dirs.end()) continue;
     run_dirs.push_back(canonical);
+    if (overlay) {
+      if (!fs::exists(canonical / "log.csv")) {
+        throw InputError(dir, 0,
+                         "not a run directory (no log.csv): `plot RUN_DIR... --out DIR` overlays "
+                         "runs only");
+      }
+      continue;
+    }
     run_outputs.push_back(std::make_unique<base::OutputSet>(
         dir, "plot", base::Placement::kIntoDirectory, o.output.policy()));
   }
   std::string drawn;
+  if (overlay) drawn += " --overlay";
   if (o.tables) drawn += " --tables";
   if (o.nominal) drawn += " --nominal";
   if (!o.table4_json.empty()) drawn += " --table4";
@@ -114,6 +127,7 @@ int Plot(const PlotCommandOptions& o) {
   const auto add = [&](const std::vector<fs::path>& more) {
     files.insert(files.end(), more.begin(), more.end());
   };
+  if (overlay) add(plot::WriteOverlayPlots(run_dirs, into, options));
   if (o.tables) add(plot::WriteTrimPlots(into, model.trim, options));
   if (o.nominal) {
     // Beside Table 3: the synthesized schedule (eqs. 14, 18-19) and the whole nominal of
@@ -128,8 +142,10 @@ int Plot(const PlotCommandOptions& o) {
       path.h_m.push_back(-n.z_m);
       path.speed_mps.push_back(std::hypot(n.vx_mps, n.vz_mps));
     }
-    add(plot::WriteNominalPlots(into, model.schedule, {&synthesized, "synthesized (eq. 14)"}, path,
-                                options));
+    add(plot::WriteNominalPlots(into, model.schedule,
+                                {&synthesized, "synthesized (eqs. 14, 18-19)",
+                                 "nominal at the synthesized schedule's points"},
+                                path, options));
   }
   if (!o.table4_json.empty()) {
     const std::map<std::string, plot::RunLog> logs =
@@ -152,10 +168,13 @@ void AddPlotCommand(CLI::App& app, int* exit_code) {
       "the nominal's, Table 4's");
   cmd->add_option("run_dir", opts->run_dirs,
                   "Run directories (from `vtolsim run --out DIR`): redraws DIR/altitude, vx, vz "
-                  "and approach from DIR/log.csv, as TR-64 Figures 9-23. A `vtolsim compare` "
+                  "and approach from DIR/log.csv, as TR-64 Figures 9-23, and DIR/history (the "
+                  "time histories, control limits as bands). A `vtolsim compare` "
                   "directory gets DIR/compare from DIR/compare.csv; a `vtolsim sweep` study "
                   "directory its histograms, scatter, envelope and grid figures "
-                  "(docs/STUDIES.md)")
+                  "(docs/STUDIES.md). With --out, the runs are drawn together instead: "
+                  "OUT/overlay (against range) and OUT/overlay_history (against time), one "
+                  "legend entry per run, named by its scene")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--tables", opts->tables,
                 "Figures B-1..B-4: trim values and derivatives of Tables B-II..B-IV vs forward "
@@ -171,8 +190,10 @@ void AddPlotCommand(CLI::App& app, int* exit_code) {
                   "With --table4: a directory of run directories named by scene "
                   "(DIR/run11-high50/log.csv ...) for the altitude contact sheet "
                   "(table4_altitude)");
-  cmd->add_option("--out", opts->out_dir,
-                  "Where --tables, --nominal and --table4 write (default: plots/)");
+  CLI::Option* out = cmd->add_option(
+      "--out", opts->out_dir,
+      "Where --tables, --nominal, --table4 and the overlay of RUN_DIRs write (default: "
+      "plots/)");
   cmd->add_option("--gnuplot", opts->gnuplot,
                   "The gnuplot program, with the pngcairo and svg terminals (default: gnuplot "
                   "on PATH; Debian package gnuplot-nox)");
@@ -182,10 +203,14 @@ void AddPlotCommand(CLI::App& app, int* exit_code) {
       "Examples:\n"
       "  vtolsim run scenes/run11-high50.toml --out runs/run11 && vtolsim plot runs/run11\n"
       "  vtolsim plot --tables --nominal --out plots\n"
+      "  vtolsim plot runs/run11-high50 runs/run12-low50 --out plots/high-low  (overlay)\n"
       "  vtolsim table4 --json t4.json && vtolsim plot --table4 t4.json --out plots\n"
       "Files appear whole or not at all, and only files vtolsim wrote are replaced; a missing "
       "gnuplot is exit code 2.");
-  cmd->callback([opts, exit_code] { *exit_code = Guarded([&] { return Plot(*opts); }); });
+  cmd->callback([opts, exit_code, out] {
+    opts->out_given = out->count() > 0;
+    *exit_code = Guarded([&] { return Plot(*opts); });
+  });
 }
 
 }  // namespace vtol::cli

@@ -122,7 +122,8 @@ int Run(const RunOptions& o) {
   io::WriteRunFiles(out.staging(), model, scene, result, o.log_every, provenance);
   if (!o.no_plots) {
     const auto files = plot::WriteRunPlots(out.staging(), out.staging());
-    fmt::print("  plots: {} files (altitude, vx, vz, approach; .png and .svg)\n", files.size());
+    fmt::print("  plots: {} files (altitude, vx, vz, approach, history; .png and .svg)\n",
+               files.size());
   }
 #ifdef VTOL_HAVE_RENDER
   if (video) {
@@ -154,7 +155,8 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--log-every", opts->log_every, "Log every N-th step (the last always)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-plots", opts->no_plots,
-                "Skip the plots (DIR/altitude, vx, vz, approach .png/.svg; they need gnuplot)");
+                "Skip the plots (DIR/altitude, vx, vz, approach, history .png/.svg; they need "
+                "gnuplot)");
 #ifdef VTOL_HAVE_RENDER
   cmd->add_option("--video", opts->video_path,
                   "Also render the approach to this MP4 (OSMesa + ffmpeg; see vtolsim render)");

@@ -179,8 +179,10 @@ int Table4(const Table4Options& o) {
     const auto files = plot::WriteTable4Plots(plots->staging(), json->path(), logs, model.schedule);
     if (json) json->Check();  // both outputs checked before either is put in place
     plots->Commit();
-    fmt::print("\nwrote {} plot files into {} (table4_errors, table4_altitude)\n", files.size(),
-               o.plots_dir);
+    fmt::print(
+        "\nwrote {} plot files into {} (table4_errors, table4_altitude, table4_vx, table4_vz, "
+        "fig09a ... fig23c)\n",
+        files.size(), o.plots_dir);
   }
   if (json) {
     json->Commit();
@@ -203,8 +205,12 @@ void AddTable4Command(CLI::App& app, int* exit_code) {
   cmd->add_option("--scenes", opts->scenes_dir, "Scenes directory (default: <data>/scenes)");
   opts->jobs.AddTo(cmd);
   cmd->add_option("--plots", opts->plots_dir,
-                  "Also draw a contact sheet of every run and a bar chart of the terminal errors "
-                  "beside the report's into DIR (needs gnuplot)");
+                  "Also draw into DIR (needs gnuplot): a bar chart of the terminal errors beside "
+                  "the report's (table4_errors), a contact sheet of every run per quantity "
+                  "(table4_altitude, table4_vx, table4_vz), and each run's figures under the "
+                  "report's numbers and captions, fig09a ... fig23c (Table 4: run 10 is Figure "
+                  "9 ... run 26 Figure 23; Figure 11's panels in the report's order, 11a "
+                  "V_z, 11b V_x, 11c altitude)");
   opts->overrides.AddTo(cmd);
   opts->data.AddTo(cmd);
   opts->output.AddTo(cmd);

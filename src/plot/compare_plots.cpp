@@ -9,6 +9,7 @@
 
 #include "base/input_error.h"
 #include "plot/gnuplot_script.h"
+#include "plot/overlay_plots.h"
 #include "plot/schedule_series.h"
 #include "plot/write_figures.h"
 
@@ -29,21 +30,6 @@ std::vector<std::string> ModelsOf(const RunLog& csv) {
 std::string DisplayName(std::string model) {
   std::replace(model.begin(), model.end(), '_', '-');
   return model;
-}
-
-// The first model (the reference) as our house blue; the others in colours and dashes
-// that stay apart in greyscale.
-Style ModelStyle(std::size_t index) {
-  Style s = OursStyle();
-  if (index == 1) {
-    s.color = "#d55e00";
-    s.width = 1.8;
-  } else if (index >= 2) {
-    s.color = "#009e73";
-    s.width = 1.8;
-    s.dash = 4;
-  }
-  return s;
 }
 
 struct Quantity {
@@ -80,13 +66,13 @@ constexpr Grid kRangeGrid{"x_m", "Range x [m]", "along range"};
 constexpr Grid kTimeGrid{"t_s", "Time from the start of the nominal's hover t' [s]",
                          "against time in the terminal phases"};
 
-Series ColumnSeries(const RunLog& csv, const Grid& grid, const std::string& column,
-                    const std::string& title, const Style& style) {
-  return {title, csv.Column(grid.column), csv.Column(column), style};
+Series ColumnSeries(const RunLog& csv, const Grid& grid, const std::string& column) {
+  return {"", csv.Column(grid.column), csv.Column(column), {}};
 }
 
 // Each quantity's values for every model (left) and each model minus the first (right)
-// against the grid, with the stored nominal when `schedule` is given (range grids only).
+// against the grid, with the stored nominal when `schedule` is given (range grids only),
+// drawn by the overlay's panels (overlay_plots.h): model m in OverlayStyle(m) in both.
 Figure ComparisonFigure(const RunLog& csv, const std::string& stem, const std::string& scene,
                         const Grid& grid, const std::vector<Quantity>& quantities,
                         const guidance::GuidanceSchedule* schedule) {
@@ -101,41 +87,37 @@ Figure ComparisonFigure(const RunLog& csv, const std::string& stem, const std::s
                     fmt::format("{}: the plant models {} (left), and each minus {} (right)",
                                 EscapeEnhanced(scene), grid.what, DisplayName(models.front())),
                     1400, 400 * rows, rows, 2);
+  Axis x;
+  x.label = grid.label;
+  x.range = Range{*lo, *hi};
+  std::optional<Series> legend_reference;
   for (const Quantity& q : quantities) {
-    Panel values;
-    values.title = q.name;
-    values.x.label = grid.label;
-    values.x.range = Range{*lo, *hi};
-    values.y.label = q.axis_label;
+    std::optional<Series> reference;
     if (schedule && q.nominal) {
       // The schedule ends at start-flare: no flat line past it in a touchdown run.
-      values.series.push_back(NominalSeries(
-          *schedule, *q.nominal, *lo, std::min(*hi, schedule->last_x_m()), "nominal (Table 3)"));
+      reference = NominalSeries(*schedule, *q.nominal, *lo, std::min(*hi, schedule->last_x_m()),
+                                "nominal (Table 3)");
+      legend_reference = reference;
     }
+    std::vector<Series> values, differences;
     for (std::size_t m = 0; m < models.size(); ++m) {
-      values.series.push_back(
-          ColumnSeries(csv, grid, fmt::format("{}_{}_{}", q.column, models[m], q.unit_suffix),
-                       DisplayName(models[m]), ModelStyle(m)));
+      values.push_back(
+          ColumnSeries(csv, grid, fmt::format("{}_{}_{}", q.column, models[m], q.unit_suffix)));
+      if (m > 0) {
+        differences.push_back(
+            ColumnSeries(csv, grid, fmt::format("d{}_{}_{}", q.column, models[m], q.unit_suffix)));
+      }
     }
-    values.y.range = FitRange(values.series, 0.06, q.min_span);
-    Panel differences;
-    differences.title = std::string(q.name) + ", minus " + DisplayName(models[0]);
-    differences.x = values.x;
-    differences.y.label = q.difference_label;
-    differences.zero_line = true;
-    for (std::size_t m = 1; m < models.size(); ++m) {
-      differences.series.push_back(
-          ColumnSeries(csv, grid, fmt::format("d{}_{}_{}", q.column, models[m], q.unit_suffix),
-                       DisplayName(models[m]), ModelStyle(m)));
-    }
-    differences.y.range = FitRange(differences.series, 0.08, 1e-3);
-    fig.panels.push_back(std::move(values));
-    fig.panels.push_back(std::move(differences));
+    fig.panels.push_back(
+        OverlayPanel(q.name, x, q.axis_label, std::move(values), q.min_span, reference));
+    Panel d = OverlayPanel(std::string(q.name) + ", minus " + DisplayName(models[0]), x,
+                           q.difference_label, std::move(differences), 1e-3, std::nullopt, 1);
+    d.zero_line = true;
+    fig.panels.push_back(std::move(d));
   }
-  if (schedule) fig.legend.push_back({"nominal (Table 3)", {}, {}, NominalStyle(), true});
-  for (std::size_t m = 0; m < models.size(); ++m) {
-    fig.legend.push_back({DisplayName(models[m]), {}, {}, ModelStyle(m), true});
-  }
+  std::vector<std::string> names;
+  for (const std::string& m : models) names.push_back(DisplayName(m));
+  fig.legend = OverlayLegend(names, legend_reference);
   return fig;
 }
 

@@ -35,12 +35,20 @@ Series CurveOf(const guidance::GuidanceSchedule& schedule, const Getter& x, cons
   return s;
 }
 
+// Which of a schedule's quantities a figure draws: its nominal path (z_n, V_xcn, V_zcn:
+// Figures 5-6) or its gains (C_Vx, C_Vz: Figures 7-8), labelled apart.
+enum class Drawn { kPath, kGains };
+
 // The stored curve, and the synthesized one when there is one.
 std::vector<Series> Curves(const guidance::GuidanceSchedule& stored,
-                           const ScheduleCurve& synthesized, const Getter& x, const Getter& y) {
+                           const ScheduleCurve& synthesized, const Getter& x, const Getter& y,
+                           Drawn drawn) {
   std::vector<Series> out;
   if (synthesized.schedule) {
-    out.push_back(CurveOf(*synthesized.schedule, x, y, synthesized.label, OursStyle()));
+    const std::string& label = drawn == Drawn::kPath && !synthesized.path_label.empty()
+                                   ? synthesized.path_label
+                                   : synthesized.label;
+    out.push_back(CurveOf(*synthesized.schedule, x, y, label, OursStyle()));
   }
   out.push_back(CurveOf(stored, x, y, kStoredLabel, StoredStyle()));
   return out;
@@ -88,7 +96,7 @@ Figure Trajectory(const guidance::GuidanceSchedule& stored, const ScheduleCurve&
   p.x.secondary = SecondaryScale{"Range x [ft]", units::kFeetPerMetre};
   p.y.label = "Altitude h [m]";
   p.y.secondary = SecondaryScale{"Altitude h [ft]", units::kFeetPerMetre};
-  p.series = Curves(stored, synthesized, RangeOf, AltitudeOf);
+  p.series = Curves(stored, synthesized, RangeOf, AltitudeOf, Drawn::kPath);
   if (!path.x_m.empty()) p.series.push_back(PathSeries(path, path.x_m, path.h_m));
   p.x.range = SpanOfX(p.series);
   Range y = FitRange(p.series, 0.08, 10.0);
@@ -114,7 +122,7 @@ Figure SpeedAltitude(const guidance::GuidanceSchedule& stored, const ScheduleCur
   p.y.label = "Altitude h [m]";
   p.y.secondary = SecondaryScale{"Altitude h [ft]", units::kFeetPerMetre};
   // Altitude on the vertical axis, speed across, as the report's height-velocity chart.
-  p.series = Curves(stored, synthesized, SpeedOf, AltitudeOf);
+  p.series = Curves(stored, synthesized, SpeedOf, AltitudeOf, Drawn::kPath);
   if (!path.x_m.empty()) p.series.push_back(PathSeries(path, path.speed_mps, path.h_m));
   double top_speed = 0;
   for (const Series& s : p.series)
@@ -140,7 +148,7 @@ Figure Gain(const guidance::GuidanceSchedule& stored, const ScheduleCurve& synth
   const Getter gain = downrange
                           ? Getter([](const guidance::GuidancePoint& q) { return q.cvx_per_s; })
                           : Getter([](const guidance::GuidancePoint& q) { return q.cvz_per_s; });
-  p.series = Curves(stored, synthesized, RangeOf, gain);
+  p.series = Curves(stored, synthesized, RangeOf, gain, Drawn::kGains);
   p.x.range = SpanOfX(p.series);
   p.y.range = FitRange(p.series, 0.06, 0.01);
   p.key = downrange ? "bottom left" : "top left";

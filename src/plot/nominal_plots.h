@@ -1,7 +1,7 @@
 // TR-64 Figures 5-8 from guidance schedules: the nominal approach (altitude vs range), the
 // same path as speed vs altitude, and the feedback gains C_Vx, C_Vz vs range. The stored
 // schedule (Table 3) is drawn dashed with its points marked; a second schedule (the
-// synthesized nominal and gains, eq. 14, once that lands) is drawn solid beside it.
+// synthesized one: its gains from eqs. 14, 18-19) is drawn solid beside it.
 //
 // Files (each as .png and .svg): fig5_nominal_trajectory, fig6_speed_altitude,
 // fig7_gain_cvx, fig8_gain_cvz.
@@ -17,10 +17,14 @@
 
 namespace vtol::plot {
 
-// A schedule to draw and its legend entry.
+// A schedule to draw and its legend entries: `label` beside its gains (Figures 7-8),
+// `path_label` (when given) beside its nominal path (Figures 5-6). A synthesized schedule's
+// gains come from the Riccati equation (eq. 14) and eqs. 18-19; its path does not: it is
+// the nominal trajectory at the schedule's points, so it takes a label of its own.
 struct ScheduleCurve {
   const guidance::GuidanceSchedule* schedule = nullptr;
   std::string label;
+  std::string path_label{};
 };
 
 // A whole nominal path sampled in time (e.g. guidance::NominalTrajectory::AtTime through

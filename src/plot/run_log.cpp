@@ -27,11 +27,12 @@ RunLog RunLog::ReadSeries(const std::filesystem::path& csv_path) {
 
 RunLog RunLog::FromRows(const std::vector<sim::LogRow>& rows) {
   using Field = double sim::LogRow::*;
-  namespace column = base::log_column;
+  // Every numeric column, as log.csv has them (base/log_schema.h).
   const std::vector<std::pair<std::string_view, Field>> fields = {
-      {column::t_s, &sim::LogRow::t_s},       {column::x_m, &sim::LogRow::x_m},
-      {column::h_m, &sim::LogRow::h_m},       {column::hn_m, &sim::LogRow::hn_m},
-      {column::vx_mps, &sim::LogRow::vx_mps}, {column::vz_mps, &sim::LogRow::vz_mps}};
+#define VTOL_FROM_ROWS_FIELD(name) {base::log_column::name, &sim::LogRow::name},
+      VTOL_LOG_NUMBER_COLUMNS(VTOL_FROM_ROWS_FIELD)
+#undef VTOL_FROM_ROWS_FIELD
+  };
   base::LogColumns log;
   log.path = "in-memory log";
   log.rows = rows.size();

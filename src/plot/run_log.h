@@ -24,7 +24,7 @@ class RunLog {
   // numbers. Throws InputError naming file, line and column.
   static RunLog ReadSeries(const std::filesystem::path& csv);
 
-  // The columns the plots use, from an in-memory log (e.g. `vtolsim table4`'s results).
+  // Every numeric column, from an in-memory log (e.g. `vtolsim table4`'s results).
   static RunLog FromRows(const std::vector<sim::LogRow>& rows);
 
   // Throws InputError naming the source and the column when there is no such column.

@@ -11,6 +11,7 @@
 #include "io/schedule_csv.h"
 #include "plot/gnuplot_script.h"
 #include "plot/schedule_series.h"
+#include "plot/time_history_plots.h"
 #include "plot/write_figures.h"
 
 namespace vtol::plot {
@@ -45,6 +46,8 @@ const std::vector<Quantity>& Quantities() {
   return q;
 }
 
+}  // namespace
+
 std::string RunTitle(const RunInfo& info) {
   std::string title =
       info.report_run > 0 ? fmt::format("Run {}", info.report_run) : EscapeEnhanced(info.scene);
@@ -52,6 +55,8 @@ std::string RunTitle(const RunInfo& info) {
   if (!info.status.empty() && info.status != "reached-stop") title += "  [" + info.status + "]";
   return title;
 }
+
+namespace {
 
 // "δh_f = +0.40 m at x = -600 m (TR-64: +0.40 m)", or empty when the run did not finish.
 std::string TerminalNote(const RunInfo& info, const Quantity& q) {
@@ -76,6 +81,28 @@ Series OursSeries(const RunLog& log, const std::vector<std::size_t>& rows, std::
   return s;
 }
 
+// The nominal flown past the schedule's end (a landing's flare, hover and vertical descent,
+// which the range-indexed schedule cannot hold): the log's own (xn_m, hn_m).
+std::optional<Series> TerminalNominal(const RunLog& log, const std::vector<std::size_t>& rows,
+                                      double schedule_end_m) {
+  const auto& names = log.names();
+  for (const std::string_view c : {base::log_column::xn_m, base::log_column::hn_m}) {
+    if (std::find(names.begin(), names.end(), c) == names.end()) return std::nullopt;
+  }
+  const std::vector<double>& xn = log.Column(base::log_column::xn_m);
+  const std::vector<double>& hn = log.Column(base::log_column::hn_m);
+  Style style = NominalStyle();
+  style.dash = 3;
+  Series s{"terminal nominal flown (the log's xn\\_m, hn\\_m)", {}, {}, style};
+  for (const std::size_t i : rows) {
+    if (xn[i] <= schedule_end_m) continue;
+    s.x.push_back(xn[i]);
+    s.y.push_back(hn[i]);
+  }
+  if (s.x.empty()) return std::nullopt;
+  return s;
+}
+
 Panel QuantityPanel(const RunLog& log, const std::vector<std::size_t>& rows, const RunInfo& info,
                     const guidance::GuidanceSchedule& schedule, const Quantity& q,
                     const std::string& title) {
@@ -87,7 +114,16 @@ Panel QuantityPanel(const RunLog& log, const std::vector<std::size_t>& rows, con
   p.title = title;
   p.x.label = kRangeLabel;
   p.y.label = q.axis_label;
-  p.series.push_back(NominalSeries(schedule, q.nominal, *lo, *hi, info.nominal_label));
+  // The schedule ends at start-flare: no flat line past it in a landing.
+  if (*lo < schedule.last_x_m()) {
+    p.series.push_back(NominalSeries(schedule, q.nominal, *lo, std::min(*hi, schedule.last_x_m()),
+                                     info.nominal_label));
+  }
+  if (q.nominal == Nominal::kAltitude && *hi > schedule.last_x_m()) {
+    if (auto terminal = TerminalNominal(log, rows, schedule.last_x_m())) {
+      p.series.push_back(std::move(*terminal));
+    }
+  }
   p.series.push_back(OursSeries(log, rows, q.column, ours));
   p.x.range = Range{*lo, *hi};
   p.y.range = FitRange(p.series, 0.06, q.min_span);
@@ -133,6 +169,18 @@ RunInfo ReadRunInfo(const std::filesystem::path& summary_json) {
   return info;
 }
 
+Figure RunQuantityFigure(const RunLog& log, const RunInfo& info,
+                         const guidance::GuidanceSchedule& schedule, RunQuantity quantity,
+                         std::string stem, const std::string& caption) {
+  if (log.rows() == 0) throw InputError("run " + info.scene + ": the log has no rows");
+  const Quantity& q = Quantities()[static_cast<std::size_t>(quantity)];
+  const std::string note = TerminalNote(info, q);
+  Figure fig = Page(std::move(stem), "", 960, 640);
+  fig.panels.push_back(QuantityPanel(log, ThinnedRows(log.rows(), kMaxPoints), info, schedule, q,
+                                     note.empty() ? caption : caption + "\n" + note));
+  return fig;
+}
+
 std::vector<Figure> RunFigures(const RunLog& log, const RunInfo& info,
                                const guidance::GuidanceSchedule& schedule) {
   if (log.rows() == 0) throw InputError("run " + info.scene + ": the log has no rows");
@@ -155,6 +203,7 @@ std::vector<Figure> RunFigures(const RunLog& log, const RunInfo& info,
     stacked.panels.push_back(std::move(p));
   }
   figures.push_back(std::move(stacked));
+  figures.push_back(TimeHistoryFigure(log, title, info.limits));
   return figures;
 }
 
@@ -170,6 +219,9 @@ std::vector<std::filesystem::path> Plot(const std::filesystem::path& run_dir,
     info = ReadRunInfo(run_dir / "summary.json");
   } else {
     info.scene = run_dir.filename().string();
+  }
+  if (std::filesystem::exists(run_dir / "scene.toml")) {
+    info.limits = ReadRunLimits(run_dir / "scene.toml");
   }
   const std::filesystem::path flown = run_dir / "schedule.csv";
   if (std::filesystem::exists(flown)) {

@@ -11,6 +11,8 @@
 #include "base/input_error.h"
 #include "base/log_schema.h"
 #include "plot/gnuplot_script.h"
+#include "plot/report_figures.h"
+#include "plot/run_plots.h"
 #include "plot/schedule_series.h"
 #include "plot/write_figures.h"
 
@@ -128,16 +130,42 @@ std::string ShortName(const Table4Run& r) {
   return r.scene.rfind(prefix, 0) == 0 ? r.scene.substr(prefix.size()) : r.scene;
 }
 
-Figure ContactSheet(const std::vector<Table4Run>& runs,
-                    const guidance::GuidanceSchedule& schedule) {
+// One quantity of a contact sheet.
+struct SheetQuantity {
+  const char* stem;
+  const char* name;  // in the title
+  std::string_view column;
+  Nominal nominal;
+  const char* axis_label;
+  const char* error_name;
+  const char* unit;
+  double sim::TerminalErrors::*error;
+  double min_span;
+  bool from_zero;  // altitude: the axis from the runway up
+};
+
+const std::vector<SheetQuantity>& SheetQuantities() {
+  static const std::vector<SheetQuantity> q = {
+      {"table4_altitude", "Altitude", base::log_column::h_m, Nominal::kAltitude, "Altitude h [m]",
+       "δh_f", "m", &sim::TerminalErrors::dh_m, 10.0, true},
+      {"table4_vx", "Downrange velocity", base::log_column::vx_mps, Nominal::kVx, "V_x [m/s]",
+       "δV_{x_f}", "m/s", &sim::TerminalErrors::dvx_mps, 1.0, false},
+      {"table4_vz", "Vertical velocity", base::log_column::vz_mps, Nominal::kVz,
+       "V_z [m/s]  (+ descending)", "δV_{z_f}", "m/s", &sim::TerminalErrors::dvz_mps, 1.0, false}};
+  return q;
+}
+
+Figure ContactSheet(const std::vector<Table4Run>& runs, const guidance::GuidanceSchedule& schedule,
+                    const SheetQuantity& q) {
   std::vector<const Table4Run*> drawn;
   for (const Table4Run& r : runs) {
     if (r.log && r.log->rows() > 0) drawn.push_back(&r);
   }
   const std::size_t rows = (drawn.size() + kSheetColumns - 1) / kSheetColumns;
-  Figure fig = Page("table4_altitude",
-                    "Altitude vs range, every run of TR-64 Table 4: vtolsim solid, stored "
-                    "nominal (Table 3) dashed",
+  Figure fig = Page(q.stem,
+                    fmt::format("{} vs range, every run of TR-64 Table 4: vtolsim solid, stored "
+                                "nominal (Table 3) dashed",
+                                q.name),
                     1800, static_cast<int>(80 + 330 * rows), static_cast<int>(rows),
                     static_cast<int>(kSheetColumns));
   fig.font_scale = 0.8;
@@ -156,28 +184,57 @@ Figure ContactSheet(const std::vector<Table4Run>& runs,
     Panel p;
     p.title = fmt::format("Run {}: {}", r.run, EscapeEnhanced(ShortName(r)));
     p.x.label = n + kSheetColumns >= drawn.size() ? "Range x [m]" : "";
-    p.y.label = n % kSheetColumns == 0 ? "Altitude h [m]" : "";
+    p.y.label = n % kSheetColumns == 0 ? q.axis_label : "";
     p.x.range = Range{x_lo, x_hi};
     p.key = "off";
-    p.series.push_back(NominalSeries(schedule, Nominal::kAltitude, x_lo, x_hi, "nominal"));
+    p.series.push_back(
+        NominalSeries(schedule, q.nominal, x_lo, std::min(x_hi, schedule.last_x_m()), "nominal"));
     Series ours{"vtolsim", {}, {}, OursStyle()};
     const auto& x = r.log->Column(base::log_column::x_m);
-    const auto& h = r.log->Column(base::log_column::h_m);
+    const auto& y = r.log->Column(q.column);
     for (const std::size_t i : ThinnedRows(r.log->rows(), kSheetPoints)) {
       ours.x.push_back(x[i]);
-      ours.y.push_back(h[i]);
+      ours.y.push_back(y[i]);
     }
     p.series.push_back(std::move(ours));
-    std::string note = r.ours ? "δh_f = " + SignedFixed(r.ours->dh_m, 2) + " m"
-                              : "did not reach start-flare: " + EscapeEnhanced(r.status);
-    if (r.report) note += "  (TR-64 " + SignedFixed(r.report->dh_m, 2) + ")";
+    std::string note =
+        r.ours ? fmt::format("{} = {} {}", q.error_name, SignedFixed((*r.ours).*q.error, 2), q.unit)
+               : "did not reach start-flare: " + EscapeEnhanced(r.status);
+    if (r.report) note += "  (TR-64 " + SignedFixed((*r.report).*q.error, 2) + ")";
     p.labels.push_back(GraphLabel(0.04, 0.08, note));
     all.insert(all.end(), p.series.begin(), p.series.end());
     fig.panels.push_back(std::move(p));
   }
-  const Range y = FitRange(all, 0.05, 10.0);
-  for (Panel& p : fig.panels) p.y.range = Range{std::min(0.0, y.min), y.max};
+  const Range y = FitRange(all, 0.05, q.min_span);
+  for (Panel& p : fig.panels) p.y.range = Range{q.from_zero ? std::min(0.0, y.min) : y.min, y.max};
   return fig;
+}
+
+// What a run's figures say of it: Table 4's errors, ours and the report's.
+RunInfo InfoOf(const Table4Run& r) {
+  RunInfo info;
+  info.scene = r.scene;
+  info.report_run = r.run;
+  info.status = r.status;
+  info.ours = r.ours;
+  info.report = r.report;
+  return info;
+}
+
+// Figures 9a..23c of the runs with a log, numbered and captioned as the report's.
+std::vector<Figure> ReportRunFigures(const std::vector<Table4Run>& runs,
+                                     const guidance::GuidanceSchedule& schedule) {
+  std::vector<Figure> figures;
+  for (const Table4Run& r : runs) {
+    const std::optional<ReportFigure> f = ReportFigureOf(r.run);
+    if (!f || !r.log || r.log->rows() == 0) continue;
+    for (int panel = 0; panel < 3; ++panel) {
+      figures.push_back(
+          RunQuantityFigure(*r.log, InfoOf(r), schedule, f->panels[static_cast<std::size_t>(panel)],
+                            ReportFigureStem(*f, panel), ReportFigureCaption(*f, panel)));
+    }
+  }
+  return figures;
 }
 
 }  // namespace
@@ -216,7 +273,11 @@ std::vector<Figure> Table4Figures(const std::vector<Table4Run>& runs,
   bars.panels.back().key = "bmargin center horizontal";
   std::vector<Figure> figures = {bars};
   if (std::any_of(runs.begin(), runs.end(), [](const Table4Run& r) { return r.log.has_value(); })) {
-    figures.push_back(ContactSheet(runs, schedule));
+    for (const SheetQuantity& q : SheetQuantities()) {
+      figures.push_back(ContactSheet(runs, schedule, q));
+    }
+    const std::vector<Figure> numbered = ReportRunFigures(runs, schedule);
+    figures.insert(figures.end(), numbered.begin(), numbered.end());
   }
   return figures;
 }

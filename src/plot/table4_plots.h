@@ -1,8 +1,10 @@
 // The plots of `vtolsim table4`: our terminal errors beside the report's (a bar chart per
-// error, run 24's off-scale bars clipped and labelled), and a contact sheet of every run's
-// altitude against range with the nominal.
+// error, run 24's off-scale bars clipped and labelled), a contact sheet per quantity of
+// every run against range with the nominal, and each run's figures under the report's
+// numbers and captions (report_figures.h: run 10 -> Figure 9 ... run 26 -> Figure 23).
 //
-// Files (each as .png and .svg): table4_errors; table4_altitude (only with logs).
+// Files (each as .png and .svg): table4_errors; with logs, table4_altitude, table4_vx,
+// table4_vz and fig09a, fig09b, fig09c ... fig23c (one per panel of each run with a log).
 #pragma once
 
 #include <filesystem>
@@ -31,7 +33,8 @@ struct Table4Run {
 // The runs of a `vtolsim table4 --json` file, without logs. Throws InputError.
 std::vector<Table4Run> ReadTable4Json(const std::filesystem::path& path);
 
-// The bar chart, and the contact sheet when at least one run has a log.
+// The bar chart; when at least one run has a log, the three contact sheets and the
+// report's figures of the runs with logs.
 std::vector<Figure> Table4Figures(const std::vector<Table4Run>& runs,
                                   const guidance::GuidanceSchedule& schedule);
 
