@@ -275,6 +275,11 @@ TEST(Plot, OverlayOneLegendEntryPerRun) {
   const Decoded d = CheckPng(out / "overlay.png", 1000, 1260);
   EXPECT_GT(CountNear(d, kOursBlue), 300);
   EXPECT_GT(CountNear(d, {0xd5, 0x5e, 0x00}), 300) << "the second run is missing";
+  // The three flew the same vehicle: its sticks' travel is drawn once, as bands.
+  EXPECT_NE(ReadFile(out / "overlay_history.svg").find("beyond the control travel"),
+            std::string::npos);
+  EXPECT_GT(CountNear(CheckPng(out / "overlay_history.png", 1400, 1660), {0xf3, 0xc9, 0xc4}, 6),
+            5000);
   ExpectNoHiddenFiles(out);
   // Not a run directory: named, nothing written.
   WriteFile(tmp.path() / "cmp/compare.csv", "x_m,h_rigid_m\n1,2\n");

@@ -12,6 +12,7 @@
 #include "plot/gnuplot_script.h"
 #include "plot/run_plots.h"
 #include "plot/schedule_series.h"
+#include "plot/time_history_plots.h"
 #include "plot/write_figures.h"
 
 namespace vtol::plot {
@@ -27,7 +28,19 @@ struct Quantity {
   const char* axis_label;
   std::optional<Nominal> nominal;  // against range only
   double min_span;
+  std::optional<Range> RunLimits::*limits = nullptr;  // drawn as bands when the runs share them
 };
+
+// The runs' common limits of a kind; none when one run has none or they differ.
+std::optional<Range> SharedLimits(const std::vector<OverlayRun>& runs,
+                                  std::optional<Range> RunLimits::*kind) {
+  const std::optional<Range>& first = runs.front().limits.*kind;
+  for (const OverlayRun& run : runs) {
+    const std::optional<Range>& l = run.limits.*kind;
+    if (!l || !first || l->min != first->min || l->max != first->max) return std::nullopt;
+  }
+  return first;
+}
 
 // The log's column against x (range or time), thinned.
 Series CurveOf(const RunLog& log, std::string_view x_column, std::string_view y_column) {
@@ -65,6 +78,7 @@ Figure OverlayFigure(const std::vector<OverlayRun>& runs, const std::string& ste
   std::vector<std::string> names;
   for (const OverlayRun& run : runs) names.push_back(run.name);
   std::optional<Series> legend_reference;
+  bool banded = false;
   for (const Quantity& q : quantities) {
     std::vector<Series> curves;
     for (const OverlayRun& run : runs) curves.push_back(CurveOf(run.log, x_column, q.column));
@@ -75,10 +89,22 @@ Figure OverlayFigure(const std::vector<OverlayRun>& runs, const std::string& ste
                                 std::min(x.range->max, nominal->last_x_m()), nominal_label);
       legend_reference = reference;
     }
-    fig.panels.push_back(
-        OverlayPanel(q.name, x, q.axis_label, std::move(curves), q.min_span, reference));
+    Panel p = OverlayPanel(q.name, x, q.axis_label, std::move(curves), q.min_span, reference);
+    if (q.limits) {
+      if (const std::optional<Range> shared = SharedLimits(runs, q.limits)) {
+        FitWithLimitBands(p, shared, true, q.min_span);
+        banded = true;
+      }
+    }
+    fig.panels.push_back(std::move(p));
   }
   fig.legend = OverlayLegend(names, legend_reference);
+  if (banded) {
+    Style band;
+    band.band = true;
+    band.color = kLimitBandColor;
+    fig.legend.push_back({"beyond the control travel", {}, {}, band, true});
+  }
   return fig;
 }
 
@@ -149,8 +175,10 @@ std::vector<Figure> OverlayFigures(const std::vector<OverlayRun>& runs,
        {column::vx_mps, "Downrange velocity", "V_x [m/s]", std::nullopt, 1.0},
        {column::q_dps, "Pitch rate", "q [deg/s]", std::nullopt, 1.0},
        {column::vz_mps, "Vertical velocity", "V_z [m/s]  (+ descending)", std::nullopt, 1.0},
-       {column::de_cm, "Longitudinal stick", "δ_e [cm]", std::nullopt, 1.0},
-       {column::dc_cm, "Collective stick", "δ_c [cm]", std::nullopt, 1.0}},
+       {column::de_cm, "Longitudinal stick", "δ_e [cm]", std::nullopt, 1.0,
+        &RunLimits::longitudinal_cm},
+       {column::dc_cm, "Collective stick", "δ_c [cm]", std::nullopt, 1.0,
+        &RunLimits::collective_cm}},
       2, nullptr, "");
   return {range, time};
 }
@@ -160,6 +188,7 @@ std::vector<std::filesystem::path> WriteOverlayPlots(
     const PlotOptions& options) {
   std::vector<std::string> scenes;
   std::vector<RunLog> logs;
+  std::vector<RunLimits> limits;
   std::vector<std::string> schedules;  // schedule.csv's text; empty: none
   std::string nominal_label = "nominal";
   for (const std::filesystem::path& dir : run_dirs) {
@@ -168,6 +197,8 @@ std::vector<std::filesystem::path> WriteOverlayPlots(
                        "not a run directory (no log.csv): only runs are overlaid with --out");
     }
     logs.push_back(RunLog::Read(dir / "log.csv"));
+    limits.push_back(std::filesystem::exists(dir / "scene.toml") ? ReadRunLimits(dir / "scene.toml")
+                                                                 : RunLimits{});
     if (std::filesystem::exists(dir / "summary.json")) {
       const RunInfo info = ReadRunInfo(dir / "summary.json");
       scenes.push_back(info.scene);
@@ -181,7 +212,9 @@ std::vector<std::filesystem::path> WriteOverlayPlots(
   }
   const std::vector<std::string> names = LegendNames(run_dirs, scenes);
   std::vector<OverlayRun> runs;
-  for (std::size_t i = 0; i < logs.size(); ++i) runs.push_back({names[i], std::move(logs[i])});
+  for (std::size_t i = 0; i < logs.size(); ++i) {
+    runs.push_back({names[i], std::move(logs[i]), limits[i]});
+  }
   // One nominal only when every run flew the same one: another would be a guess.
   std::optional<guidance::GuidanceSchedule> nominal;
   if (!schedules.front().empty() &&

@@ -5,7 +5,8 @@
 // Files (each as .png and .svg) in DIR:
 //   overlay          h, V_x, V_z against range (Figures 9-23's axes), the nominal dashed
 //                    when every run flew the same schedule
-//   overlay_history  h, V_x, V_z, theta, delta_e, delta_c against time
+//   overlay_history  h, theta, V_x, q, V_z, delta_e, delta_c against time, the sticks' travel
+//                    as bands (time_history_plots.h) when every run shares it
 #pragma once
 
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "guidance/schedule.h"
 #include "plot/figure.h"
 #include "plot/gnuplot_process.h"
+#include "plot/run_limits.h"
 #include "plot/run_log.h"
 
 namespace vtol::plot {
@@ -34,10 +36,12 @@ Panel OverlayPanel(std::string title, Axis x, std::string y_label, std::vector<S
 std::vector<Series> OverlayLegend(const std::vector<std::string>& names,
                                   const std::optional<Series>& reference = std::nullopt);
 
-// One run of an overlay: its legend entry and its log.
+// One run of an overlay: its legend entry, its log and the limits it flew (the sticks'
+// travel is drawn as bands when every run shares it).
 struct OverlayRun {
   std::string name;
   RunLog log;
+  RunLimits limits{};
 };
 
 // The two figures. `nominal` (may be null: none drawn) is the schedule every run flew,
@@ -47,9 +51,9 @@ std::vector<Figure> OverlayFigures(const std::vector<OverlayRun>& runs,
                                    const std::string& nominal_label);
 
 // Reads each run directory's log.csv, summary.json (its scene's name, the legend entry;
-// the directory's name when there is none) and schedule.csv, and writes the figures into
-// out_dir; returns the files written. Throws InputError naming the directory when one is
-// not a run directory (no log.csv), e.g. a compare or study directory.
+// the directory's name when there is none), scene.toml (its limits) and schedule.csv, and writes
+// the figures into out_dir; returns the files written. Throws InputError naming the directory when
+// one is not a run directory (no log.csv), e.g. a compare or study directory.
 std::vector<std::filesystem::path> WriteOverlayPlots(
     const std::vector<std::filesystem::path>& run_dirs, const std::filesystem::path& out_dir,
     const PlotOptions& options = {});

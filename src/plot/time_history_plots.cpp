@@ -80,45 +80,49 @@ Panel QuantityPanel(const RunLog& log, const std::vector<std::size_t>& rows, con
   p.y.label = q.axis_label;
   const std::vector<double>& t = log.Column(column::t_s);
   p.x.range = Range{t.front(), t.back()};
-  std::vector<Series> traces;
-  for (const Trace& trace : q.traces) traces.push_back(TraceSeries(log, rows, trace));
-  Range y = FitRange(traces, 0, 0);
-  if (q.limits) {
-    const double reach = std::max(y.max - y.min, q.min_span);
-    for (const double bound : {q.limits->min, q.limits->max}) {
-      if (q.always_show_limits || (bound >= y.min - reach && bound <= y.max + reach)) {
-        y.min = std::min(y.min, bound);
-        y.max = std::max(y.max, bound);
-      }
-    }
-  }
-  // Padded, so a band beyond a limit in view always has some depth.
-  const double pad = 0.08 * std::max(y.max - y.min, q.min_span);
-  y = Range{y.min - pad, y.max + pad};
-  if (y.max - y.min < q.min_span) {
-    const double mid = 0.5 * (y.min + y.max);
-    y = Range{mid - 0.5 * q.min_span, mid + 0.5 * q.min_span};
-  }
-  p.y.range = y;
-  if (q.limits) {
-    // Drawn first, so the traces lie on top of the bands' edges.
-    const std::vector<double> ends = {t.front(), t.back()};
-    if (q.limits->min > y.min && q.limits->min < y.max) {
-      p.series.push_back(
-          BandSeries("", ends, {y.min, y.min}, {q.limits->min, q.limits->min}, kLimitBandColor));
-    }
-    if (q.limits->max > y.min && q.limits->max < y.max) {
-      p.series.push_back(
-          BandSeries("", ends, {q.limits->max, q.limits->max}, {y.max, y.max}, kLimitBandColor));
-    }
-  }
-  p.series.insert(p.series.end(), traces.begin(), traces.end());
+  for (const Trace& trace : q.traces) p.series.push_back(TraceSeries(log, rows, trace));
+  FitWithLimitBands(p, q.limits, q.always_show_limits, q.min_span);
   const std::string note = LimitNote(log, q);
   p.title = note.empty() ? q.name : q.name + " — " + note;
   return p;
 }
 
 }  // namespace
+
+void FitWithLimitBands(Panel& p, const std::optional<Range>& limits, bool always_show_limits,
+                       double min_span) {
+  Range y = FitRange(p.series, 0, 0);
+  if (limits) {
+    const double reach = std::max(y.max - y.min, min_span);
+    for (const double bound : {limits->min, limits->max}) {
+      if (always_show_limits || (bound >= y.min - reach && bound <= y.max + reach)) {
+        y.min = std::min(y.min, bound);
+        y.max = std::max(y.max, bound);
+      }
+    }
+  }
+  // Padded, so a band beyond a limit in view always has some depth.
+  const double pad = 0.08 * std::max(y.max - y.min, min_span);
+  y = Range{y.min - pad, y.max + pad};
+  if (y.max - y.min < min_span) {
+    const double mid = 0.5 * (y.min + y.max);
+    y = Range{mid - 0.5 * min_span, mid + 0.5 * min_span};
+  }
+  p.y.range = y;
+  if (!limits || !p.x.range) return;
+  // Drawn first, so the traces lie on top of the bands' edges.
+  const std::vector<double> ends = {p.x.range->min, p.x.range->max};
+  std::vector<Series> bands;
+  if (limits->min > y.min && limits->min < y.max) {
+    bands.push_back(
+        BandSeries("", ends, {y.min, y.min}, {limits->min, limits->min}, kLimitBandColor));
+  }
+  if (limits->max > y.min && limits->max < y.max) {
+    bands.push_back(
+        BandSeries("", ends, {limits->max, limits->max}, {y.max, y.max}, kLimitBandColor));
+  }
+  p.series.insert(p.series.begin(), bands.begin(), bands.end());
+}
 
 double SecondsAtLimit(const std::vector<double>& t_s, const std::vector<double>& values,
                       double bound, bool below) {

@@ -8,6 +8,7 @@
 // File (as .png and .svg) in the run directory: history.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@ inline constexpr const char* kLimitBandColor = "#f3c9c4";
 // InputError naming the log and the column when one is missing. A limit of `limits` that
 // is empty is drawn without a band.
 Figure TimeHistoryFigure(const RunLog& log, const std::string& title, const RunLimits& limits);
+
+// Fits p.y.range to p's series (at least min_span tall, padded) and `limits` (both always
+// when always_show_limits, as a stick's travel; otherwise each only when within one span of
+// the series, as a command's bound), and puts a band beyond each limit in view before the
+// series, across p.x.range. Nothing beyond the fit when `limits` is empty.
+void FitWithLimitBands(Panel& p, const std::optional<Range>& limits, bool always_show_limits,
+                       double min_span);
 
 // The seconds the column `values` (sampled at times t_s) spends at or beyond `bound` on
 // the side `below` (true: values <= bound), each row counted for the step to the next.
