@@ -3,11 +3,11 @@
 # can find_package(vtolsim) and link vtolsim::core alone (examples/ does, in CI).
 include(CMakePackageConfigHelpers)
 
-set(VTOL_LIBRARIES vtolsim_base vtolsim_core vtolsim_io vtolsim_analysis vtolsim_plot vtolsim_study)
+set(VTOL_LIBRARIES vtolsim_base vtolsim_core vtolsim_io vtolsim_analysis vtolsim_plot vtolsim_study vtolsim_report)
 install(TARGETS ${VTOL_LIBRARIES} EXPORT vtolsimTargets
         ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 # The headers of each layer's folders, as they are included: "sim/model.h".
-foreach(folder IN ITEMS base tables aero fcs guidance plant sim io analysis plot study)
+foreach(folder IN ITEMS base tables aero fcs guidance plant sim io analysis plot study report)
   install(DIRECTORY "${CMAKE_SOURCE_DIR}/src/${folder}"
           DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtolsim" FILES_MATCHING PATTERN "*.h")
 endforeach()

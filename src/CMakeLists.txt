@@ -51,7 +51,16 @@ add_library(vtolsim_study STATIC ${STUDY_SOURCES})
 add_library(vtolsim::study ALIAS vtolsim_study)
 target_link_libraries(vtolsim_study PUBLIC vtolsim_io PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 
-foreach(layer IN ITEMS core io analysis plot study)
+# vtolsim::report: a run's or a study's directory as one self-contained HTML page
+# (docs/REPORT.md). It reads the directory's files alone, so it links only the base.
+vtol_layer_sources(REPORT_SOURCES report)
+add_library(vtolsim_report STATIC ${REPORT_SOURCES})
+add_library(vtolsim::report ALIAS vtolsim_report)
+target_link_libraries(vtolsim_report
+  PUBLIC vtolsim_base nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt)
+
+foreach(layer IN ITEMS core io analysis plot study report)
   target_compile_options(vtolsim_${layer} PRIVATE ${VTOL_WARNINGS})
   set_target_properties(vtolsim_${layer} PROPERTIES EXPORT_NAME ${layer} POSITION_INDEPENDENT_CODE ON)
 endforeach()

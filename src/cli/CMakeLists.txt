@@ -5,7 +5,7 @@
 file(GLOB VTOLSIM_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 list(FILTER VTOLSIM_SOURCES EXCLUDE REGEX "/(cmd_render|render_main|renderer_process)\\.cpp$")
 add_executable(vtolsim ${VTOLSIM_SOURCES})
-target_link_libraries(vtolsim PRIVATE vtolsim::plot vtolsim::study CLI11::CLI11 fmt::fmt Threads::Threads)
+target_link_libraries(vtolsim PRIVATE vtolsim::plot vtolsim::study vtolsim::report CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_options(vtolsim PRIVATE ${VTOL_WARNINGS})
 set(VTOL_TOOLS vtolsim)
 # The renderer is optional at build time so the simulation builds on its own.

@@ -38,6 +38,7 @@ void AddPlotCommand(CLI::App& app, int* exit_code);
 void AddSceneKeysCommand(CLI::App& app, int* exit_code);
 void AddSweepCommand(CLI::App& app, int* exit_code);
 void AddMergeCommand(CLI::App& app, int* exit_code);
+void AddReportCommand(CLI::App& app, int* exit_code);
 void AddRenderCommand(CLI::App& app, int* exit_code);  // vtolsim-render's only command
 
 }  // namespace vtol::cli

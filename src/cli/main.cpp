@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   vtol::cli::AddTrimCommand(app, &exit_code);
   vtol::cli::AddLinearizeCommand(app, &exit_code);
   vtol::cli::AddPlotCommand(app, &exit_code);
+  vtol::cli::AddReportCommand(app, &exit_code);
   vtol::cli::AddSceneKeysCommand(app, &exit_code);
 #ifdef VTOL_HAVE_RENDER
   // Listed in --help; never parsed here (see the top of main).

@@ -19,7 +19,8 @@ declare -A below=(
   [analysis]="base tables aero fcs guidance plant sim"
   [plot]="base tables aero fcs guidance plant sim io analysis"
   [study]="base tables aero fcs guidance plant sim io"
-  [cli]="base tables aero fcs guidance plant sim io analysis plot study render"
+  [report]="base"
+  [cli]="base tables aero fcs guidance plant sim io analysis plot study report render"
   [python]="base tables aero fcs guidance plant sim io study"
   [render]="base"
 )
@@ -37,7 +38,7 @@ check() {  # FOLDER LAYER
   done < <(grep -rHE '^#include "[a-z_]+/' "$folder" --include='*.h' --include='*.cpp' || true)
 }
 
-for layer in base tables aero fcs guidance plant sim io analysis plot study cli python; do
+for layer in base tables aero fcs guidance plant sim io analysis plot study report cli python; do
   check "$root/src/$layer" "$layer"
 done
 # The renderer's own sources (its asset generator and benchmark are programs of their own).
@@ -60,6 +61,8 @@ for layer in tables aero fcs guidance plant sim; do
 done
 for layer in tables aero fcs guidance; do foreign "$layer" "ode"; done
 for layer in io plot study; do foreign "$layer" "ode|CLI|GL|assimp"; done
+# (The report reads JSON and writes text: nothing of the simulation's libraries.)
+foreign report "toml|ode|openssl|CLI|GL|assimp|Eigen|stb"
 foreign analysis "ode|toml|openssl|CLI|GL|assimp|stb"
 foreign render "ode|toml|openssl|CLI"
 [ "$status" = 0 ] && echo "no layer includes one above it"
