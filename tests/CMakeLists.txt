@@ -3,8 +3,8 @@ include(GoogleTest)
 
 # Every test_*.cpp here is part of the one test binary.
 file(GLOB VTOL_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
-add_executable(vtol_tests helpers.cpp ${VTOL_TEST_SOURCES})
-target_link_libraries(vtol_tests PRIVATE vtolsim::plot vtolsim::study GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
+add_executable(vtol_tests helpers.cpp report_html_parse.cpp ${VTOL_TEST_SOURCES})
+target_link_libraries(vtol_tests PRIVATE vtolsim::plot vtolsim::study vtolsim::report GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(vtol_tests PRIVATE ${VTOL_WARNINGS})
 target_compile_definitions(vtol_tests PRIVATE
   VTOL_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}" VTOLSIM_EXE="$<TARGET_FILE:vtolsim>")
@@ -64,6 +64,13 @@ add_test(NAME ParallelShardedSweepEqualsOneProcess
 set_tests_properties(SlurmShardedSweepEqualsOneProcess ParallelShardedSweepEqualsOneProcess
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS sweep
              ENVIRONMENT "SWEEP_ARGS=--keep-worst 3 --by terminal.dh_m")
+
+# `vtolsim report` pages in headless Chromium: no console message, every figure drawn, no
+# script from a scene's name (tests/scripts/check_report_browser.sh). Skipped (77) without
+# chromium, except under CI=true, where it fails.
+add_test(NAME ReportPageShowsInABrowser
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_report_browser.sh" "$<TARGET_FILE:vtolsim>")
+set_tests_properties(ReportPageShowsInABrowser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS report)
 
 # The Python package (docs/PYTHON.md): its pytest suite against the vtolsim program of the same
 # build, and the example notebook executed headless, failing on any cell's error.
