@@ -33,6 +33,7 @@ table { border-collapse: collapse; font-size: 13px; margin: 4px 0 8px; }
 th, td { border: 1px solid #ccc; padding: 2px 8px; text-align: left; vertical-align: top; }
 td { font-variant-numeric: tabular-nums; }
 thead th { background: #f0f0f0; }
+.scroll { overflow-x: auto; max-width: 100%; }
 pre { background: #f6f6f6; padding: 8px; font-size: 12px; overflow-x: auto; }
 video { max-width: 100%; }
 footer { margin-top: 24px; font-size: 12px; color: #555; }

@@ -157,7 +157,9 @@ std::string StatisticsTables(const nlohmann::json& stats) {
                            NumberText(column, "mean_plus_3sd")});
     rows.push_back(std::move(row));
   }
-  return out + "<h3>Every numeric column of cases.csv</h3>\n" + GridTable(header, rows, "stats");
+  // Exact numbers make a wide table: it scrolls on its own, under the page's width.
+  return out + "<h3>Every numeric column of cases.csv</h3>\n<div class=\"scroll\">\n" +
+         GridTable(header, rows, "stats") + "</div>\n";
 }
 
 // worst.csv as a table, its fields as base::ReadCsv reads them.
