@@ -49,7 +49,7 @@ TEST(ReportCli, ARunsPageHoldsItsFiguresAndSummaryJsonsNumbers) {
     ASSERT_TRUE(images.count(name)) << name;
     EXPECT_EQ(images.at(name), ReadFile(e.path())) << name;
   }
-  EXPECT_EQ(svgs, 4u);  // altitude, approach, vx, vz
+  EXPECT_EQ(svgs, 5u);  // altitude, approach, vx, vz, history
   EXPECT_EQ(images.size(), svgs);
   // Every number of summary.json but the provenance, as the file holds it.
   nlohmann::json summary = nlohmann::json::parse(ReadFile(dir / "summary.json"));
