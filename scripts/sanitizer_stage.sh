@@ -22,9 +22,10 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # and the sharded studies (hundreds of whole runs through the same code the other tests
 # reach, 17 of the stage's 20 minutes under the sanitizers), the check that the committed
 # assets are the bytes GCC's build of their generator writes (clang's arithmetic rounds
-# some of them otherwise), and the check of the layers' includes (a script over the sources,
-# no program of the build).
-left_out='^(SceneRangeSweep|SlurmShardedSweepEqualsOneProcess|ParallelShardedSweepEqualsOneProcess|Assets\.CommittedFilesAreWhatTheGeneratorWrites|LayersIncludeOnlyBelow)$'
+# some of them otherwise), the check of the layers' includes (a script over the sources,
+# no program of the build) and the report page in a browser (a minute of chromium's; the
+# page's writer runs here in the Report and ReportCli tests).
+left_out='^(SceneRangeSweep|SlurmShardedSweepEqualsOneProcess|ParallelShardedSweepEqualsOneProcess|Assets\.CommittedFilesAreWhatTheGeneratorWrites|LayersIncludeOnlyBelow|ReportPageShowsInABrowser)$'
 (cd "$build" && ctest --output-on-failure -j"$(nproc)" -E "$left_out")
 tested=$(date +%s)
 "$root/scripts/fuzz.sh" "$build" "${FUZZ_SECONDS:-45}"
