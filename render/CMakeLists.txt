@@ -16,6 +16,8 @@ add_library(vtolsim_render STATIC
   frame_renderer.cpp
   frame_times.cpp
   frame_writer.cpp
+  ghost.cpp
+  ghost_legend.cpp
   gl_context.cpp
   gpu_model.cpp
   ground_textures.cpp

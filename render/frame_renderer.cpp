@@ -10,6 +10,7 @@
 #include "render/edge_smoothing.h"
 #include "render/error.h"
 #include "render/font.h"
+#include "render/ghost_legend.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/gl_objects.h"
@@ -158,15 +159,16 @@ std::string FrameRenderer::gl_description() const {
 }
 
 void FrameRenderer::Render(const FlightSample& sample, CameraKind camera_kind,
-                           const StripChart* chart, Image* out) {
+                           const StripChart* chart, Image* out, const Ghost* ghost) {
   const float aspect =
       static_cast<float>(impl_->config.width_px) / static_cast<float>(impl_->config.height_px);
   Render(sample, MakeCamera(camera_kind, PoseFromSample(sample), aspect), CameraName(camera_kind),
-         chart, out);
+         chart, out, ghost);
 }
 
 void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
-                           const std::string& camera_name, const StripChart* chart, Image* out) {
+                           const std::string& camera_name, const StripChart* chart, Image* out,
+                           const Ghost* ghost) {
   Impl& r = *impl_;
   const Lighting& light = r.lighting;
   const int w = r.config.width_px, h = r.config.height_px;
@@ -175,10 +177,13 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   const Mat4f aircraft_to_world = pose.ModelToWorld();
   // Tandem rotors turn in opposite directions: forward counter-clockwise seen from above
   // (positive about +Y), aft clockwise.
-  const auto rotor_rad = static_cast<float>(std::fmod(sample.t_s * r.config.rotor_rev_per_s, 1.0) *
-                                            2.0 * static_cast<double>(kPi));
-  const std::vector<Mat4f> rotors = {Rotation(Vec3f::UnitY(), rotor_rad),
-                                     Rotation(Vec3f::UnitY(), -rotor_rad)};
+  const auto rotors_at = [&](double t_s) {
+    const auto rotor_rad = static_cast<float>(std::fmod(t_s * r.config.rotor_rev_per_s, 1.0) * 2.0 *
+                                              static_cast<double>(kPi));
+    return std::vector<Mat4f>{Rotation(Vec3f::UnitY(), rotor_rad),
+                              Rotation(Vec3f::UnitY(), -rotor_rad)};
+  };
+  const std::vector<Mat4f> rotors = rotors_at(sample.t_s);
 
   r.target.BindForDrawing();
   glClearDepth(0.0);             // reversed Z: 0 is infinitely far
@@ -207,6 +212,7 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
     p.Set("u_haze_density", light.haze_density_per_m);
     p.Set("u_noise", 1);
     p.Set("u_fields", 2);
+    p.Set("u_alpha_scale", 1.0f);
   });
   const GpuModel::ProgramFor scene = [&](unsigned features) -> const ShaderProgram& {
     return r.scene_programs.Use(features);
@@ -275,6 +281,30 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   glEnable(GL_CULL_FACE);
   glDepthMask(GL_FALSE);
   r.helicopter.Draw(scene, aircraft_to_world, rotors, DrawPass::kTranslucent);
+
+  // The ghost last, over the finished scene. A depth-only pass first keeps, in each pixel,
+  // its nearest surface alone, which the colour pass then blends (equal depth, no depth
+  // writes): drawn in one pass, its hull's far side and cabin would show through its near
+  // side, darker wherever more layers overlap. Its rotor discs and shadow are left out.
+  if (ghost != nullptr) {
+    const Mat4f ghost_to_world = PoseFromSample(ghost->sample).ModelToWorld();
+    const std::vector<Mat4f> ghost_rotors = rotors_at(ghost->sample.t_s);
+    glDisable(GL_BLEND);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_TRUE);
+    r.helicopter.Draw(scene, ghost_to_world, ghost_rotors, DrawPass::kOpaque);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_FALSE);
+    glDepthFunc(GL_EQUAL);
+    glEnable(GL_BLEND);
+    const GpuModel::ProgramFor ghost_scene = [&](unsigned features) -> const ShaderProgram& {
+      const ShaderProgram& p = r.scene_programs.Use(features);
+      p.Set("u_alpha_scale", kGhostAlpha);  // back to 1 when the next frame begins
+      return p;
+    };
+    r.helicopter.Draw(ghost_scene, ghost_to_world, ghost_rotors, DrawPass::kOpaque);
+    glDepthFunc(GL_GREATER);
+  }
   r.scene_programs.EndFrame();
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
@@ -283,6 +313,9 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
   if (r.config.overlay) {
     r.painter.Begin(w, h);
     DrawOverlay(&r.painter, sample, chart, camera_name, w, h, &r.overlay_rects);
+    if (ghost != nullptr) {
+      DrawGhostLegend(&r.painter, GhostLegendLines(sample, *ghost), w, &r.overlay_rects);
+    }
     r.painter.Flush();
   }
   r.target.ResolveInto(out);

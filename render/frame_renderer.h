@@ -9,6 +9,7 @@
 
 #include "render/camera.h"
 #include "render/flight_log.h"
+#include "render/ghost.h"
 #include "render/image.h"
 #include "render/strip_chart.h"
 
@@ -46,10 +47,13 @@ class FrameRenderer {
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   // Draws the state `sample` seen from `camera` into *out. chart may be null (no chart).
-  void Render(const FlightSample& sample, CameraKind camera, const StripChart* chart, Image* out);
+  // ghost, if given, is a second run's aircraft drawn translucent in the same frame after
+  // the opaque scene, and a legend naming both (render/ghost.h); the camera follows `sample`.
+  void Render(const FlightSample& sample, CameraKind camera, const StripChart* chart, Image* out,
+              const Ghost* ghost = nullptr);
   // The same from any camera (tests, stills); camera_name labels the overlay.
   void Render(const FlightSample& sample, const Camera& camera, const std::string& camera_name,
-              const StripChart* chart, Image* out);
+              const StripChart* chart, Image* out, const Ghost* ghost = nullptr);
 
   const RendererConfig& config() const;
   std::string gl_description() const;  // e.g. "OpenGL 4.5 core, llvmpipe (LLVM 15.0.6, 256 bits)"

@@ -47,6 +47,7 @@ in vec3 v_world;
 in vec3 v_normal;
 uniform vec3 u_color;
 uniform float u_alpha;
+uniform float u_alpha_scale;  // 1, or kGhostAlpha for a compare video's ghost
 uniform vec3 u_emissive;
 uniform float u_roughness;
 uniform vec3 u_eye;
@@ -114,7 +115,7 @@ void main() {
   haze *= 0.4;  // lamps shine through the haze
 #endif
   color = mix(color, u_haze_color, haze);
-  frag_color = vec4(EncodeSrgb(color), u_alpha);
+  frag_color = vec4(EncodeSrgb(color), u_alpha * u_alpha_scale);
 }
 )";
 

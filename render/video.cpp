@@ -45,9 +45,17 @@ RenderStats RenderVideo(const std::filesystem::path& log_csv_or_run_dir,
 }
 
 RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
+  return RenderVideo(log, options, nullptr);
+}
+
+RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options, const GhostRun* ghost) {
   // Everything that can be checked is checked before the first frame.
   CheckVideoOptions(options);
   ValidateFlightLog(log);
+  if (ghost != nullptr) {
+    ValidateFlightLog(ghost->log);
+    CheckSharedClock(log, ghost->log);
+  }
   std::optional<std::filesystem::path> ffmpeg;
   if (!options.video_path.empty()) {
     ffmpeg = base::FindExecutable(options.ffmpeg);
@@ -71,7 +79,15 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
   // Renderers first: a missing asset fails before any output or ffmpeg exists.
   FrameFarm farm(config, options.render_threads, schedule.frame_count,
                  [&](FrameRenderer& renderer, int64_t i, Image* out) {
-                   renderer.Render(SampleAt(log, schedule.TimeOf(i)), options.camera, &chart, out);
+                   const double t_s = schedule.TimeOf(i);
+                   if (ghost == nullptr) {
+                     renderer.Render(SampleAt(log, t_s), options.camera, &chart, out);
+                     return;
+                   }
+                   // A shared clock: both runs at t_s; past its last row the ghost rests
+                   // where that row puts it (SampleAt clamps).
+                   const Ghost g{SampleAt(ghost->log, t_s), ghost->solid_label, ghost->ghost_label};
+                   renderer.Render(SampleAt(log, t_s), options.camera, &chart, out, &g);
                  });
 
   std::unique_ptr<VideoEncoder> encoder;

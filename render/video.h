@@ -71,4 +71,16 @@ RenderStats RenderVideo(const std::filesystem::path& log_csv_or_run_dir,
                         const VideoOptions& options);
 RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options);
 
+// A compare video's second run (render/ghost.h): drawn translucent in each frame at its own
+// state at the frame's time, beside the first run's aircraft, which the camera follows.
+struct GhostRun {
+  FlightLog log;
+  std::string solid_label;  // the first run's name in the legend
+  std::string ghost_label;  // this run's
+};
+
+// As above, with the ghost of `ghost` in every frame; the frames are the first log's (its
+// start x and end x). Also throws Error when the two logs do not share a clock.
+RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options, const GhostRun* ghost);
+
 }  // namespace vtol::render

@@ -6,6 +6,7 @@ add_executable(render_tests
   test_flight_log.cpp
   test_frame.cpp
   test_frame_times.cpp
+  test_ghost.cpp
   test_overlay_parts.cpp
   test_render_limits.cpp
   test_render_outputs.cpp
