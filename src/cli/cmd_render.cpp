@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "render/frame_times.h"
+#include "render/ghost.h"
 #include "render/png_sequence.h"
 #include "render/video.h"
 
@@ -19,6 +20,8 @@ namespace {
 // The command's options go straight into VideoOptions, whose defaults are the command's.
 struct RenderArgs {
   std::string log;
+  std::string ghost_log;  // with --compare: the run drawn as a translucent ghost
+  bool compare = false;
   std::string camera = render::CameraName(render::VideoOptions{}.camera);
   bool no_overlay = false;
   bool quiet = false;
@@ -55,6 +58,12 @@ int RunRender(const RenderArgs& args) {
     // What the options alone decide (the memory of the frames) before the log is read.
     render::CheckVideoOptions(options);
     const render::FlightLog log = render::ReadFlightLog(args.log);
+    std::optional<render::GhostRun> ghost;
+    if (args.compare) {
+      ghost.emplace(render::GhostRun{render::ReadFlightLog(args.ghost_log),
+                                     render::RunLabel(args.log), render::RunLabel(args.ghost_log)});
+      render::CheckSharedClock(log, ghost->log);  // before any frame is staged
+    }
     if (!args.video.frames_dir.empty()) {
       frames.emplace(args.video.frames_dir, "render --frames", base::Placement::kOwnDirectory,
                      args.output.policy());
@@ -65,7 +74,7 @@ int RunRender(const RenderArgs& args) {
           render::ScheduleFrames(log, options.fps, options.start_x_m, options.end_x_m).frame_count;
       for (int64_t i = 0; i < count; ++i) frames->Stage(render::PngSequence::FileName(i));
     }
-    stats = render::RenderVideo(log, options);
+    stats = render::RenderVideo(log, options, ghost ? &*ghost : nullptr);
   } catch (const render::Error& e) {
     throw InputError(e.what());
   }
@@ -88,6 +97,13 @@ void AddRenderCommand(CLI::App& app, int* exit_code) {
       "render", "Render the approach of a logged run to an H.264 MP4 and/or PNG frames");
   cmd->add_option("log", args->log, "Run directory (holding log.csv) or a log.csv file")
       ->required();
+  cmd->add_option("ghost", args->ghost_log,
+                  "With --compare: a second run (directory or log.csv) of the same scene, drawn "
+                  "as a translucent ghost at its own pose at the same time");
+  cmd->add_flag("--compare", args->compare,
+                "Render two runs in one frame: LOG solid (the camera follows it), GHOST "
+                "translucent, a legend naming each (e.g. the rigid and point-mass runs of "
+                "`vtolsim compare`)");
   cmd->add_option("--video", v.video_path, "MP4 file to write");
   cmd->add_option("--frames", v.frames_dir, "Directory to write frame_NNNNNN.png into");
   cmd->add_option("--camera", args->camera, CameraList())->capture_default_str();
@@ -132,6 +148,13 @@ void AddRenderCommand(CLI::App& app, int* exit_code) {
       if (args->video.video_path.empty() && args->video.frames_dir.empty() &&
           args->staged_video.empty()) {
         throw InputError("give --video FILE.mp4 and/or --frames DIR");
+      }
+      if (args->compare && args->ghost_log.empty()) {
+        throw InputError("--compare needs a second run: vtolsim render RUN_A RUN_B --compare");
+      }
+      if (!args->compare && !args->ghost_log.empty()) {
+        throw InputError(fmt::format("a second run ({}) is drawn only with --compare",
+                                     base::QuotedExcerpt(args->ghost_log)));
       }
       return RunRender(*args);
     });

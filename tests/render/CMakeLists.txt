@@ -3,6 +3,7 @@
 add_executable(render_tests
   test_assets.cpp
   test_camera.cpp
+  test_compare_cli.cpp
   test_flight_log.cpp
   test_frame.cpp
   test_frame_times.cpp
