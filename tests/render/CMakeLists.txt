@@ -3,9 +3,11 @@
 add_executable(render_tests
   test_assets.cpp
   test_camera.cpp
+  test_compare_cli.cpp
   test_flight_log.cpp
   test_frame.cpp
   test_frame_times.cpp
+  test_ghost.cpp
   test_overlay_parts.cpp
   test_render_limits.cpp
   test_render_outputs.cpp
