@@ -53,13 +53,8 @@ void Progress::Update(int64_t frames_done) {
   }
 }
 
-void Progress::Finish(int64_t frames_done) {
-  const double elapsed_s = std::chrono::duration<double>(Clock::now() - start_).count();
-  const double fps = elapsed_s > 0.0 ? static_cast<double>(frames_done) / elapsed_s : 0.0;
-  if (interactive_) *out_ << "\r\x1b[K";  // clear the bar
-  *out_ << label_
-        << fmt::format("{} frames in {:.1f} s ({:.1f} fps)\n", frames_done, elapsed_s, fps)
-        << std::flush;
+void Progress::Finish() {
+  if (interactive_) *out_ << "\r\x1b[K" << std::flush;  // clear the bar
 }
 
 }  // namespace vtol::render

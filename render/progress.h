@@ -16,7 +16,9 @@ class Progress {
 
   Progress(std::ostream* out, int64_t total_frames, bool interactive, std::string label);
   void Update(int64_t frames_done);  // cheap when nothing is due
-  void Finish(int64_t frames_done);  // final line with the overall rate
+  // Ends the reports: clears the bar on a terminal. The totals are the caller's to print,
+  // once (RenderStats; `vtolsim render` prints them with the GL used).
+  void Finish();
 
   // The text of one report (exposed for tests): "[####....] 12/300 frames  31.2 fps  ETA 0:09".
   static std::string Format(int64_t done, int64_t total, double elapsed_s, bool bar);

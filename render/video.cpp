@@ -113,7 +113,7 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options) {
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.fps = static_cast<double>(stats.frames) / std::max(stats.wall_s, 1e-9);
   stats.gl = farm.gl_description();
-  if (options.progress) progress.Finish(stats.frames);
+  if (options.progress) progress.Finish();
   return stats;
 }
 

@@ -1,7 +1,6 @@
 // `vtolsim render RUN_DIR_OR_LOG`: the approach video (and/or PNG frames) of a logged run.
 #include <fmt/format.h>
 
-#include <iostream>
 #include <optional>
 #include <string>
 
@@ -73,8 +72,9 @@ int RunRender(const RenderArgs& args) {
   if (video) video->Commit();
   if (frames) frames->Commit();
   if (!args.quiet) {
-    std::cerr << "vtolsim render: " << stats.frames << " frames in " << stats.wall_s << " s ("
-              << stats.fps << " fps; " << stats.gl << ")\n";
+    // The one line of totals: the renderer's progress ends without one (render/progress.h).
+    fmt::print(stderr, "vtolsim render: {} frames in {:.1f} s ({:.1f} fps; {})\n", stats.frames,
+               stats.wall_s, stats.fps, stats.gl);
   }
   return kExitOk;
 }

@@ -54,7 +54,7 @@ std::string ParseErrorMessage(CLI::App& app, const CLI::ParseError& e) {
       names += fmt::format("{}{}", names.empty() ? "" : ", ", sub->get_name());
     }
     return fmt::format(
-        "vtolsim: error: {} is not a vtolsim command (the commands: {})\nRun vtolsim --help for "
+        "{} is not a vtolsim command (the commands: {})\nRun vtolsim --help for "
         "what each does.",
         base::QuotedExcerpt(rest.front()), names);
   }
@@ -222,7 +222,7 @@ int RunApp(CLI::App& app, int argc, char** argv, const int& exit_code) {
   } catch (const CLI::ParseError& e) {
     // --help and --version end parsing as CLI11 "errors" of exit code 0.
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
-    fmt::print(stderr, "{}\n", ParseErrorMessage(app, e));
+    PrintError(ParseErrorMessage(app, e));
     return kExitBadInput;
   }
   // A failure caused by a signal's cleanup (a write into a removed temporary) must not end
@@ -241,17 +241,22 @@ int ExitCodeOf(const std::vector<sim::RunStatus>& statuses) {
   return code;
 }
 
+void PrintError(std::string_view message) {
+  fmt::print(stderr, "{}{}\n", kErrorPrefix, message);
+}
+
 int Guarded(const std::function<int()>& body) {
   try {
     return body();
   } catch (const InputError& e) {
-    fmt::print(stderr, "vtolsim: error: {}\n", e.what());
+    PrintError(e.what());
     return kExitBadInput;
   } catch (const base::OutputRefused& e) {
-    fmt::print(stderr, "vtolsim: error: {}\n", e.what());
+    PrintError(e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "vtolsim: failed: {}\n", e.what());
+    // A failure (exit 1) is told from bad input by its exit code, not by another prefix.
+    PrintError(e.what());
     return kExitFailure;
   }
 }

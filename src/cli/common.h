@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "base/output_set.h"
@@ -98,8 +99,13 @@ int ExitCodeOf(const std::vector<sim::RunStatus>& statuses);
 // infinity or a NaN reaches arithmetic that does not expect it (a step count, a grid).
 CLI::Validator FiniteNumber();
 
+// The one way an error reaches stderr, whichever command (or program: vtolsim-render too)
+// reports it and whatever its exit code: kErrorPrefix, then the message, on a line of its own.
+inline constexpr std::string_view kErrorPrefix = "vtolsim: error: ";
+void PrintError(std::string_view message);
+
 // Runs `body`, mapping InputError and base::OutputRefused to exit code 2 and other
-// exceptions to 1, with the message on stderr.
+// exceptions to 1, with the message on stderr (PrintError).
 int Guarded(const std::function<int()>& body);
 
 }  // namespace vtol::cli

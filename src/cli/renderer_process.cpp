@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fmt/core.h>
+
 #include <cerrno>
 #include <cstring>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "base/output_errors.h"
 #include "base/temporaries.h"
 #include "cli/commands.h"
+#include "cli/common.h"
 
 extern char** environ;  // POSIX: the process environment, passed on to the renderer
 
@@ -29,10 +32,8 @@ int ExecRenderer(int argc, char** argv) {
   args[0] = const_cast<char*>(path.c_str());
   args.push_back(nullptr);
   execv(path.c_str(), args.data());
-  std::fprintf(stderr,
-               "vtolsim: error: cannot start the renderer %s (%s); it is built with "
-               "VTOL_BUILD_RENDER=ON\n",
-               path.c_str(), std::strerror(errno));
+  PrintError(fmt::format("cannot start the renderer {} ({}); it is built with VTOL_BUILD_RENDER=ON",
+                         path, std::strerror(errno)));
   return kExitBadInput;
 }
 
