@@ -6,6 +6,7 @@
 #include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/fixed_text.h"
 #include "guidance/synthesis.h"
 #include "io/vehicle_file.h"
 #include "sim/guidance_setup.h"
@@ -61,11 +62,13 @@ int Gains(const GainsOptions& o) {
     if (stored) {
       const auto& p = model.schedule.points()[i];
       point["table3"] = {{"c_vx_per_s", p.cvx_per_s}, {"c_vz_per_s", p.cvz_per_s}};
-      const std::string rx = p.cvx_per_s != 0 ? fmt::format("{:8.3f}", cvx / p.cvx_per_s) : "-";
-      table3 = fmt::format("{:12.5f} {:12.5f} | {:>8} {:8.3f}", p.cvx_per_s, p.cvz_per_s, rx,
-                           cvz / p.cvz_per_s);
+      const std::string rx = p.cvx_per_s != 0 ? FixedText(cvx / p.cvx_per_s, 3) : "-";
+      table3 = fmt::format("{:>12} {:>12} | {:>8} {:>8}", FixedText(p.cvx_per_s, 5),
+                           FixedText(p.cvz_per_s, 5), rx, FixedText(cvz / p.cvz_per_s, 3));
     }
-    fmt::print("{:8.1f} | {:12.5f} {:12.5f} | {}\n", xs[i], cvx, cvz, table3);
+    // No "-0.00000" for a gain that rounds to zero (cli/fixed_text.h).
+    fmt::print("{:>8} | {:>12} {:>12} | {}\n", FixedText(xs[i], 1), FixedText(cvx, 5),
+               FixedText(cvz, 5), table3);
     points.push_back(point);
   }
   if (!o.json_path.empty()) fmt::print("\n");

@@ -11,6 +11,7 @@
 #include "base/input_error.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/fixed_text.h"
 #include "io/run_outputs.h"
 #include "io/scene_file.h"
 #include "io/vehicle_file.h"
@@ -31,17 +32,22 @@ struct Table4Options {
   OutputOptions output;
 };
 
+// dh, dVx, dVz in the table's columns: signed, 2 places, no "-0.00" (cli/fixed_text.h).
+std::string ErrorColumns(double dh_m, double dvx_mps, double dvz_mps) {
+  return fmt::format("{:>8} {:>7} {:>7}", FixedText(dh_m, 2, true), FixedText(dvx_mps, 2, true),
+                     FixedText(dvz_mps, 2, true));
+}
+
 std::string ErrorsText(const sim::RunResult& r) {
   if (!r.passed_stop_x) return "(" + std::string(sim::ToString(r.status)) + ")";
   const auto& e = r.terminal.errors;
-  return fmt::format("{:+8.2f} {:+7.2f} {:+7.2f}", e.dh_m, e.dvx_mps, e.dvz_mps);
+  return ErrorColumns(e.dh_m, e.dvx_mps, e.dvz_mps);
 }
 
 std::string DifferenceText(const sim::RunResult& r, const sim::TerminalErrors& ref) {
   if (!r.passed_stop_x) return "";
   const auto& e = r.terminal.errors;
-  return fmt::format("{:+8.2f} {:+7.2f} {:+7.2f}", e.dh_m - ref.dh_m, e.dvx_mps - ref.dvx_mps,
-                     e.dvz_mps - ref.dvz_mps);
+  return ErrorColumns(e.dh_m - ref.dh_m, e.dvx_mps - ref.dvx_mps, e.dvz_mps - ref.dvz_mps);
 }
 
 std::string LimitsText(const sim::LimitTimes& t) {
@@ -74,8 +80,8 @@ void PrintTable(const std::vector<sim::SceneDef>& scenes, const std::vector<sim:
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const sim::SceneDef& s = scenes[i];
     const sim::TerminalErrors& rep = *s.expect;
-    fmt::print("{:>3}  {:<20} | {:+8.2f} {:+7.2f} {:+7.2f} | {:>25} | {:>25} | {}\n", s.report_run,
-               s.name.substr(0, 20), rep.dh_m, rep.dvx_mps, rep.dvz_mps, ErrorsText(rigid[i]),
+    fmt::print("{:>3}  {:<20} | {} | {:>25} | {:>25} | {}\n", s.report_run, s.name.substr(0, 20),
+               ErrorColumns(rep.dh_m, rep.dvx_mps, rep.dvz_mps), ErrorsText(rigid[i]),
                other ? ErrorsText((*other)[i]) : DifferenceText(rigid[i], rep),
                LimitsText(rigid[i].limits));
   }
