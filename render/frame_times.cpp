@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "render/error.h"
 #include "render/work_limits.h"
@@ -23,12 +24,58 @@ double TimeAtX(const FlightLog& log, double x_m) {
                           log.source.empty() ? "flight log" : log.source, x_m, log.x_m.back()));
 }
 
+namespace {
+
+std::string SourceOf(const FlightLog& log) {
+  return log.source.empty() ? "flight log" : log.source;
+}
+
+// A time of the segment, which must lie within the log (no pose to show outside it).
+double TimeInLog(const FlightLog& log, double t_s) {
+  if (!(t_s >= log.t_s.front() && t_s <= log.t_s.back())) {
+    throw Error(
+        fmt::format("{}: t = {} s lies outside the flight, which the log covers from t = "
+                    "{:.2f} s to t = {:.2f} s",
+                    SourceOf(log), t_s, log.t_s.front(), log.t_s.back()));
+  }
+  return t_s;
+}
+
+}  // namespace
+
+void CheckSegment(const FrameSegment& segment) {
+  if (segment.ByRange() && segment.ByTime()) {
+    throw Error(
+        "a segment of the flight is by range (start and end x) or by time (start and end t), "
+        "not both");
+  }
+  const auto& [start, end] = segment.ByTime() ? std::pair(segment.start_t_s, segment.end_t_s)
+                                              : std::pair(segment.start_x_m, segment.end_x_m);
+  if (start && end && *end < *start) {
+    throw Error(fmt::format("the segment ends ({} {}) before it starts ({} {})",
+                            segment.ByTime() ? "t =" : "x =", *end,
+                            segment.ByTime() ? "t =" : "x =", *start));
+  }
+}
+
 FrameSchedule ScheduleFrames(const FlightLog& log, double fps, std::optional<double> start_x_m,
                              std::optional<double> end_x_m) {
+  FrameSegment segment;
+  segment.start_x_m = start_x_m;
+  segment.end_x_m = end_x_m;
+  return ScheduleFrames(log, fps, segment);
+}
+
+FrameSchedule ScheduleFrames(const FlightLog& log, double fps, const FrameSegment& segment) {
   if (!(fps > 0.0) || !std::isfinite(fps))
     throw Error(fmt::format("fps must be positive, got {}", fps));
-  const double start_s = start_x_m ? TimeAtX(log, *start_x_m) : log.t_s.front();
-  const double end_s = end_x_m ? TimeAtX(log, *end_x_m) : log.t_s.back();
+  CheckSegment(segment);
+  double start_s = log.t_s.front();
+  double end_s = log.t_s.back();
+  if (segment.start_x_m) start_s = TimeAtX(log, *segment.start_x_m);
+  if (segment.end_x_m) end_s = TimeAtX(log, *segment.end_x_m);
+  if (segment.start_t_s) start_s = TimeInLog(log, *segment.start_t_s);
+  if (segment.end_t_s) end_s = TimeInLog(log, *segment.end_t_s);
   if (end_s < start_s) {
     throw Error(fmt::format("the end (t = {:.2f} s) comes before the start (t = {:.2f} s)", end_s,
                             start_s));
@@ -40,8 +87,8 @@ FrameSchedule ScheduleFrames(const FlightLog& log, double fps, std::optional<dou
     throw Error(fmt::format(
         "{}: {:.3g} frames ({:.3g} s of flight at {} frames/s), and a video has at most {} "
         "(an hour at 240 frames/s, render/work_limits.h): lower --fps, or render a part of the "
-        "flight with --start-x/--end-x",
-        log.source.empty() ? "flight log" : log.source, frames, end_s - start_s, fps, kMaxFrames));
+        "flight with --start-x/--end-x or --start-t/--end-t",
+        SourceOf(log), frames, end_s - start_s, fps, kMaxFrames));
   }
   FrameSchedule schedule;
   schedule.start_s = start_s;

@@ -21,9 +21,28 @@ struct FrameSchedule {
 // the log never gets there.
 double TimeAtX(const FlightLog& log, double x_m);
 
-// Frames covering the log from start_x_m (default: its first row) to end_x_m (default:
-// its last row): round(duration * fps) frames, at least one. Throws Error for fps <= 0, an
-// end before the start, or more than kMaxFrames frames (render/work_limits.h).
+// The part of a flight a video films: by range (where the flight first reaches an x) or by
+// time (the log's t_s, seconds of flight), not both; an end left out is the log's last row,
+// a start its first.
+struct FrameSegment {
+  std::optional<double> start_x_m;
+  std::optional<double> end_x_m;
+  std::optional<double> start_t_s;
+  std::optional<double> end_t_s;
+
+  bool ByRange() const { return start_x_m || end_x_m; }
+  bool ByTime() const { return start_t_s || end_t_s; }
+};
+
+// Throws Error for a segment by range and by time at once (which would the end be?).
+void CheckSegment(const FrameSegment& segment);
+
+// Frames covering the segment of the log: round(duration * fps) frames, at least one. Throws
+// Error for fps <= 0, a segment of both kinds, a range the flight never reaches or a time
+// outside the log, an end before the start, or more than kMaxFrames frames
+// (render/work_limits.h).
+FrameSchedule ScheduleFrames(const FlightLog& log, double fps, const FrameSegment& segment);
+// The same by range: from start_x_m (default: the log's first row) to end_x_m (its last).
 FrameSchedule ScheduleFrames(const FlightLog& log, double fps, std::optional<double> start_x_m,
                              std::optional<double> end_x_m);
 

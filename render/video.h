@@ -27,28 +27,34 @@
 #include "render/error.h"
 #include "render/flight_log.h"
 #include "render/frame_renderer.h"
+#include "render/frame_times.h"
+#include "render/video_defaults.h"
 
 namespace vtol::render {
 
+// Defaults from render/video_defaults.h, which the command line's options share.
 struct VideoOptions {
   std::filesystem::path video_path;  // MP4 to write; empty: no video
   std::filesystem::path frames_dir;  // directory for frame_NNNNNN.png; empty: no frames
-  CameraKind camera = CameraKind::kChase;
-  int width_px = 1280;  // even, for H.264's 4:2:0 chroma
-  int height_px = 720;
-  double fps = 30.0;
+  CameraKind camera = video_defaults::kCamera;
+  int width_px = video_defaults::kWidthPx;  // even, for H.264's 4:2:0 chroma
+  int height_px = video_defaults::kHeightPx;
+  double fps = video_defaults::kFps;
+  // The part of the flight filmed, by range or by time, not both (frame_times.h).
   std::optional<double> start_x_m;  // first frame where the flight reaches this x
   std::optional<double> end_x_m;    // last frame where it reaches this x
+  std::optional<double> start_t_s;  // first frame at this time of flight (the log's t_s)
+  std::optional<double> end_t_s;    // last frame at this time
   std::filesystem::path asset_dir = DefaultAssetDir();
   std::filesystem::path font_file = DefaultFontFile();
-  std::string ffmpeg = "ffmpeg";  // searched on $PATH, or a path
-  int samples = 1;                // MSAA samples per pixel; 1: FXAA on the CPU instead
-  int crf = 20;                   // x264 constant-rate factor
-  std::string preset = "veryfast";
+  std::string ffmpeg = video_defaults::kFfmpeg;  // searched on $PATH, or a path
+  int samples = video_defaults::kSamples;        // MSAA samples per pixel; 1: FXAA on the CPU
+  int crf = video_defaults::kCrf;                // x264 constant-rate factor
+  std::string preset = video_defaults::kPreset;
   bool overlay = true;
-  int render_threads = 2;        // renderers on alternate frames (see frame_farm.h)
-  double rotor_rev_per_s = 1.5;  // shown rotor speed; see RendererConfig
-  bool progress = true;          // progress on stderr
+  int render_threads = video_defaults::kRenderThreads;  // renderers on alternate frames
+  double rotor_rev_per_s = 1.5;                         // shown rotor speed; see RendererConfig
+  bool progress = true;                                 // progress on stderr
 };
 
 struct RenderStats {
@@ -59,9 +65,13 @@ struct RenderStats {
 };
 
 // Throws Error when the options cannot make a video: nothing to write, an fps out of range,
-// an odd size for H.264, or frames beyond the memory cap (render/work_limits.h). From the
-// options alone, so a caller checks them before it reads the log or stages any output.
+// a segment by range and by time at once or ending before it starts, an odd size for H.264,
+// or frames beyond the memory cap (render/work_limits.h). From the options alone, so a
+// caller checks them before it reads the log or stages any output.
 void CheckVideoOptions(const VideoOptions& options);
+
+// The part of the flight the options film (frame_times.h).
+FrameSegment SegmentOf(const VideoOptions& options);
 
 // Throws Error (with a message for the user) on bad options (CheckVideoOptions), an
 // unreadable or corrupt log, more frames than render/work_limits.h allows, a missing asset

@@ -16,8 +16,8 @@
 #ifdef VTOL_HAVE_RENDER
 #include "base/executables.h"
 #include "cli/renderer_process.h"
+#include "cli/video_args.h"
 #include "io/vehicle_file.h"
-#include "render/camera_kind.h"
 #endif
 
 namespace vtol::cli {
@@ -31,7 +31,9 @@ struct RunOptions {
   int log_every = 1;
   bool no_plots = false;
   std::string video_path;
-  std::string camera = "chase";
+#ifdef VTOL_HAVE_RENDER
+  VideoArgs video;  // render's options (cli/video_args.h)
+#endif
   SceneOverrides overrides;
   DataOption data;
   OutputOptions output;
@@ -97,6 +99,9 @@ void PrintResult(const sim::SceneDef& scene, const sim::RunResult& r) {
 }
 
 int Run(const RunOptions& o) {
+#ifdef VTOL_HAVE_RENDER
+  if (!o.video_path.empty()) o.video.Check(true);  // what the options alone refuse, first
+#endif
   const sim::SceneDef scene = io::LoadSceneWith(o.scene_path, o.overrides.Settings());
   const fs::path data_dir = o.data.Resolve();
   const sim::SimModel model = io::LoadSceneModel(data_dir, scene);
@@ -110,8 +115,11 @@ int Run(const RunOptions& o) {
   std::optional<FileTarget> video;
 #ifdef VTOL_HAVE_RENDER
   if (!o.video_path.empty()) {
-    if (!base::FindExecutable("ffmpeg")) {
-      throw InputError("--video needs ffmpeg on PATH (Debian: apt-get install ffmpeg)");
+    if (!base::FindExecutable(o.video.ffmpeg)) {
+      throw InputError(fmt::format(
+          "--video needs ffmpeg ('{}' is not an executable on PATH; Debian: apt-get install "
+          "ffmpeg)",
+          o.video.ffmpeg));
     }
     video.emplace(o.video_path, &out, o.output.policy());
   }
@@ -126,7 +134,7 @@ int Run(const RunOptions& o) {
   }
 #ifdef VTOL_HAVE_RENDER
   if (video) {
-    RenderStagedRun(out.staging(), video->path(), o.camera);
+    RenderStagedRun(out.staging(), video->path(), o.video.Arguments());
     fmt::print("  video {}: rendered\n", o.video_path);
   }
 #endif
@@ -156,10 +164,11 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--no-plots", opts->no_plots,
                 "Skip the plots (DIR/altitude, vx, vz, approach .png/.svg; they need gnuplot)");
 #ifdef VTOL_HAVE_RENDER
-  cmd->add_option("--video", opts->video_path,
-                  "Also render the approach to this MP4 (OSMesa + ffmpeg; see vtolsim render)");
-  cmd->add_option("--camera", opts->camera, "Camera of the video")
-      ->check(CLI::IsMember(render::CameraNames()));
+  CLI::Option* video = cmd->add_option(
+      "--video", opts->video_path,
+      "Also render the approach to this MP4 (OSMesa + ffmpeg), with the options of vtolsim "
+      "render below (each needs --video)");
+  opts->video.AddTo(cmd, video);
 #endif
   opts->overrides.AddTo(cmd);
   opts->data.AddTo(cmd);

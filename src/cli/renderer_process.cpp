@@ -1,11 +1,10 @@
 #include "cli/renderer_process.h"
 
 #include <fcntl.h>
+#include <fmt/core.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <fmt/core.h>
 
 #include <cerrno>
 #include <cstring>
@@ -38,10 +37,11 @@ int ExecRenderer(int argc, char** argv) {
 }
 
 void RenderStagedRun(const std::filesystem::path& run_dir, const std::filesystem::path& video,
-                     const std::string& camera) {
+                     const std::vector<std::string>& options) {
   const std::string path = RendererPath().string();
-  std::vector<std::string> args = {
-      path, "render", run_dir.string(), "--staged-video", video.string(), "--camera", camera};
+  std::vector<std::string> args = {path, "render", run_dir.string(), "--staged-video",
+                                   video.string()};
+  args.insert(args.end(), options.begin(), options.end());
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace vtol::cli {
 
@@ -15,9 +16,10 @@ std::filesystem::path RendererPath();
 int ExecRenderer(int argc, char** argv);
 
 // `vtolsim run --video`: renders the staged run directory into `video` (a staged path
-// the caller commits) with `camera`, and waits. Throws InputError if the renderer refused
-// its input, base::OutputFailed if it failed.
+// the caller commits) with the video's options as vtolsim-render's arguments
+// (VideoArgs::Arguments, cli/video_args.h), and waits. Throws InputError if the renderer
+// refused its input, base::OutputFailed if it failed.
 void RenderStagedRun(const std::filesystem::path& run_dir, const std::filesystem::path& video,
-                     const std::string& camera);
+                     const std::vector<std::string>& options);
 
 }  // namespace vtol::cli

@@ -1,5 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <utility>
+
 #include "render/error.h"
 #include "render/frame_times.h"
 #include "synthetic_log.h"
@@ -42,6 +47,46 @@ TEST(FrameTimes, RejectsWindowsTheFlightNeverReaches) {
   EXPECT_THROW(TimeAtX(log, 10.0), Error);
   EXPECT_THROW(ScheduleFrames(log, 0.0, std::nullopt, std::nullopt), Error);
   EXPECT_THROW(ScheduleFrames(log, 30.0, -50.0, -90.0), Error);
+}
+
+// A segment by time: the frames of seconds of flight, whatever the range flown then.
+TEST(FrameTimes, StartAndEndTSelectTheWindowByTime) {
+  const FlightLog log = Straight(4.0);
+  for (const auto& [start_s, end_s, fps] : {std::tuple(0.5, 3.25, 30.0), std::tuple(1.0, 1.0, 24.0),
+                                            std::tuple(0.0, 3.9, 7.0), std::tuple(2.0, 3.7, 0.1)}) {
+    FrameSegment segment;
+    segment.start_t_s = start_s;
+    segment.end_t_s = end_s;
+    const FrameSchedule s = ScheduleFrames(log, fps, segment);
+    const auto expected = static_cast<int64_t>(std::round((end_s - start_s) * fps));
+    EXPECT_EQ(s.frame_count, std::max<int64_t>(1, expected)) << start_s << " " << end_s;
+    EXPECT_DOUBLE_EQ(s.TimeOf(0), start_s);
+    EXPECT_DOUBLE_EQ(s.TimeOf(1), start_s + 1.0 / fps);
+  }
+  // A start alone runs to the log's end; an end alone from its start.
+  FrameSegment from;
+  from.start_t_s = 3.0;
+  EXPECT_EQ(ScheduleFrames(log, 10.0, from).frame_count, 10);
+  FrameSegment until;
+  until.end_t_s = 0.5;
+  EXPECT_EQ(ScheduleFrames(log, 10.0, until).frame_count, 5);
+  EXPECT_DOUBLE_EQ(ScheduleFrames(log, 10.0, until).start_s, 0.0);
+}
+
+TEST(FrameTimes, RefusesBothKindsOfSegmentAndTimesOutsideTheLog) {
+  const FlightLog log = Straight(4.0);
+  FrameSegment both;
+  both.start_x_m = -75.0;
+  both.end_t_s = 3.0;
+  EXPECT_THROW(CheckSegment(both), Error);
+  EXPECT_THROW(ScheduleFrames(log, 30.0, both), Error);
+  for (const auto& [start_s, end_s] :
+       {std::pair(-1.0, 2.0), std::pair(1.0, 4.5), std::pair(3.0, 2.0)}) {
+    FrameSegment segment;
+    segment.start_t_s = start_s;
+    segment.end_t_s = end_s;
+    EXPECT_THROW(ScheduleFrames(log, 30.0, segment), Error) << start_s << " " << end_s;
+  }
 }
 
 TEST(FrameTimes, SyntheticApproachEndsAtStartOfFlare) {

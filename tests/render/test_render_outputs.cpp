@@ -138,6 +138,57 @@ TEST_F(RenderOutputs, AFullDiskIsExitOneAndLeavesNothingPartial) {
   }
 }
 
+// The frames in `dir` (beside them the directory's manifest, docs/OUTPUTS.md).
+size_t FrameCount(const fs::path& dir) {
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    n += e.path().extension() == ".png" && e.path().filename().string().rfind("frame_", 0) == 0;
+  }
+  return n;
+}
+
+// --start-t/--end-t film seconds of flight: round((end - start) * fps) frames, as the log's
+// t_s counts them. The render says it is done once (it said so twice: the progress's last
+// line and the command's).
+TEST_F(RenderOutputs, ATimeSegmentHasItsFramesAndTheRenderSaysItIsDoneOnce) {
+  const std::string small = " --width 64 --height 36 --fps 10";
+  const std::string done =
+      Output(dir_.path(), "render log.csv --frames f --start-t 2 --end-t 3.5" + small);
+  ASSERT_TRUE(fs::is_directory(dir_ / "f")) << done;
+  EXPECT_EQ(FrameCount(dir_ / "f"), 15u) << done;  // round(1.5 s * 10 frames/s)
+  size_t lines = 0;
+  for (size_t at = done.find("frames in"); at != std::string::npos;
+       at = done.find("frames in", at + 1)) {
+    ++lines;
+  }
+  EXPECT_EQ(lines, 1u) << done;
+  EXPECT_NE(done.find("vtolsim render: 15 frames in "), std::string::npos) << done;
+  // 23.45 s to 23.9 s at 20 frames/s: 9 frames.
+  ASSERT_EQ(Vtolsim(dir_.path(),
+                    "render log.csv --frames g -q --start-t 23.45 --end-t 23.9 "
+                    "--width 64 --height 36 --fps 20"),
+            0);
+  EXPECT_EQ(FrameCount(dir_ / "g"), 9u);
+}
+
+TEST_F(RenderOutputs, ASegmentByRangeAndByTimeAtOnceIsRefused) {
+  const auto before = Tree(dir_.path());
+  for (const char* segment : {"--start-x -1000 --end-t 30", "--start-t 2 --end-x -900",
+                              "--start-x -1000 --end-x -990 --start-t 2"}) {
+    const std::string args =
+        "render log.csv --frames f --video v.mp4 -q --width 64 --height 36 " + std::string(segment);
+    EXPECT_EQ(Vtolsim(dir_.path(), args), 2) << args;
+    const std::string said = Output(dir_.path(), args);
+    EXPECT_NE(said.find("give the segment by range or by time, not both"), std::string::npos)
+        << said;
+  }
+  // Times the flight does not have: refused before any frame, naming what the log covers.
+  const std::string outside =
+      Output(dir_.path(), "render log.csv --frames f -q --width 64 --height 36 --start-t 500");
+  EXPECT_NE(outside.find("lies outside the flight"), std::string::npos) << outside;
+  EXPECT_TRUE(Tree(dir_.path()) == before);
+}
+
 }  // namespace
 }  // namespace vtol::render
 
