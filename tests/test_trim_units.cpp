@@ -47,10 +47,11 @@ TEST(TrimUnits, TheScenesUnitsAreTheReportsConverted) {
 
   // The same condition given in m/s is the same trim, and --si prints it in cm.
   std::string printed;
-  const nlohmann::json si = TrimJson(tmp,
-                                     "--si --vx " + Fixed(kts * units::kMpsPerKnot, 12) + " --vz " +
-                                         Fixed(-climb_fpm * units::kMpsPerFpm, 12),
-                                     "si.json", &printed);
+  const nlohmann::json si =
+      TrimJson(tmp,
+               std::string("--si --vx ") + Fixed(kts * units::kMpsPerKnot, 12) + " --vz " +
+                   Fixed(-climb_fpm * units::kMpsPerFpm, 12),
+               "si.json", &printed);
   EXPECT_NEAR(si["condition"]["v_horizontal_kts"].get<double>(), kts, 1e-9);
   EXPECT_NEAR(si["condition"]["climb_fpm"].get<double>(), climb_fpm, 1e-9);
   EXPECT_NEAR(si["analytic"]["dc_in"].get<double>(), report["analytic"]["dc_in"].get<double>(),
@@ -61,9 +62,10 @@ TEST(TrimUnits, TheScenesUnitsAreTheReportsConverted) {
   EXPECT_NE(printed.find("collective dc [cm]"), std::string::npos) << printed;
   EXPECT_EQ(printed.find("[in]"), std::string::npos) << printed;
   for (const double cm : {dc_cm, tables_dc_cm, de_cm}) {
-    EXPECT_NE(printed.find(" " + Fixed(cm, 3)), std::string::npos) << cm << "\n" << printed;
+    EXPECT_NE(printed.find(std::string(" ") + Fixed(cm, 3)), std::string::npos) << cm << "\n"
+                                                                                << printed;
   }
-  EXPECT_NE(printed.find("V_x " + Fixed(kts * units::kMpsPerKnot, 3) + " m/s, V_z " +
+  EXPECT_NE(printed.find(std::string("V_x ") + Fixed(kts * units::kMpsPerKnot, 3) + " m/s, V_z " +
                          Fixed(-climb_fpm * units::kMpsPerFpm, 3) + " m/s (positive descending)"),
             std::string::npos)
       << printed;
@@ -85,7 +87,8 @@ TEST(TrimUnits, TableA1InTheScenesUnits) {
     const size_t at = printed.find(condition);
     ASSERT_NE(at, std::string::npos) << condition << "\n" << printed;
     const std::string line = printed.substr(at + 1, printed.find('\n', at + 1) - at - 1);
-    EXPECT_NE(line.find(" " + Fixed(row["dc_vertol_in"].get<double>() * units::kCmPerInch, 2)),
+    EXPECT_NE(line.find(std::string(" ") +
+                        Fixed(row["dc_vertol_in"].get<double>() * units::kCmPerInch, 2)),
               std::string::npos)
         << line;
   }
