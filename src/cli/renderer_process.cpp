@@ -1,6 +1,7 @@
 #include "cli/renderer_process.h"
 
 #include <fcntl.h>
+#include <fmt/core.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include "base/output_errors.h"
 #include "base/temporaries.h"
 #include "cli/commands.h"
+#include "cli/common.h"
 
 extern char** environ;  // POSIX: the process environment, passed on to the renderer
 
@@ -29,18 +31,17 @@ int ExecRenderer(int argc, char** argv) {
   args[0] = const_cast<char*>(path.c_str());
   args.push_back(nullptr);
   execv(path.c_str(), args.data());
-  std::fprintf(stderr,
-               "vtolsim: error: cannot start the renderer %s (%s); it is built with "
-               "VTOL_BUILD_RENDER=ON\n",
-               path.c_str(), std::strerror(errno));
+  PrintError(fmt::format("cannot start the renderer {} ({}); it is built with VTOL_BUILD_RENDER=ON",
+                         path, std::strerror(errno)));
   return kExitBadInput;
 }
 
 void RenderStagedRun(const std::filesystem::path& run_dir, const std::filesystem::path& video,
-                     const std::string& camera) {
+                     const std::vector<std::string>& options) {
   const std::string path = RendererPath().string();
-  std::vector<std::string> args = {
-      path, "render", run_dir.string(), "--staged-video", video.string(), "--camera", camera};
+  std::vector<std::string> args = {path, "render", run_dir.string(), "--staged-video",
+                                   video.string()};
+  args.insert(args.end(), options.begin(), options.end());
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
