@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The sanitizer stage (scripts/test.sh runs it with VTOL_SANITIZER_STAGE=1): builds the whole
-# project with clang's address, undefined-behaviour and float-cast-overflow sanitizers and
-# libFuzzer's coverage into build-sanitize/, runs the whole test suite there with every
+# The sanitizer stage (scripts/test.sh runs it under CI=true or with VTOL_SANITIZER_STAGE=1):
+# builds the whole project with clang's address, undefined-behaviour and float-cast-overflow
+# sanitizers and libFuzzer's coverage into build-sanitize/, runs the whole test suite there with every
 # report fatal (LeakSanitizer on, OSMesa's own leaks suppressed: tests/sanitizers/lsan.supp),
 # then each fuzz target for FUZZ_SECONDS (scripts/fuzz.sh). The Python package is left out:
 # an ASan extension cannot be loaded into an uninstrumented python3.
