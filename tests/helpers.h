@@ -61,4 +61,8 @@ std::string ReadFile(const std::filesystem::path& path);
 std::vector<double> CsvColumn(const std::filesystem::path& csv, const std::string& name);
 void WriteFile(const std::filesystem::path& path, const std::string& text);
 
+// The lines of `text`, and how many times `what` occurs in it (overlapping ones too).
+std::vector<std::string> Lines(const std::string& text);
+std::size_t Count(const std::string& text, const std::string& what);
+
 }  // namespace vtol::test

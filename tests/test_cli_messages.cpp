@@ -1,7 +1,6 @@
 // One error prefix for every command and both programs (cli/common.h, PrintError).
 #include <gtest/gtest.h>
 
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -9,20 +8,6 @@
 
 namespace vtol::test {
 namespace {
-
-// The lines of `text`.
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-size_t Count(const std::string& text, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
 TEST(CliMessages, EveryCommandReportsAnErrorWithTheOnePrefix) {
   TempDir tmp;

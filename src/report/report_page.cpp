@@ -117,7 +117,9 @@ std::vector<std::string> PercentileLabels(const nlohmann::json& columns) {
   for (const auto& [name, column] : columns.items()) {
     const auto p = column.find("percentiles");
     if (p == column.end() || !p->is_object()) continue;
-    for (const auto& [label, value] : p->items()) {
+    for (const auto& item : p->items()) {
+      // (A name, not a structured binding: clang 14's lambdas cannot capture one.)
+      const std::string& label = item.key();
       double at = 0;
       if (!base::ParseCsvNumber(label, &at)) continue;
       if (std::none_of(labels.begin(), labels.end(),
