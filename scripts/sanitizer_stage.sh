@@ -5,7 +5,7 @@
 # report fatal (LeakSanitizer on, OSMesa's own leaks suppressed: tests/sanitizers/lsan.supp),
 # then each fuzz target for FUZZ_SECONDS (scripts/fuzz.sh). The Python package is left out:
 # an ASan extension cannot be loaded into an uninstrumented python3.
-# Usage: scripts/sanitizer_stage.sh   (FUZZ_SECONDS=45 by default: 5 targets, 2 at a time,
+# Usage: scripts/sanitizer_stage.sh   (FUZZ_SECONDS=30 by default: 5 targets, 2 at a time,
 # keep CI under its 25 minutes)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -23,11 +23,13 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # reach, 17 of the stage's 20 minutes under the sanitizers), the check that the committed
 # assets are the bytes GCC's build of their generator writes (clang's arithmetic rounds
 # some of them otherwise), the check of the layers' includes (a script over the sources,
-# no program of the build) and the report page in a browser (a minute of chromium's; the
-# page's writer runs here in the Report and ReportCli tests).
-left_out='^(SceneRangeSweep|SlurmShardedSweepEqualsOneProcess|ParallelShardedSweepEqualsOneProcess|Assets\.CommittedFilesAreWhatTheGeneratorWrites|LayersIncludeOnlyBelow|ReportPageShowsInABrowser)$'
+# no program of the build), the report page in a browser (a minute of chromium's; the
+# page's writer runs here in the Report and ReportCli tests) and the two signal tests that
+# render until a signal lands (51 s of the stage; the renderer and the output staging they
+# stop run here in the other RenderOutputs tests).
+left_out='^(SceneRangeSweep|SlurmShardedSweepEqualsOneProcess|ParallelShardedSweepEqualsOneProcess|Assets\.CommittedFilesAreWhatTheGeneratorWrites|LayersIncludeOnlyBelow|ReportPageShowsInABrowser|RenderOutputs\.SigtermWhileWritingFramesLeavesNoTemporaries|RenderOutputs\.SignalsMidRenderLeaveThePreviousOutputsAndNoTemporaries)$'
 (cd "$build" && ctest --output-on-failure -j"$(nproc)" -E "$left_out")
 tested=$(date +%s)
-"$root/scripts/fuzz.sh" "$build" "${FUZZ_SECONDS:-45}"
+"$root/scripts/fuzz.sh" "$build" "${FUZZ_SECONDS:-30}"
 echo "sanitizer stage: build $((built - stage_start)) s, tests $((tested - built)) s," \
      "fuzzing $(( $(date +%s) - tested )) s"
