@@ -28,21 +28,12 @@ void CheckVideoOptions(const VideoOptions& o) {
   }
   if (!(o.fps > 0.0 && o.fps <= 240.0))
     throw Error(fmt::format("fps must be in (0, 240], got {}", o.fps));
-  CheckSegment(SegmentOf(o));
+  CheckSegment(o.segment);
   if (!o.video_path.empty() && (o.width_px % 2 != 0 || o.height_px % 2 != 0)) {
     throw Error(fmt::format("H.264 video needs an even width and height, got {}x{}", o.width_px,
                             o.height_px));
   }
   CheckRenderMemory(o);
-}
-
-FrameSegment SegmentOf(const VideoOptions& o) {
-  FrameSegment segment;
-  segment.start_x_m = o.start_x_m;
-  segment.end_x_m = o.end_x_m;
-  segment.start_t_s = o.start_t_s;
-  segment.end_t_s = o.end_t_s;
-  return segment;
 }
 
 RenderStats RenderVideo(const std::filesystem::path& log_csv_or_run_dir,
@@ -72,7 +63,7 @@ RenderStats RenderVideo(const FlightLog& log, const VideoOptions& options, const
                   "frames only with --frames");
     }
   }
-  const FrameSchedule schedule = ScheduleFrames(log, options.fps, SegmentOf(options));
+  const FrameSchedule schedule = ScheduleFrames(log, options.fps, options.segment);
   RendererConfig config;
   config.width_px = options.width_px;
   config.height_px = options.height_px;

@@ -41,10 +41,7 @@ struct VideoOptions {
   int height_px = video_defaults::kHeightPx;
   double fps = video_defaults::kFps;
   // The part of the flight filmed, by range or by time, not both (frame_times.h).
-  std::optional<double> start_x_m;  // first frame where the flight reaches this x
-  std::optional<double> end_x_m;    // last frame where it reaches this x
-  std::optional<double> start_t_s;  // first frame at this time of flight (the log's t_s)
-  std::optional<double> end_t_s;    // last frame at this time
+  FrameSegment segment;
   std::filesystem::path asset_dir = DefaultAssetDir();
   std::filesystem::path font_file = DefaultFontFile();
   std::string ffmpeg = video_defaults::kFfmpeg;  // searched on $PATH, or a path
@@ -69,9 +66,6 @@ struct RenderStats {
 // or frames beyond the memory cap (render/work_limits.h). From the options alone, so a
 // caller checks them before it reads the log or stages any output.
 void CheckVideoOptions(const VideoOptions& options);
-
-// The part of the flight the options film (frame_times.h).
-FrameSegment SegmentOf(const VideoOptions& options);
 
 // Throws Error (with a message for the user) on bad options (CheckVideoOptions), an
 // unreadable or corrupt log, more frames than render/work_limits.h allows, a missing asset

@@ -49,8 +49,8 @@ void BM_RenderAndEncode(benchmark::State& state) {
   options.video_path = std::filesystem::temp_directory_path() /
                        ("bench_render_" + std::to_string(::getpid()) + ".mp4");
   options.samples = static_cast<int>(state.range(0));
-  options.start_x_m = -2000.0;
-  options.end_x_m = -1900.0;  // 4 s, 120 frames
+  options.segment.start_x_m = -2000.0;
+  options.segment.end_x_m = -1900.0;  // 4 s, 120 frames
   options.progress = false;
   int64_t frames = 0;
   for (auto _ : state) frames += vtol::render::RenderVideo(log, options).frames;

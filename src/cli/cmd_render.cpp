@@ -36,10 +36,7 @@ render::VideoOptions ToVideoOptions(const VideoArgs& a) {
   o.width_px = a.width_px;
   o.height_px = a.height_px;
   o.fps = a.fps;
-  o.start_x_m = a.start_x_m;
-  o.end_x_m = a.end_x_m;
-  o.start_t_s = a.start_t_s;
-  o.end_t_s = a.end_t_s;
+  o.segment = {a.start_x_m, a.end_x_m, a.start_t_s, a.end_t_s};
   if (!a.asset_dir.empty()) o.asset_dir = a.asset_dir;
   o.ffmpeg = a.ffmpeg;
   o.samples = a.samples;
@@ -81,8 +78,7 @@ int RunRender(const RenderArgs& args) {
       options.frames_dir = frames->staging();
       // Each frame's file checked now, not after a render of minutes; the schedule refuses
       // more frames than a video may have before any is staged.
-      const int64_t count =
-          render::ScheduleFrames(log, options.fps, render::SegmentOf(options)).frame_count;
+      const int64_t count = render::ScheduleFrames(log, options.fps, options.segment).frame_count;
       for (int64_t i = 0; i < count; ++i) frames->Stage(render::PngSequence::FileName(i));
     }
     stats = render::RenderVideo(log, options, ghost ? &*ghost : nullptr);

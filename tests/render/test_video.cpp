@@ -38,8 +38,8 @@ VideoOptions SmallVideo(const std::filesystem::path& out) {
   options.video_path = out;
   options.width_px = 192;
   options.height_px = 108;
-  options.start_x_m = -2000.0;
-  options.end_x_m = -1925.0;  // 3 s at 25 m/s
+  options.segment.start_x_m = -2000.0;
+  options.segment.end_x_m = -1925.0;  // 3 s at 25 m/s
   options.progress = false;
   options.preset = "ultrafast";
   return options;
@@ -88,8 +88,8 @@ TEST(Video, IsTaggedBt709AndItsLumaIsTheBt709LumaOfTheFrame) {
   ScratchDir dir;
   VideoOptions options = SmallVideo(dir / "clip.mp4");
   options.frames_dir = dir / "frames";
-  options.end_x_m = -1999.0;  // one frame
-  options.crf = 8;            // near-lossless, so that the difference is the matrix's
+  options.segment.end_x_m = -1999.0;  // one frame
+  options.crf = 8;                    // near-lossless, so that the difference is the matrix's
   RenderVideo(MakeSyntheticApproach(-600.0, 0.1), options);
   int code = 0;
   const std::string tags = RunShell(
@@ -129,7 +129,7 @@ TEST(Video, FramesDirectoryGetsNumberedPngs) {
   ScratchDir dir;
   VideoOptions options = SmallVideo("");
   options.frames_dir = dir / "frames";
-  options.end_x_m = -1996.0;  // 0.16 s: 5 frames
+  options.segment.end_x_m = -1996.0;  // 0.16 s: 5 frames
   RenderVideo(MakeSyntheticApproach(-600.0, 0.1), options);
   for (int i = 0; i < 5; ++i) {
     char name[32];
@@ -143,7 +143,7 @@ TEST(Video, FramesDoNotDependOnTheNumberOfRenderThreads) {
   ScratchDir dir;
   const FlightLog log = MakeSyntheticApproach(-600.0, 0.1);
   VideoOptions options = SmallVideo("");
-  options.end_x_m = -1996.0;  // 5 frames
+  options.segment.end_x_m = -1996.0;  // 5 frames
   for (const int threads : {1, 3}) {
     options.frames_dir = dir / ("threads" + std::to_string(threads));
     options.render_threads = threads;
