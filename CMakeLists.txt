@@ -32,6 +32,15 @@ if(VTOL_SANITIZE OR VTOL_FUZZ)
     add_compile_options(-fsanitize=fuzzer-no-link)
   endif()
 endif()
+# What the fuzzers learn from is the coverage of the libraries they link; the programs that
+# are not fuzz targets leave it out (it is a sixth of their sanitizer build's time).
+if(VTOL_FUZZ)
+  set(VTOL_NO_FUZZ_COVERAGE -fno-sanitize=fuzzer-no-link)
+endif()
+# The test programs' own sources (checks and fixtures) build unoptimised: what they test is
+# built with the build's flags in the libraries and programs they link and run, and -O0
+# takes 40-55 % off their compile time (docs/HARDENING.md, "What CI spends").
+set(VTOL_TEST_PROGRAM_OPTIONS -O0 ${VTOL_NO_FUZZ_COVERAGE})
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)

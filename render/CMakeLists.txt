@@ -54,6 +54,6 @@ target_compile_definitions(vtolsim_render PRIVATE
 add_subdirectory(assetgen)
 
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND NOT VTOL_SANITIZE)
   add_subdirectory(bench)
 endif()

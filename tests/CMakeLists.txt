@@ -5,7 +5,10 @@ include(GoogleTest)
 file(GLOB VTOL_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 add_executable(vtol_tests helpers.cpp report_html_parse.cpp ${VTOL_TEST_SOURCES})
 target_link_libraries(vtol_tests PRIVATE vtolsim::plot vtolsim::study vtolsim::report GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_compile_options(vtol_tests PRIVATE ${VTOL_WARNINGS})
+target_compile_options(vtol_tests PRIVATE ${VTOL_WARNINGS} ${VTOL_TEST_PROGRAM_OPTIONS})
+# Except where the test's own code is the work: the FFT spectra of long turbulence samples
+# take 85 s a test unoptimised under the sanitizers, 19 s optimised.
+set_source_files_properties(test_turbulence.cpp PROPERTIES COMPILE_OPTIONS -O2)
 target_compile_definitions(vtol_tests PRIVATE
   VTOL_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}" VTOLSIM_EXE="$<TARGET_FILE:vtolsim>")
 gtest_discover_tests(vtol_tests DISCOVERY_TIMEOUT 60)

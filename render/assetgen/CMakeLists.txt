@@ -10,5 +10,5 @@ add_executable(make_assets
   windsock.cpp
 )
 target_link_libraries(make_assets PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_compile_options(make_assets PRIVATE ${VTOL_WARNINGS})
+target_compile_options(make_assets PRIVATE ${VTOL_WARNINGS} ${VTOL_NO_FUZZ_COVERAGE})
 target_include_directories(make_assets PRIVATE "${CMAKE_SOURCE_DIR}")

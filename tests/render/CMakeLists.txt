@@ -17,7 +17,7 @@ add_executable(render_tests
   synthetic_log.cpp  # the fixture: a nominal-looking approach made without the simulator
 )
 target_link_libraries(render_tests PRIVATE vtolsim::render GTest::gtest_main fmt::fmt)
-target_compile_options(render_tests PRIVATE ${VTOL_WARNINGS})
+target_compile_options(render_tests PRIVATE ${VTOL_WARNINGS} ${VTOL_TEST_PROGRAM_OPTIONS})
 target_include_directories(render_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")  # process_helpers.h
 target_compile_definitions(render_tests PRIVATE
   VTOLSIM_EXE="$<TARGET_FILE:vtolsim>"
