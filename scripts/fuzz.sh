@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target of a VTOL_FUZZ build for SECONDS over a seed corpus of the
 # shipped files (and tests/fuzz/seeds/NAME), after replaying every minimised finding kept
-# under tests/fuzz/regressions/NAME. The targets run one per core at a time, each on one.
-# Fails on any crash, hang (an input over 10 s), out-of-memory (2 GB) or sanitizer report.
+# under tests/fuzz/regressions/NAME. The targets run all at once, for SECONDS each, sharing
+# the cores (on 2 cores each has 2/5 of one). Fails on any crash, hang (an input over 10 s of
+# a core's time), out-of-memory (2 GB) or sanitizer report.
 # A finding's input is kept in BUILD_DIR/fuzz-findings/; minimised (`fuzz_NAME -minimize_crash=1
 # -runs=10000 INPUT`), it belongs in tests/fuzz/regressions/NAME/ with the fix.
 # Usage: scripts/fuzz.sh BUILD_DIR [SECONDS]   (default 60 s a target)
@@ -23,6 +24,9 @@ declare -A seeds=(
   [log]=""
 )
 targets="scene vehicle spec table log"
+# An input that takes 10 s of a core is a hang; sharing a core, it takes that many times as long.
+shares=$(( ($(wc -w <<<"$targets") + $(nproc) - 1) / $(nproc) ))
+hang_seconds=$((10 * shares))
 # The TOML targets take inputs of up to 256 KiB, and a dictionary of TOML's tokens: the
 # stack overflow once found in toml++ took a key of 30,000 parts (60 KB).
 declare -A options=(
@@ -50,7 +54,7 @@ fuzz_one() {
   rm -f "$findings/$target-"*  # a finding of an earlier run is not this run's
   start=$(date +%s)
   # shellcheck disable=SC2086  # the options are words
-  if "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 ${options[$target]} \
+  if "$exe" -max_total_time="$seconds" -timeout="$hang_seconds" -rss_limit_mb=2048 ${options[$target]} \
       -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" >"$log" 2>&1; then
     runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || true)
     echo "fuzz_$target: ${runs:-?} executions in $(( $(date +%s) - start )) s, no finding" \
@@ -68,12 +72,7 @@ fuzz_one() {
 }
 
 status=0
-running=0
-for target in $targets; do
-  if [ "$running" -ge "$(nproc)" ]; then wait -n || status=1; running=$((running - 1)); fi
-  fuzz_one "$target" &
-  running=$((running + 1))
-done
-while [ "$running" -gt 0 ]; do wait -n || status=1; running=$((running - 1)); done
+for target in $targets; do fuzz_one "$target" & done
+for target in $targets; do wait -n || status=1; done
 for target in $targets; do cat "$work/$target.report"; done
 exit $status

@@ -5,13 +5,14 @@
 # report fatal (LeakSanitizer on, OSMesa's own leaks suppressed: tests/sanitizers/lsan.supp),
 # then each fuzz target for FUZZ_SECONDS (scripts/fuzz.sh). The Python package is left out:
 # an ASan extension cannot be loaded into an uninstrumented python3.
-# Usage: scripts/sanitizer_stage.sh   (FUZZ_SECONDS=30 by default: 5 targets, 2 at a time,
-# keep CI under its 25 minutes)
+# Usage: scripts/sanitizer_stage.sh   (FUZZ_SECONDS=60 by default: the 5 targets run at once)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$root/build-sanitize
 stage_start=$(date +%s)
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+generator=()  # Ninja for a new build directory, as scripts/build.sh
+[ -f "$build/CMakeCache.txt" ] || generator=(-G Ninja)
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
   -DVTOL_SANITIZE=ON -DVTOL_FUZZ=ON -DVTOL_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)"
 built=$(date +%s)
@@ -30,6 +31,6 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 left_out='^(SceneRangeSweep|SlurmShardedSweepEqualsOneProcess|ParallelShardedSweepEqualsOneProcess|Assets\.CommittedFilesAreWhatTheGeneratorWrites|LayersIncludeOnlyBelow|ReportPageShowsInABrowser|RenderOutputs\.SigtermWhileWritingFramesLeavesNoTemporaries|RenderOutputs\.SignalsMidRenderLeaveThePreviousOutputsAndNoTemporaries)$'
 (cd "$build" && ctest --output-on-failure -j"$(nproc)" -E "$left_out")
 tested=$(date +%s)
-"$root/scripts/fuzz.sh" "$build" "${FUZZ_SECONDS:-30}"
+"$root/scripts/fuzz.sh" "$build" "${FUZZ_SECONDS:-60}"
 echo "sanitizer stage: build $((built - stage_start)) s, tests $((tested - built)) s," \
      "fuzzing $(( $(date +%s) - tested )) s"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: install what is missing, build, run the whole test suite; then,
-# when asked (VTOL_SANITIZER_STAGE=1), the sanitizer stage: the suite again under clang's
-# sanitizers, and the fuzz targets (scripts/sanitizer_stage.sh, docs/HARDENING.md).
+# under CI=true or when asked (VTOL_SANITIZER_STAGE=1), the sanitizer stage: the suite again
+# under clang's sanitizers, and the fuzz targets (scripts/sanitizer_stage.sh,
+# docs/HARDENING.md). VTOL_SANITIZER_STAGE=0 leaves it out.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 start=$(date +%s)
@@ -14,14 +15,12 @@ echo "test stage: dependencies and build $((built - start)) s, tests $((tested -
 case "${VTOL_SANITIZER_STAGE:-}" in
   1) stage=1 ;;
   0) stage=0 ;;
-  # Not yet under CI by default: with it, CI measured over its 25 minutes on this 2-core
-  # machine (docs/HARDENING.md, "What CI spends").
-  "") stage=0 ;;
+  "") if [ "${CI:-}" = "true" ]; then stage=1; else stage=0; fi ;;
   *) echo "scripts/test.sh: VTOL_SANITIZER_STAGE is 0 or 1, not '$VTOL_SANITIZER_STAGE'" >&2
      exit 2 ;;
 esac
 if [ "$stage" = "1" ]; then
   "$root/scripts/sanitizer_stage.sh"
 else
-  echo "test stage: the sanitizer stage left out (it runs with VTOL_SANITIZER_STAGE=1)"
+  echo "test stage: the sanitizer stage left out (it runs under CI=true or with VTOL_SANITIZER_STAGE=1)"
 fi
