@@ -29,7 +29,8 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # render until a signal lands (51 s of the stage; the renderer and the output staging they
 # stop run here in the other RenderOutputs tests).
 left_out='^(SceneRangeSweep|SlurmShardedSweepEqualsOneProcess|ParallelShardedSweepEqualsOneProcess|Assets\.CommittedFilesAreWhatTheGeneratorWrites|LayersIncludeOnlyBelow|ReportPageShowsInABrowser|RenderOutputs\.SigtermWhileWritingFramesLeavesNoTemporaries|RenderOutputs\.SignalsMidRenderLeaveThePreviousOutputsAndNoTemporaries)$'
-(cd "$build" && ctest --output-on-failure -j"$(nproc)" -E "$left_out")
+# As many tests at once as scripts/test.sh runs: one more than the cores.
+(cd "$build" && ctest --output-on-failure -j"$(( $(nproc) + 1 ))" -E "$left_out")
 tested=$(date +%s)
 "$root/scripts/fuzz.sh" "$build" "${FUZZ_SECONDS:-60}"
 echo "sanitizer stage: build $((built - stage_start)) s, tests $((tested - built)) s," \

@@ -9,7 +9,9 @@ start=$(date +%s)
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
 built=$(date +%s)
-(cd "$root/build" && ctest --output-on-failure -j"$(nproc)")
+# One test more than the cores: a quarter of the suite's time is waiting (on daemons, signals,
+# pipes and the browser), and the suite's wall time drops by a tenth (docs/HARDENING.md).
+(cd "$root/build" && ctest --output-on-failure -j"$(( $(nproc) + 1 ))")
 tested=$(date +%s)
 echo "test stage: dependencies and build $((built - start)) s, tests $((tested - built)) s"
 case "${VTOL_SANITIZER_STAGE:-}" in
