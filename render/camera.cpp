@@ -11,9 +11,23 @@ namespace {
 constexpr float kNear_m = 0.3f;
 // The control tower cab (see the airfield generator), and the height of the eye in it.
 const Vec3f kTowerEye_m(597.0f, 22.5f, -296.0f);
+// The approach camera: on a 3 m mast 5 m short of the threshold (x = -90 m, see the
+// airfield generator) and 45 m to starboard, 15 m beyond the shoulder, mirroring the
+// windsock on the port side. Off the centreline the aircraft never passes over it: it
+// flies by 45 m abeam and the camera pans round after it (no flip, never looking up
+// through the vertical). Starboard, the sun's side (frame_renderer's Lighting), lights the
+// side of the aircraft it sees.
+const Vec3f kApproachEye_m(-95.0f, 3.0f, 45.0f);
 // Pilot's eye in the body frame relative to the c.g.: right seat, 1.2 m above the cabin
 // floor, behind the windscreen (see the helicopter generator).
 const Vec3f kPilotEye_body_m(5.55f, -0.05f, 0.45f);
+
+// A tracking camera's zoom: the vertical field of view that spans 2 * half_height_m at the
+// aircraft's distance, so the aircraft keeps one size on the screen, within a lens's range.
+float TrackingFovY(float distance_m, float half_height_m, float min_fov_deg, float max_fov_deg) {
+  return std::clamp(2.0f * std::atan(half_height_m / distance_m), DegToRad(min_fov_deg),
+                    DegToRad(max_fov_deg));
+}
 
 }  // namespace
 
@@ -65,8 +79,17 @@ Camera MakeCamera(CameraKind kind, const AircraftPose& pose, float aspect) {
       // it in the frame, between a 3 deg telephoto and a 50 deg wide angle.
       camera.eye_m = kTowerEye_m;
       camera.view = LookAt(camera.eye_m, cg, up);
-      const float distance_m = (cg - camera.eye_m).norm();
-      fov_y_rad = std::clamp(2.0f * std::atan(40.0f / distance_m), DegToRad(3.0f), DegToRad(50.0f));
+      fov_y_rad = TrackingFovY((cg - camera.eye_m).norm(), 40.0f, 3.0f, 50.0f);
+      break;
+    }
+    case CameraKind::kApproach: {
+      // Looking up the glide slope from beside the threshold, tracking the c.g. and
+      // zooming to keep 60 m of sky around the aircraft: about 180 px of 720 for its
+      // 15.2 m rotor discs seen head-on. The 1.5 deg telephoto holds that out to 3.5 km
+      // (~120 px there); the 45 deg wide angle takes over inside ~72 m, as it flies by.
+      camera.eye_m = kApproachEye_m;
+      camera.view = LookAt(camera.eye_m, cg, up);
+      fov_y_rad = TrackingFovY((cg - camera.eye_m).norm(), 30.0f, 1.5f, 45.0f);
       break;
     }
     case CameraKind::kCockpit: {

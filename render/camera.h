@@ -5,6 +5,8 @@
 //   side     abeam to starboard, perpendicular to the approach plane: the report's
 //            altitude-vs-range view, downrange to the right
 //   tower    fixed at the control tower's cab beside the runway, tracking and zooming
+//   approach fixed on the ground beside the threshold, looking up the glide slope at the
+//            incoming aircraft, tracking and zooming
 //   cockpit  the pilot's eye, looking along the body axis and down at the runway ahead
 #pragma once
 

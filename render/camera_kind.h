@@ -8,7 +8,12 @@
 
 namespace vtol::render {
 
-enum class CameraKind { kChase, kSide, kTower, kCockpit };
+enum class CameraKind { kChase, kSide, kTower, kApproach, kCockpit };
+
+// Every camera, in the order of CameraKind.
+inline constexpr CameraKind kAllCameraKinds[] = {CameraKind::kChase, CameraKind::kSide,
+                                                 CameraKind::kTower, CameraKind::kApproach,
+                                                 CameraKind::kCockpit};
 
 inline std::string CameraName(CameraKind kind) {
   switch (kind) {
@@ -18,25 +23,26 @@ inline std::string CameraName(CameraKind kind) {
       return "side";
     case CameraKind::kTower:
       return "tower";
+    case CameraKind::kApproach:
+      return "approach";
     case CameraKind::kCockpit:
       return "cockpit";
   }
   return "?";
 }
 
-// Every camera's name, in the order of CameraKind: "chase", "side", "tower", "cockpit".
+// Every camera's name, in the order of CameraKind: "chase", "side", "tower", "approach",
+// "cockpit".
 inline std::vector<std::string> CameraNames() {
   std::vector<std::string> names;
-  for (const CameraKind kind :
-       {CameraKind::kChase, CameraKind::kSide, CameraKind::kTower, CameraKind::kCockpit}) {
+  for (const CameraKind kind : kAllCameraKinds) {
     names.push_back(CameraName(kind));
   }
   return names;
 }
 
 inline std::optional<CameraKind> ParseCameraKind(const std::string& name) {
-  for (const CameraKind kind :
-       {CameraKind::kChase, CameraKind::kSide, CameraKind::kTower, CameraKind::kCockpit}) {
+  for (const CameraKind kind : kAllCameraKinds) {
     if (CameraName(kind) == name) return kind;
   }
   return std::nullopt;

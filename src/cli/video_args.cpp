@@ -17,7 +17,11 @@ void VideoArgs::AddTo(CLI::App* cmd, CLI::Option* needs) {
     return option;
   };
   const std::string cameras = fmt::format("{}", fmt::join(render::CameraNames(), ", "));
-  add(cmd->add_option("--camera", camera, cameras)
+  // Each camera in a few words; what they do in full is docs/RENDER.md, "Cameras".
+  add(cmd->add_option("--camera", camera,
+                      fmt::format("Camera: {} (tower: from the control tower; approach: from "
+                                  "beside the threshold, up the glide slope; both track and zoom)",
+                                  cameras))
           ->capture_default_str()
           ->check(CLI::Validator(
               [cameras](std::string& name) -> std::string {
