@@ -76,20 +76,23 @@ Camera MakeCamera(CameraKind kind, const AircraftPose& pose, float aspect) {
     }
     case CameraKind::kTower: {
       // A cameraman in the tower: tracks the aircraft and zooms to keep ~80 m of sky around
-      // it in the frame, between a 3 deg telephoto and a 50 deg wide angle.
+      // it in the frame, between a 1 deg telephoto and a 50 deg wide angle. The approach
+      // starts 4.1 km away, nearly nose-on (the tower is 4 deg off the approach line there):
+      // at the 3 deg the telephoto once stopped at, its 15 m rotor width was ~50 px of 720;
+      // 1 deg holds 80 m of frame out to 4.6 km, ~140 px.
       camera.eye_m = kTowerEye_m;
       camera.view = LookAt(camera.eye_m, cg, up);
-      fov_y_rad = TrackingFovY((cg - camera.eye_m).norm(), 40.0f, 3.0f, 50.0f);
+      fov_y_rad = TrackingFovY((cg - camera.eye_m).norm(), 40.0f, 1.0f, 50.0f);
       break;
     }
     case CameraKind::kApproach: {
       // Looking up the glide slope from beside the threshold, tracking the c.g. and
       // zooming to keep 60 m of sky around the aircraft: about 180 px of 720 for its
-      // 15.2 m rotor discs seen head-on. The 1.5 deg telephoto holds that out to 3.5 km
-      // (~120 px there); the 45 deg wide angle takes over inside ~72 m, as it flies by.
+      // 15.2 m rotor discs seen head-on. The 1 deg telephoto holds that out to 3.4 km, the
+      // approach's start; the 45 deg wide angle takes over inside ~72 m, as it flies by.
       camera.eye_m = kApproachEye_m;
       camera.view = LookAt(camera.eye_m, cg, up);
-      fov_y_rad = TrackingFovY((cg - camera.eye_m).norm(), 30.0f, 1.5f, 45.0f);
+      fov_y_rad = TrackingFovY((cg - camera.eye_m).norm(), 30.0f, 1.0f, 45.0f);
       break;
     }
     case CameraKind::kCockpit: {
