@@ -8,6 +8,8 @@ add_executable(render_tests
   test_frame.cpp
   test_frame_times.cpp
   test_ghost.cpp
+  test_tracking_camera_frames.cpp
+  test_tracking_cameras.cpp
   test_overlay_parts.cpp
   test_render_limits.cpp
   test_render_outputs.cpp

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <iterator>
+
 #include "render/camera.h"
 
 namespace vtol::render {
@@ -16,10 +18,9 @@ AircraftPose PoseAt(float x_m, float h_m, float theta_deg) {
 }
 
 TEST(Camera, NamesRoundTrip) {
-  for (const auto kind :
-       {CameraKind::kChase, CameraKind::kSide, CameraKind::kTower, CameraKind::kCockpit}) {
-    EXPECT_EQ(ParseCameraKind(CameraName(kind)), kind);
-  }
+  for (const auto kind : kAllCameraKinds) EXPECT_EQ(ParseCameraKind(CameraName(kind)), kind);
+  EXPECT_EQ(ParseCameraKind("approach"), CameraKind::kApproach);
+  EXPECT_EQ(CameraNames().size(), std::size(kAllCameraKinds));
   EXPECT_FALSE(ParseCameraKind("drone"));
 }
 
