@@ -52,7 +52,8 @@ TEST_F(TrackingCameraFrames, TheHelicopterIsWhereTheProjectionPutsIt) {
       const auto row =
           std::find_if(log.x_m.begin(), log.x_m.end(), [&](double x) { return x >= x_m; });
       ASSERT_NE(row, log.x_m.end());
-      const FlightSample s = SampleAt(log, log.t_s[size_t(row - log.x_m.begin())]);
+      FlightSample s = SampleAt(log, log.t_s[size_t(row - log.x_m.begin())]);
+      s.h_m = std::max(s.h_m, 2.0);  // the fixture flares to h = 0; a landed aircraft logs 2 m
       const AircraftPose pose = PoseFromSample(s);
       const Camera camera = MakeCamera(kind, pose, float(kW) / float(kH));
       FlightSample gone = s;

@@ -155,7 +155,10 @@ TEST_P(TrackingCameras, KeepTheHelicopterCentredReadableWholeAndInSightOverTheAp
     last_forward = forward;
     // In sight: the line from the eye to the c.g. clears every tree and object.
     const auto blocking = std::find_if(obstacles.begin(), obstacles.end(), [&](const Box& box) {
-      return SegmentHits(camera.eye_m, pose.cg_m, box);
+      // The tower's eye is in its cab: the cab's walls, seen from inside, are not drawn.
+      const bool around_eye = (camera.eye_m.array() >= box.lo.array()).all() &&
+                              (camera.eye_m.array() <= box.hi.array()).all();
+      return !around_eye && SegmentHits(camera.eye_m, pose.cg_m, box);
     });
     EXPECT_TRUE(blocking == obstacles.end())
         << at << ": behind the object in (" << blocking->lo.transpose() << ")-("
