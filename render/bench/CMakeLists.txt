@@ -6,3 +6,9 @@ add_executable(bench_render bench_render.cpp "${VTOL_RENDER_FIXTURES}/synthetic_
 target_include_directories(bench_render PRIVATE "${VTOL_RENDER_FIXTURES}")
 target_link_libraries(bench_render PRIVATE vtolsim::render benchmark::benchmark fmt::fmt)
 target_compile_options(bench_render PRIVATE ${VTOL_WARNINGS})
+
+# bench_anchor: the bare OSMesa anchor, OSMesa and OpenGL only (none of our renderer), so
+# that the renderer's speed can be stated as a ratio to it (scripts/render_speed.sh).
+add_executable(bench_anchor bench_anchor.cpp)
+target_link_libraries(bench_anchor PRIVATE PkgConfig::OSMESA benchmark::benchmark)
+target_compile_options(bench_anchor PRIVATE ${VTOL_WARNINGS})
