@@ -42,8 +42,8 @@ echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 printf '%-6s %12s %12s %12s %8s\n' repeat anchor_before end_to_end anchor_after ratio
 for ((i = 1; i <= repeats; ++i)); do
   before=$(anchor_fps)
-  # "vtolsim render: N frames in S s (F fps; GL)"
-  line=$("$vtolsim" render "$work/demo" --video "$work/approach.mp4" -q 2>&1 | tail -1)
+  # Its last line: "vtolsim render: N frames in S s (F fps; GL)" (-q would drop it too).
+  line=$("$vtolsim" render "$work/demo" --video "$work/approach.mp4" 2>&1 | tail -1)
   frames=$(sed -n 's/.*: \([0-9]*\) frames in \([0-9.]*\) s.*/\1/p' <<<"$line")
   seconds=$(sed -n 's/.*: \([0-9]*\) frames in \([0-9.]*\) s.*/\2/p' <<<"$line")
   if [[ -z "$frames" || -z "$seconds" ]]; then
