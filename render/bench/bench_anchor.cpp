@@ -25,7 +25,7 @@ namespace {
 
 constexpr int kWidth_px = 1280;
 constexpr int kHeight_px = 720;
-// 160 x 90 cells of two triangles: 28,800 triangles, about the scene's visible count.
+// 160 x 90 cells of two triangles: a fixed 28,800 (not yet matched to the scene's count).
 constexpr int kCellsX = 160;
 constexpr int kCellsY = 90;
 constexpr int kTexture_px = 256;
