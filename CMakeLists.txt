@@ -33,7 +33,7 @@ if(VTOL_SANITIZE OR VTOL_FUZZ)
   endif()
 endif()
 # What the fuzzers learn from is the coverage of the libraries they link; the programs that
-# are not fuzz targets leave it out (it is a sixth of their sanitizer build's time).
+# are not fuzz targets leave it out (up to a sixth of their sanitizer build's time).
 if(VTOL_FUZZ)
   set(VTOL_NO_FUZZ_COVERAGE -fno-sanitize=fuzzer-no-link)
 endif()

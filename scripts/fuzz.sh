@@ -54,8 +54,8 @@ fuzz_one() {
   rm -f "$findings/$target-"*  # a finding of an earlier run is not this run's
   start=$(date +%s)
   # shellcheck disable=SC2086  # the options are words
-  if "$exe" -max_total_time="$seconds" -timeout="$hang_seconds" -rss_limit_mb=2048 ${options[$target]} \
-      -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" >"$log" 2>&1; then
+  if "$exe" -max_total_time="$seconds" -timeout="$hang_seconds" -rss_limit_mb=2048 \
+      ${options[$target]} -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" >"$log" 2>&1; then
     runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || true)
     echo "fuzz_$target: ${runs:-?} executions in $(( $(date +%s) - start )) s, no finding" \
          "($(ls "$corpus" | wc -l) inputs in the corpus)" >"$report"

@@ -1,7 +1,7 @@
 # vtolsim: main.cpp and one cmd_<name>.cpp per subcommand, over vtolsim_cli (common.cpp). It
 # links no part of the renderer: `vtolsim render` and `run --video` run vtolsim-render, built
-# beside it from render_main.cpp and cmd_render.cpp (cli/renderer_process.h). Both go to bin/, beside
-# share/vtolsim (base/data_dir.h), in the build tree as once installed.
+# beside it from render_main.cpp and cmd_render.cpp (cli/renderer_process.h). Both go to bin/,
+# beside share/vtolsim (base/data_dir.h), in the build tree as once installed.
 file(GLOB VTOLSIM_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 list(FILTER VTOLSIM_SOURCES EXCLUDE REGEX
      "/(common|cmd_render|render_main|renderer_process|video_args)\\.cpp$")
