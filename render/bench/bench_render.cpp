@@ -1,8 +1,8 @@
 // Renderer benchmarks (Google Benchmark), never run as tests:
 //   build/bin/bench_render [--benchmark_filter=...]
 // BM_RenderFrame: one 1280x720 frame per iteration (render, read back, FXAA with one
-// sample), by camera (chase, side, tower, cockpit) and samples. BM_RenderAndEncode: the end-to-end
-// rate of RenderVideo (render, writer thread, ffmpeg H.264) over 4 s of the synthetic approach.
+// sample), by camera (chase, side, tower, approach, cockpit: CameraKind's order) and
+// samples. BM_RenderAndEncode: the end-to-end rate of RenderVideo (render, writer thread, ffmpeg H.264) over 4 s of the synthetic approach.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -39,6 +39,7 @@ BENCHMARK(BM_RenderFrame)
     ->Args({1, 1})
     ->Args({2, 1})
     ->Args({3, 1})
+    ->Args({4, 1})
     ->Args({0, 4})  // 4x MSAA, for comparison
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
