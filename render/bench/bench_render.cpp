@@ -2,7 +2,8 @@
 //   build/bin/bench_render [--benchmark_filter=...]
 // BM_RenderFrame: one 1280x720 frame per iteration (render, read back, FXAA with one
 // sample), by camera (chase, side, tower, approach, cockpit: CameraKind's order) and
-// samples. BM_RenderAndEncode: the end-to-end rate of RenderVideo (render, writer thread, ffmpeg H.264) over 4 s of the synthetic approach.
+// samples. BM_RenderAndEncode: the end-to-end rate of RenderVideo (render, writer thread, ffmpeg
+// H.264) over 4 s of the synthetic approach.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
