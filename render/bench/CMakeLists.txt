@@ -7,8 +7,8 @@ target_include_directories(bench_render PRIVATE "${VTOL_RENDER_FIXTURES}")
 target_link_libraries(bench_render PRIVATE vtolsim::render benchmark::benchmark fmt::fmt)
 target_compile_options(bench_render PRIVATE ${VTOL_WARNINGS})
 
-# bench_anchor: the bare OSMesa anchor, OSMesa and OpenGL only (none of our renderer), so
-# that the renderer's speed can be stated as a ratio to it (scripts/render_speed.sh).
+# bench_anchor: the bare OSMesa anchor, raw OpenGL in the renderer's context and nothing else
+# of it, so that the renderer's speed can be stated as a ratio to it (scripts/render_speed.sh).
 add_executable(bench_anchor bench_anchor.cpp)
-target_link_libraries(bench_anchor PRIVATE PkgConfig::OSMESA benchmark::benchmark)
+target_link_libraries(bench_anchor PRIVATE vtolsim::render benchmark::benchmark)
 target_compile_options(bench_anchor PRIVATE ${VTOL_WARNINGS})

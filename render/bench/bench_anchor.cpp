@@ -1,25 +1,23 @@
 // The bare OSMesa anchor (Google Benchmark), never run as a test:
 //   build/bin/bench_anchor
-// BM_BareOsmesaAnchor draws, with OSMesa and raw OpenGL only (none of vtolsim's renderer),
+// BM_BareOsmesaAnchor draws, with raw OpenGL only (of vtolsim's renderer, only its context),
 // a scene of comparable cost to one of our frames: a fixed grid of textured, lit triangles
 // covering the whole 1280x720 frame, one sample, a float depth buffer and reversed Z,
-// read back with glReadPixels, in the same kind of context (highest core profile, no
-// OSMesa depth or stencil buffers, drawing into an FBO). Its frames/s says how fast this
-// machine runs llvmpipe at the moment, so that the renderer's frames/s measured in the
+// read back with glReadPixels, in the renderer's own context (render::GlContext: highest
+// core profile, no OSMesa depth or stencil buffers), drawing into an FBO. Its frames/s says how
+// fast this machine runs llvmpipe at the moment, so that the renderer's frames/s measured in the
 // same run (scripts/render_speed.sh) can be stated as a ratio to it: the VM's speed drifts
 // and its cores are shared, so a bare frames/s is not comparable between runs.
-// Prototypes of the GL entry points libOSMesa exports, through the gl.h osmesa.h includes.
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <benchmark/benchmark.h>
 
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
+
+#include "render/gl.h"
+#include "render/gl_context.h"
 
 namespace {
 
@@ -70,37 +68,10 @@ GLuint Compile(GLenum type, const char* source) {
   return shader;
 }
 
-// The context, target, program and geometry; all GL objects die with the context.
+// The target, program and geometry, in our renderer's context; all GL objects die with it.
 class BareScene {
  public:
   BareScene() {
-    constexpr std::array<std::pair<int, int>, 9> kVersions = {
-        {{4, 6}, {4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1}, {4, 0}, {3, 3}, {3, 2}}};
-    for (const auto& [major, minor] : kVersions) {
-      const int attribs[] = {OSMESA_FORMAT,
-                             OSMESA_RGBA,
-                             OSMESA_DEPTH_BITS,
-                             0,
-                             OSMESA_STENCIL_BITS,
-                             0,
-                             OSMESA_PROFILE,
-                             OSMESA_CORE_PROFILE,
-                             OSMESA_CONTEXT_MAJOR_VERSION,
-                             major,
-                             OSMESA_CONTEXT_MINOR_VERSION,
-                             minor,
-                             0};
-      context_ = OSMesaCreateContextAttribs(attribs, nullptr);
-      if (context_ != nullptr) break;
-    }
-    if (context_ == nullptr) throw std::runtime_error("no OSMesa core-profile context");
-    if (!OSMesaMakeCurrent(context_, dummy_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-      throw std::runtime_error("cannot make the OSMesa context current");
-    }
-    using ClipControlFn = void (*)(GLenum, GLenum);
-    auto clip_control = reinterpret_cast<ClipControlFn>(OSMesaGetProcAddress("glClipControl"));
-    if (clip_control != nullptr) clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-
     GLuint renderbuffers[2];
     glGenRenderbuffers(2, renderbuffers);
     glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers[0]);
@@ -185,9 +156,6 @@ class BareScene {
     glClearDepth(0.0);
     pixels_.resize(static_cast<size_t>(kWidth_px) * kHeight_px * 4);
   }
-  ~BareScene() { OSMesaDestroyContext(context_); }
-  BareScene(const BareScene&) = delete;
-  BareScene& operator=(const BareScene&) = delete;
 
   // One frame: clear depth, draw every triangle, read the colour back.
   const uint8_t* Frame() {
@@ -199,8 +167,9 @@ class BareScene {
   }
 
  private:
-  OSMesaContext context_ = nullptr;
-  std::vector<unsigned char> dummy_ = std::vector<unsigned char>(4, 0);
+  // Our renderer's context (highest core profile, reversed-Z clip convention), so that the
+  // anchor runs under the same settings; first, so that it outlives every GL object.
+  vtol::render::GlContext context_;
   GLuint program_ = 0;
   GLsizei index_count_ = 0;
   std::vector<uint8_t> pixels_;
