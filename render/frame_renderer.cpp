@@ -225,9 +225,11 @@ void FrameRenderer::Render(const FlightSample& sample, const Camera& camera,
     r.helicopter.Draw(scene, aircraft_to_world, rotors, DrawPass::kOpaque);
   }
   // The windsock, part of the airfield, hangs in the steady wind the log gives for it.
+  const DrawView view{view_projection, camera.eye_m,
+                      camera.projection(1, 1) * 0.5f * static_cast<float>(h)};
   r.airfield.Draw(scene, Mat4f::Identity(),
                   r.windsock.NodeTransforms(WindsockShapeIn(sample.windsock_wx_mps)),
-                  DrawPass::kOpaque, &view_projection);
+                  DrawPass::kOpaque, &view);
 
   // Sky where nothing opaque was drawn: its depth, 0, equals only the cleared value.
   glDepthFunc(GL_EQUAL);

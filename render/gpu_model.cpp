@@ -1,5 +1,6 @@
 #include "render/gpu_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -37,6 +38,40 @@ constexpr float kCell_m = 1000.0f;  // ground cells of static geometry, for cull
 
 }  // namespace
 
+Lod LodOfNodeName(const std::string& name) {
+  const auto ends_with = [&](const std::string& suffix) {
+    return name.size() >= suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends_with("@near")) return Lod::kNear;
+  if (ends_with("@far")) return Lod::kFar;
+  return Lod::kAlways;
+}
+
+bool LodDrawn(Lod lod, float px_per_m) {
+  switch (lod) {
+    case Lod::kNear:
+      return px_per_m >= kFarLodBelowPxPerM;
+    case Lod::kFar:
+      return px_per_m < kFarLodBelowPxPerM;
+    case Lod::kAlways:
+      break;
+  }
+  return true;
+}
+
+bool GpuModel::Drawn(const Mat4f& model_to_world, const Batch& batch, const DrawView& view) {
+  if (OutsideFrustum(view.view_projection * model_to_world, batch)) return false;
+  if (batch.lod == Lod::kAlways) return true;
+  // The distance from the eye to the nearest point of the box, in the box's frame (model
+  // transforms are rigid: scale is baked at load).
+  const Vec4f eye =
+      model_to_world.inverse() * Vec4f(view.eye_m.x(), view.eye_m.y(), view.eye_m.z(), 1.0f);
+  const Vec3f e = eye.head<3>();
+  const float distance_m = (e - e.cwiseMax(batch.box_min).cwiseMin(batch.box_max)).norm();
+  return LodDrawn(batch.lod, view.px_per_m_at_1m / std::max(distance_m, 1e-3f));
+}
+
 // True when every corner of the batch's box is beyond one and the same clip plane.
 bool GpuModel::OutsideFrustum(const Mat4f& clip_from_model, const Batch& batch) {
   int outside[5] = {0, 0, 0, 0, 0};  // left, right, bottom, top, behind the eye
@@ -63,6 +98,7 @@ GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& anima
   // that slot's frame (or to the model when static). Parents precede children.
   const size_t n = model.nodes.size();
   std::vector<int> slot(n, -1);
+  std::vector<Lod> lod(n, Lod::kAlways);
   std::vector<Mat4f> relative(n, Mat4f::Identity());
   std::vector<Mat4f> global(n, Mat4f::Identity());
   animated_base_.assign(animated_nodes.size(), Mat4f::Identity());
@@ -71,6 +107,8 @@ GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& anima
     const int parent = node.parent;
     global[i] = parent < 0 ? node.local : global[static_cast<size_t>(parent)] * node.local;
     slot[i] = parent < 0 ? -1 : slot[static_cast<size_t>(parent)];
+    lod[i] = LodOfNodeName(node.name);
+    if (lod[i] == Lod::kAlways && parent >= 0) lod[i] = lod[static_cast<size_t>(parent)];
     relative[i] = parent < 0 ? node.local : relative[static_cast<size_t>(parent)] * node.local;
     for (size_t a = 0; a < animated_nodes.size(); ++a) {
       if (node.name == animated_nodes[a]) {
@@ -86,17 +124,17 @@ GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& anima
     }
   }
 
-  // (slot, material, cell) -> geometry. Static nodes are grouped by the ground cell their
-  // origin is in, so that batches outside the view can be culled; the helicopter's nodes
-  // all fall in one cell.
-  std::map<std::tuple<int, unsigned, int, int>, CpuBatch> cpu;
+  // (slot, material, cell, level of detail) -> geometry. Static nodes are grouped by the
+  // ground cell their origin is in, so that batches outside the view can be culled; the
+  // helicopter's nodes all fall in one cell.
+  std::map<std::tuple<int, unsigned, int, int, Lod>, CpuBatch> cpu;
   for (size_t i = 0; i < n; ++i) {
     const Vec3f origin = relative[i].block<3, 1>(0, 3);
     const int cell_x = slot[i] < 0 ? static_cast<int>(std::floor(origin.x() / kCell_m)) : 0;
     const int cell_z = slot[i] < 0 ? static_cast<int>(std::floor(origin.z() / kCell_m)) : 0;
     for (const unsigned m : model.nodes[i].meshes) {
       const MeshData& mesh = model.meshes[m];
-      Append(mesh, relative[i], &cpu[{slot[i], mesh.material, cell_x, cell_z}]);
+      Append(mesh, relative[i], &cpu[{slot[i], mesh.material, cell_x, cell_z, lod[i]}]);
     }
   }
   for (const MaterialData& material : materials_) features_.push_back(SceneFeatures(material));
@@ -106,6 +144,7 @@ GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& anima
     Batch batch;
     batch.animated_slot = std::get<0>(key);
     batch.material = std::get<1>(key);
+    batch.lod = std::get<4>(key);
     batch.box_min = Vec3f::Constant(std::numeric_limits<float>::infinity());
     batch.box_max = -batch.box_min;
     for (size_t v = 0; v + 5 < geometry.vertices.size(); v += 6) {
@@ -140,9 +179,10 @@ std::set<unsigned> GpuModel::scene_variants() const {
   return variants;
 }
 
-void GpuModel::Draw(const ProgramFor& program_for, const Mat4f& model_to_world,
-                    const std::vector<Mat4f>& animated, DrawPass pass,
-                    const Mat4f* view_projection) const {
+size_t GpuModel::Draw(const ProgramFor& program_for, const Mat4f& model_to_world,
+                      const std::vector<Mat4f>& animated, DrawPass pass,
+                      const DrawView* view) const {
+  size_t triangles = 0;
   for (const Batch& batch : batches_) {
     const MaterialData& material = materials_[batch.material];
     if (material.translucent() != (pass == DrawPass::kTranslucent)) continue;
@@ -154,7 +194,7 @@ void GpuModel::Draw(const ProgramFor& program_for, const Mat4f& model_to_world,
       const auto s = static_cast<size_t>(batch.animated_slot);
       model = model * animated_base_[s] * (s < animated.size() ? animated[s] : Mat4f::Identity());
     }
-    if (view_projection != nullptr && OutsideFrustum(*view_projection * model, batch)) continue;
+    if (view != nullptr ? !Drawn(model, batch, *view) : batch.lod == Lod::kFar) continue;
     const ShaderProgram& program = program_for(features_[batch.material]);
     program.Set("u_model", model);
     program.Set("u_color", material.color_linear);
@@ -163,8 +203,10 @@ void GpuModel::Draw(const ProgramFor& program_for, const Mat4f& model_to_world,
     program.Set("u_roughness", material.roughness);
     glBindVertexArray(batch.vao.get());
     glDrawElements(GL_TRIANGLES, batch.index_count, GL_UNSIGNED_INT, nullptr);
+    triangles += static_cast<size_t>(batch.index_count) / 3;
   }
   glBindVertexArray(0);
+  return triangles;
 }
 
 }  // namespace vtol::render

@@ -17,7 +17,7 @@ namespace vtol::render {
 
 // Bits of a scene-shader variant.
 enum SceneFeature : unsigned {
-  kTerrainDetail = 1u << 0,   // the field patchwork and ~1 m tufts ("grass")
+  kTerrainDetail = 1u << 0,   // the field patchwork and ~1 m tufts ("grass"; flat, facing up)
   kPavementDetail = 1u << 1,  // fine texture on asphalt, concrete, roads, shoulders
   kGlossy = 1u << 2,          // a sun highlight and sky reflection (roughness < 0.75)
   kEmissive = 1u << 3,        // self-lit lamps that shine through the haze

@@ -79,7 +79,13 @@ vec3 Terrain(vec3 base, vec2 p) {
 }
 
 void main() {
+#ifdef TERRAIN_DETAIL
+  // The ground is flat (the airfield's "grass"): its normal needs no interpolation, and
+  // the lighting below folds to constants over half the screen.
+  vec3 n = vec3(0.0, 1.0, 0.0);
+#else
   vec3 n = normalize(v_normal);
+#endif
   vec3 to_eye = u_eye - v_world;
   float distance_m = length(to_eye);
   vec3 v = to_eye / distance_m;

@@ -231,6 +231,22 @@ MeshBuilder MakeConifer() {
   return b;
 }
 
+// The far levels of detail (gpu_model.h, "@far"): the same outlines in a quarter or less of
+// the triangles, for trees a few pixels tall; their trunks would be under a pixel wide.
+MeshBuilder MakeFarConifer() {
+  MeshBuilder b;
+  b.Frustum("conifer", Vec3(0.0f, 1.0f, 0.0f), Vec3(0.0f, 10.0f, 0.0f), 2.4f, 0.0f, 4, false);
+  return b;
+}
+
+MeshBuilder MakeFarBroadleaf() {
+  MeshBuilder b;
+  b.Frustum("broadleaf", Vec3(0.0f, 2.5f, 0.0f), Vec3(0.0f, 6.0f, 0.0f), 1.8f, 3.6f, 5, false);
+  b.Frustum("broadleaf", Vec3(0.0f, 6.0f, 0.0f), Vec3(0.0f, 10.0f, 0.0f), 3.6f, 0.0f, 5, false);
+  b.Frustum("broadleaf", Vec3(0.0f, 2.5f, 0.0f), Vec3(0.0f, 2.4f, 0.0f), 1.8f, 0.0f, 5, false);
+  return b;
+}
+
 MeshBuilder MakeBroadleaf() {
   MeshBuilder b;
   b.Frustum("bark", Vec3(0.0f, 0.0f, 0.0f), Vec3(0.0f, 3.5f, 0.0f), 0.3f, 0.25f, 5, false);
@@ -241,9 +257,17 @@ MeshBuilder MakeBroadleaf() {
   return b;
 }
 
+// The mesh indices of one kind of tree: its full detail and its far level of detail.
+struct TreeMeshes {
+  int near;
+  int far;
+};
+
 // Trees: field-boundary treelines (on the shader's 250 m field grid) and loose clumps,
-// as instances of two meshes. None in the approach corridor or on the airfield.
-void AddTrees(Node* root, std::mt19937* rng, int conifer_mesh, int broadleaf_mesh) {
+// as instances of two kinds of tree. None in the approach corridor or on the airfield.
+// Each is a node "tree" placing its two levels of detail, children "tree@near" and
+// "tree@far" (gpu_model.h).
+void AddTrees(Node* root, std::mt19937* rng, TreeMeshes conifer, TreeMeshes broadleaf) {
   const auto blocked = [](float x, float z) {
     if (std::abs(z) < 130.0f) return true;                                    // approach corridor
     if (x > -1100.0f && x < 1800.0f && std::abs(z) < 200.0f) return true;     // runway strip
@@ -263,7 +287,13 @@ void AddTrees(Node* root, std::mt19937* rng, int conifer_mesh, int broadleaf_mes
         Eigen::Quaternionf(Eigen::AngleAxisf(Uniform(rng, 0.0f, 2.0f * kPi), Vec3::UnitY()));
     const float s = Uniform(rng, 0.8f, 1.5f);
     tree.scale = Vec3(s, s * Uniform(rng, 0.85f, 1.2f), s);
-    tree.mesh = Uniform(rng, 0.0f, 1.0f) < 0.4f ? conifer_mesh : broadleaf_mesh;
+    const TreeMeshes& kind = Uniform(rng, 0.0f, 1.0f) < 0.4f ? conifer : broadleaf;
+    Node near, far;
+    near.name = "tree@near";
+    near.mesh = kind.near;
+    far.name = "tree@far";
+    far.mesh = kind.far;
+    tree.children = {near, far};
     root->children.push_back(tree);
   };
   // Treelines along z = const field edges, broken into stretches.
@@ -329,6 +359,8 @@ Model MakeAirfield() {
   model.meshes.push_back({"buildings", std::move(buildings)});
   model.meshes.push_back({"conifer", MakeConifer()});
   model.meshes.push_back({"broadleaf", MakeBroadleaf()});
+  model.meshes.push_back({"conifer_far", MakeFarConifer()});
+  model.meshes.push_back({"broadleaf_far", MakeFarBroadleaf()});
 
   model.root.name = "airfield";
   for (int i = 0; i < 4; ++i) {
@@ -337,7 +369,7 @@ Model MakeAirfield() {
     node.mesh = i;
     model.root.children.push_back(node);
   }
-  AddTrees(&model.root, &rng, 4, 5);
+  AddTrees(&model.root, &rng, TreeMeshes{4, 6}, TreeMeshes{5, 7});
   // Port of the runway, on the tower's side, between the threshold and the touchdown
   // point: the side camera sees it over the threshold and at the hover, behind the
   // aircraft; the chase and tower cameras on the final approach.

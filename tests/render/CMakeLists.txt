@@ -7,6 +7,7 @@ add_executable(render_tests
   test_flight_log.cpp
   test_frame.cpp
   test_frame_times.cpp
+  test_levels_of_detail.cpp
   test_ghost.cpp
   test_tracking_camera_frames.cpp
   test_tracking_cameras.cpp

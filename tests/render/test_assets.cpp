@@ -84,6 +84,22 @@ TEST(Assets, AirfieldHasRunwayMarkingsLightsAndTerrain) {
   EXPECT_GT(field.nodes.size(), 500u);  // tree instances
 }
 
+// The terrain shader takes the ground's normal to be straight up (shaders.cpp,
+// TERRAIN_DETAIL) rather than interpolating it: so every "grass" triangle must be level.
+TEST(Assets, TheGrassIsLevelAndFacesUp) {
+  const ModelData field = LoadAssetModel(kAssets / "airfield.glb");
+  size_t vertices = 0;
+  for (const MeshData& mesh : field.meshes) {
+    if (field.materials[mesh.material].name != "grass") continue;
+    for (size_t i = 0; i + 2 < mesh.normals.size(); i += 3) {
+      EXPECT_EQ(Vec3f(mesh.normals[i], mesh.normals[i + 1], mesh.normals[i + 2]), Vec3f::UnitY());
+      EXPECT_EQ(mesh.positions[i + 1], mesh.positions[1]);  // one height
+      ++vertices;
+    }
+  }
+  EXPECT_GT(vertices, 500u);
+}
+
 // Beside the runway, clear of its shoulder, past the threshold (x = -90 m) and short of the
 // touchdown point: where the side camera sees it over the threshold and at the hover.
 TEST(Assets, AirfieldHasAWindsockBesideTheRunwayNearTheThreshold) {
