@@ -22,7 +22,7 @@ constexpr float kRunwayHalfWidth_m = 22.5f;
 constexpr float kAsphaltY_m = 0.02f;
 constexpr float kPaintY_m = 0.04f;
 constexpr float kWindsockX_m = -40.0f;
-constexpr float kWindsockZ_m = -45.0f;  // 15 m beyond the shoulder
+constexpr float kWindsockZ_m = -75.0f;  // 45 m beyond the shoulder, off the tower's line of sight
 
 // A horizontal rectangle [x0, x1] x [z0, z1] at height y, facing up.
 void FlatRect(MeshBuilder* b, const std::string& material, float x0, float x1, float z0, float z1,

@@ -40,14 +40,10 @@ constexpr float kMaxPanRate_deg_per_s = 20.0f;
 // country. Flat ground layers (terrain, asphalt, paint: nothing rising 0.1 m) hide nothing
 // from an eye above them and are left out. The windsock's bands swing in the wind about
 // their hinges: their boxes grow by the sock's length.
-struct Obstacle {
-  Box box;
-  bool windsock = false;  // a band of the sock, swinging
-};
-std::vector<Obstacle> ObstacleBoxes(const ModelData& airfield) {
+std::vector<Box> ObstacleBoxes(const ModelData& airfield) {
   constexpr float kSmall_m = 50.0f, kFlat_m = 0.1f, kSockLength_m = 3.66f;
   const std::vector<Mat4f> to_model = NodeToModel(airfield);
-  std::vector<Obstacle> boxes;
+  std::vector<Box> boxes;
   for (size_t n = 0; n < airfield.nodes.size(); ++n) {
     for (const unsigned m : airfield.nodes[n].meshes) {
       const MeshData& mesh = airfield.meshes[m];
@@ -57,12 +53,11 @@ std::vector<Obstacle> ObstacleBoxes(const ModelData& airfield) {
       }
       if (instance.hi.y() < kFlat_m) continue;
       if ((instance.hi - instance.lo).maxCoeff() < kSmall_m) {
-        const bool windsock = airfield.nodes[n].name.rfind("windsock_band", 0) == 0;
-        if (windsock) {
+        if (airfield.nodes[n].name.rfind("windsock_band", 0) == 0) {
           instance.lo -= Vec3f::Constant(kSockLength_m);
           instance.hi += Vec3f::Constant(kSockLength_m);
         }
-        boxes.push_back({instance, windsock});
+        boxes.push_back(instance);
         continue;
       }
       for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
@@ -70,7 +65,7 @@ std::vector<Obstacle> ObstacleBoxes(const ModelData& airfield) {
         for (size_t k = 0; k < 3; ++k) {
           triangle.Add(Transform(to_model[n], &mesh.positions[3 * size_t{mesh.indices[i + k]}]));
         }
-        if (triangle.hi.y() >= kFlat_m) boxes.push_back({triangle, false});
+        if (triangle.hi.y() >= kFlat_m) boxes.push_back(triangle);
       }
     }
   }
@@ -105,7 +100,7 @@ TEST_P(TrackingCameras, KeepTheHelicopterCentredReadableWholeAndInSightOverTheAp
   const CameraKind kind = GetParam();
   const testing::HelicopterShape shape = testing::LoadHelicopterShape(kAssets);
   ASSERT_EQ(shape.rotor_rim.size(), 8u);
-  const std::vector<Obstacle> obstacles = ObstacleBoxes(LoadAssetModel(kAssets / "airfield.glb"));
+  const std::vector<Box> obstacles = ObstacleBoxes(LoadAssetModel(kAssets / "airfield.glb"));
   ASSERT_GT(obstacles.size(), 1000u);  // the trees at least
   const FlightLog log = MakeSyntheticApproach(0.0, 0.5);
   ASSERT_NEAR(log.x_m.front(), -3500.0, 1.0);
@@ -158,22 +153,16 @@ TEST_P(TrackingCameras, KeepTheHelicopterCentredReadableWholeAndInSightOverTheAp
       EXPECT_LE(turn_deg / float(log.t_s[i] - log.t_s[i - 1]), kMaxPanRate_deg_per_s) << at;
     }
     last_forward = forward;
-    // In sight: the line from the eye to the c.g. clears every tree and object. Known and
-    // not yet mended (issue 18 is open on it): from the tower, the line crosses the
-    // swing box of the windsock's bands for 2 s of the flare (x = -167 .. -150 m, h ~ 4 m), for
-    // every eye in the cab; moving the windsock or the tower's eye is an asset change. So the
-    // tower's line is checked against everything else.
-    const auto blocking = std::find_if(obstacles.begin(), obstacles.end(), [&](const Obstacle& o) {
-      if (kind == CameraKind::kTower && o.windsock) return false;
-      const Box& box = o.box;
+    // In sight: the line from the eye to the c.g. clears every tree and object.
+    const auto blocking = std::find_if(obstacles.begin(), obstacles.end(), [&](const Box& box) {
       // The tower's eye is in its cab: the cab's walls, seen from inside, are not drawn.
       const bool around_eye = (camera.eye_m.array() >= box.lo.array()).all() &&
                               (camera.eye_m.array() <= box.hi.array()).all();
       return !around_eye && SegmentHits(camera.eye_m, pose.cg_m, box);
     });
     EXPECT_TRUE(blocking == obstacles.end())
-        << at << ": behind the object in (" << blocking->box.lo.transpose() << ")-("
-        << blocking->box.hi.transpose() << ")";
+        << at << ": behind the object in (" << blocking->lo.transpose() << ")-("
+        << blocking->hi.transpose() << ")";
   }
   std::cout << CameraName(kind) << ": rotor span " << min_span_px << " to " << max_span_px
             << " px at " << kW << " x " << kH << "\n";
