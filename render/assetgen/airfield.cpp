@@ -231,6 +231,24 @@ MeshBuilder MakeConifer() {
   return b;
 }
 
+// A rough crown: two frusta meeting at the widest ring, over a shallow cone below; its top
+// a flat cap (top_radius_m > 0) or a point.
+void AddBroadleafCrown(MeshBuilder* b, int segments, float top_radius_m) {
+  b->Frustum("broadleaf", Vec3(0.0f, 2.5f, 0.0f), Vec3(0.0f, 6.0f, 0.0f), 1.8f, 3.6f, segments,
+             false);
+  b->Frustum("broadleaf", Vec3(0.0f, 6.0f, 0.0f), Vec3(0.0f, 10.0f, 0.0f), 3.6f, top_radius_m,
+             segments, top_radius_m > 0.0f);
+  b->Frustum("broadleaf", Vec3(0.0f, 2.5f, 0.0f), Vec3(0.0f, 2.4f, 0.0f), 1.8f, 0.0f, segments,
+             false);
+}
+
+MeshBuilder MakeBroadleaf() {
+  MeshBuilder b;
+  b.Frustum("bark", Vec3(0.0f, 0.0f, 0.0f), Vec3(0.0f, 3.5f, 0.0f), 0.3f, 0.25f, 5, false);
+  AddBroadleafCrown(&b, 8, 0.8f);
+  return b;
+}
+
 // The far levels of detail (gpu_model.h, "@far"): the same outlines in a quarter or less of
 // the triangles, for trees a few pixels tall; their trunks would be under a pixel wide.
 MeshBuilder MakeFarConifer() {
@@ -241,19 +259,7 @@ MeshBuilder MakeFarConifer() {
 
 MeshBuilder MakeFarBroadleaf() {
   MeshBuilder b;
-  b.Frustum("broadleaf", Vec3(0.0f, 2.5f, 0.0f), Vec3(0.0f, 6.0f, 0.0f), 1.8f, 3.6f, 5, false);
-  b.Frustum("broadleaf", Vec3(0.0f, 6.0f, 0.0f), Vec3(0.0f, 10.0f, 0.0f), 3.6f, 0.0f, 5, false);
-  b.Frustum("broadleaf", Vec3(0.0f, 2.5f, 0.0f), Vec3(0.0f, 2.4f, 0.0f), 1.8f, 0.0f, 5, false);
-  return b;
-}
-
-MeshBuilder MakeBroadleaf() {
-  MeshBuilder b;
-  b.Frustum("bark", Vec3(0.0f, 0.0f, 0.0f), Vec3(0.0f, 3.5f, 0.0f), 0.3f, 0.25f, 5, false);
-  // A rough crown: two frusta meeting at the widest ring.
-  b.Frustum("broadleaf", Vec3(0.0f, 2.5f, 0.0f), Vec3(0.0f, 6.0f, 0.0f), 1.8f, 3.6f, 8, false);
-  b.Frustum("broadleaf", Vec3(0.0f, 6.0f, 0.0f), Vec3(0.0f, 10.0f, 0.0f), 3.6f, 0.8f, 8, true);
-  b.Frustum("broadleaf", Vec3(0.0f, 2.5f, 0.0f), Vec3(0.0f, 2.4f, 0.0f), 1.8f, 0.0f, 8, false);
+  AddBroadleafCrown(&b, 5, 0.0f);
   return b;
 }
 
