@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 
 #include "render/camera.h"
 #include "render/error.h"
 #include "render/frame_renderer.h"
 #include "render/overlay.h"
 #include "render/windsock.h"
+#include "shared_renderer.h"
 #include "test_util.h"
 
 namespace vtol::render {
@@ -21,7 +21,7 @@ using testing::Describe;
 using testing::PixelAt;
 using testing::Rgb;
 
-constexpr int kW = 320, kH = 180;
+constexpr int kW = testing::kFrameW, kH = testing::kFrameH;
 
 FlightSample StateAt(double x_m, double h_m, double t_s = 10.0) {
   FlightSample s;
@@ -32,26 +32,16 @@ FlightSample StateAt(double x_m, double h_m, double t_s = 10.0) {
   return s;
 }
 
-class FrameTest : public ::testing::Test {
+class FrameTest : public testing::SharedRendererTest {
  protected:
-  // One renderer (GL context, assets) for the whole suite: creating it costs ~1 s.
-  static void SetUpTestSuite() {
-    RendererConfig config;
-    config.width_px = kW;
-    config.height_px = kH;
-    config.overlay = false;  // keep the pixels under test free of text
-    renderer_ = std::make_unique<FrameRenderer>(config);
-  }
-  static void TearDownTestSuite() { renderer_.reset(); }
-
   static Image Render(const FlightSample& s, const Camera& camera) {
     Image image;
-    renderer_->Render(s, camera, "test", nullptr, &image);
+    renderer().Render(s, camera, "test", nullptr, &image);
     return image;
   }
   static Image Render(const FlightSample& s, CameraKind kind) {
     Image image;
-    renderer_->Render(s, kind, nullptr, &image);
+    renderer().Render(s, kind, nullptr, &image);
     return image;
   }
   // A camera looking straight down from height_m over (x_m, 0), +x up the picture and
@@ -67,11 +57,7 @@ class FrameTest : public ::testing::Test {
     EXPECT_TRUE(x >= 0 && x < kW && y >= 0 && y < kH) << "(" << x << ", " << y << ")";
     return PixelAt(image, std::clamp(x, 0, kW - 1), std::clamp(y, 0, kH - 1));
   }
-
-  static std::unique_ptr<FrameRenderer> renderer_;
 };
-
-std::unique_ptr<FrameRenderer> FrameTest::renderer_;
 
 TEST_F(FrameTest, RunwayMarkingsAreWhereTheLayoutPutsThem) {
   const FlightSample far_away = StateAt(-3000.0, 250.0);  // the helicopter out of the picture

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 #include "render/camera.h"
 #include "render/error.h"
 #include "render/frame_renderer.h"
 #include "render/ghost.h"
+#include "shared_renderer.h"
 #include "synthetic_log.h"
 #include "test_util.h"
 
@@ -19,7 +19,7 @@ namespace {
 using testing::PixelAt;
 using testing::Rgb;
 
-constexpr int kW = 320, kH = 180;
+constexpr int kW = testing::kFrameW, kH = testing::kFrameH;
 
 // The second run: the synthetic approach displaced along the whole flight, so that the two
 // aircraft stand apart in the frame (a point-mass model's error, exaggerated).
@@ -47,20 +47,11 @@ int BlockDifference(const Image& a, const Image& b, const Vec2f& p) {
   return sum;
 }
 
-class GhostFrame : public ::testing::Test {
+class GhostFrame : public testing::SharedRendererTest {
  protected:
-  static void SetUpTestSuite() {
-    RendererConfig config;
-    config.width_px = kW;
-    config.height_px = kH;
-    config.overlay = false;  // the pixels under test free of text
-    renderer_ = std::make_unique<FrameRenderer>(config);
-  }
-  static void TearDownTestSuite() { renderer_.reset(); }
-
   static Image Render(const FlightSample& s, const Camera& camera, const Ghost* ghost) {
     Image image;
-    renderer_->Render(s, camera, "test", nullptr, &image, ghost);
+    renderer().Render(s, camera, "test", nullptr, &image, ghost);
     return image;
   }
   static Vec2f Pixel(const Camera& camera, const Vec3f& world) {
@@ -71,11 +62,7 @@ class GhostFrame : public ::testing::Test {
         << "(" << p->x() << ", " << p->y() << ")";
     return *p;
   }
-
-  static std::unique_ptr<FrameRenderer> renderer_;
 };
-
-std::unique_ptr<FrameRenderer> GhostFrame::renderer_;
 
 // Both aircraft at the pixels their logs place them, for the cameras that follow the first
 // (the tower's, 2 km away mid-approach, sees the two 12 px apart): the ghost's pixels differ from

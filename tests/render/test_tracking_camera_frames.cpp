@@ -6,19 +6,19 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <memory>
 #include <string>
 
 #include "model_geometry.h"
 #include "render/camera.h"
 #include "render/frame_renderer.h"
+#include "shared_renderer.h"
 #include "synthetic_log.h"
 #include "test_util.h"
 
 namespace vtol::render {
 namespace {
 
-constexpr int kW = 320, kH = 180;
+constexpr int kW = testing::kFrameW, kH = testing::kFrameH;
 const std::filesystem::path kAssets = VTOL_ASSET_DIR_FOR_TESTS;
 
 bool Differs(const Image& a, const Image& b, int x, int y) {
@@ -28,20 +28,7 @@ bool Differs(const Image& a, const Image& b, int x, int y) {
   return most > 12;
 }
 
-class TrackingCameraFrames : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    RendererConfig config;
-    config.width_px = kW;
-    config.height_px = kH;
-    config.overlay = false;
-    renderer_ = std::make_unique<FrameRenderer>(config);
-  }
-  static void TearDownTestSuite() { renderer_.reset(); }
-  static std::unique_ptr<FrameRenderer> renderer_;
-};
-
-std::unique_ptr<FrameRenderer> TrackingCameraFrames::renderer_;
+class TrackingCameraFrames : public testing::SharedRendererTest {};
 
 TEST_F(TrackingCameraFrames, TheHelicopterIsWhereTheProjectionPutsIt) {
   const testing::HelicopterShape shape = testing::LoadHelicopterShape(kAssets);
@@ -60,8 +47,8 @@ TEST_F(TrackingCameraFrames, TheHelicopterIsWhereTheProjectionPutsIt) {
       gone.x_m = 0.0;
       gone.h_m = 20000.0;
       Image with, without;
-      renderer_->Render(s, camera, CameraName(kind), nullptr, &with);
-      renderer_->Render(gone, camera, CameraName(kind), nullptr, &without);
+      renderer().Render(s, camera, CameraName(kind), nullptr, &with);
+      renderer().Render(gone, camera, CameraName(kind), nullptr, &without);
       const std::string at = CameraName(kind) + " at x = " + std::to_string(s.x_m);
 
       // The projected bounding box, and a margin for the edge smoothing.
