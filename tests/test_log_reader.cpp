@@ -245,7 +245,7 @@ TEST(LogReader, AtMostItsCapOfRowsAndOfBytesALine) {
   WriteFile(tmp.path() / "long.csv",
             "t_s,x_m\n0,1\n1," + std::string(base::kMaxLogLineBytes, '1') + "\n");
   EXPECT_NE(ReadError(tmp.path() / "long.csv")
-                .find("long.csv:3: a line longer than 65536 bytes: not a log vtolsim wrote"),
+                .find("long.csv:3: a line longer than 65536 bytes: not a run log vtolsim wrote"),
             std::string::npos);
   WriteFile(tmp.path() / "fits.csv",
             "t_s,x_m\n0,1\n1,1." + std::string(base::kMaxLogLineBytes - 4, '0') + "\n");

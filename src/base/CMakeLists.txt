@@ -9,6 +9,7 @@ add_library(vtolsim_base STATIC
   excerpt.cpp
   executables.cpp
   input_file.cpp
+  line_reader.cpp
   log_reader.cpp
   manifest.cpp
   output_set.cpp

@@ -1,7 +1,6 @@
 #include "base/column_table.h"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <string_view>
 
@@ -9,9 +8,14 @@
 #include "base/excerpt.h"
 #include "base/input_error.h"
 #include "base/input_file.h"
+#include "base/line_reader.h"
 
 namespace vtol::base {
 namespace {
+
+// A row of cases.csv holds one field per swept or sampled input and per result: a few KB
+// even for hundreds of columns.
+constexpr std::size_t kMaxTableLineBytes = std::size_t{1} << 20;
 
 // Our own files: no quoting, a comma between fields.
 std::vector<std::string_view> Split(std::string_view line) {
@@ -49,11 +53,11 @@ const std::vector<std::string>& ColumnTable::Texts(const std::string& name) cons
 ColumnTable ReadColumnTable(const std::filesystem::path& path,
                             const std::set<std::string>& text_columns,
                             std::optional<std::pair<std::size_t, std::size_t>> columns) {
-  CheckInputFile(path, "table", kMaxTableFileBytes);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open it");
-  std::string line;
-  if (!std::getline(in, line)) throw InputError(path, 0, "empty: no header");
+  // Opened, then checked: what is read is the regular file that was checked (base/input_file.h).
+  const InputFile file = OpenInputFile(path, "table", kMaxTableFileBytes);
+  LineReader lines(file.get(), path, "table", kMaxTableLineBytes);
+  std::string_view line;
+  if (!lines.Next(&line)) throw InputError(path, 0, "empty: no header");
   ColumnTable t;
   t.path = path;
   for (const std::string_view name : Split(line)) t.names.emplace_back(name);
@@ -63,9 +67,8 @@ ColumnTable ReadColumnTable(const std::filesystem::path& path,
   for (std::size_t c = 0; c < t.names.size(); ++c) {
     t.is_text[c] = text_columns.count(t.names[c]) > 0;
   }
-  int line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
+  while (lines.Next(&line)) {
+    const int line_number = lines.number();
     const std::vector<std::string_view> fields = Split(line);
     if (fields.size() != t.names.size()) {
       throw InputError(path, line_number,

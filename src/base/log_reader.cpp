@@ -1,75 +1,20 @@
 #include "base/log_reader.h"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <set>
 
-#include "base/checked_file.h"
 #include "base/csv.h"
 #include "base/excerpt.h"
 #include "base/input_error.h"
 #include "base/input_file.h"
+#include "base/line_reader.h"
 #include "base/log_schema.h"
 
 namespace vtol::base {
 namespace {
-
-// The lines of an open file, read in chunks: a line is held only until the next one is
-// asked for, and one longer than kMaxLogLineBytes is refused before it is held whole.
-class LineReader {
- public:
-  LineReader(std::FILE* file, const std::filesystem::path& path) : file_(file), path_(path) {}
-
-  // The next line, without its '\n'; false at the end of the file.
-  bool Next(std::string_view* line) {
-    for (;;) {
-      const std::size_t newline = buffer_.find('\n', start_);
-      const std::size_t end = newline != std::string::npos ? newline : buffer_.size();
-      if (end - start_ > kMaxLogLineBytes) TooLong();
-      if (newline != std::string::npos || at_end_) {
-        if (newline == std::string::npos && start_ == end) return false;
-        *line = std::string_view(buffer_).substr(start_, end - start_);  // the last may lack '\n'
-        start_ = newline != std::string::npos ? newline + 1 : end;
-        ++number_;
-        return true;
-      }
-      Fill();  // a line not yet whole: at most one chunk more than kMaxLogLineBytes is held
-    }
-  }
-
-  int number() const { return number_; }  // the line Next returned last, 1-based
-
- private:
-  void Fill() {
-    buffer_.erase(0, start_);
-    start_ = 0;
-    char chunk[1 << 16];
-    const std::size_t n = std::fread(chunk, 1, sizeof chunk, file_);
-    buffer_.append(chunk, n);
-    if (n < sizeof chunk) {
-      if (std::ferror(file_) != 0) {
-        throw InputError(path_, 0, "cannot read the run log (" + SystemMessage(errno) + ")");
-      }
-      at_end_ = true;
-    }
-  }
-
-  [[noreturn]] void TooLong() const {
-    throw InputError(path_, number_ + 1,
-                     "a line longer than " + std::to_string(kMaxLogLineBytes) +
-                         " bytes: not a log vtolsim wrote (a row of one is under 1 KB)");
-  }
-
-  std::FILE* file_;
-  const std::filesystem::path& path_;
-  std::string buffer_;
-  std::size_t start_ = 0;  // where the next line begins in buffer_
-  int number_ = 0;
-  bool at_end_ = false;
-};
 
 bool IsBlank(const std::vector<std::string_view>& fields) {
   return fields.size() == 1 && fields.front().empty();
@@ -137,7 +82,7 @@ LogColumns ReadLog(const std::filesystem::path& path, std::size_t max_rows) {
   std::error_code error;
   if (std::filesystem::is_directory(log.path, error)) log.path /= "log.csv";
   const InputFile file = OpenInputFile(log.path, "run log", kMaxTableFileBytes);
-  LineReader lines(file.get(), log.path);
+  LineReader lines(file.get(), log.path, "run log", kMaxLogLineBytes);
   std::string_view line;
   std::vector<std::string_view> fields;
   std::vector<std::string> header;
