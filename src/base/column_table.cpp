@@ -13,10 +13,6 @@
 namespace vtol::base {
 namespace {
 
-// A row of cases.csv holds one field per swept or sampled input and per result: a few KB
-// even for hundreds of columns.
-constexpr std::size_t kMaxTableLineBytes = std::size_t{1} << 20;
-
 // Our own files: no quoting, a comma between fields.
 std::vector<std::string_view> Split(std::string_view line) {
   std::vector<std::string_view> fields;

@@ -3,6 +3,7 @@
 // be read whole into memory before any parser could say it is not a scene.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +20,10 @@ inline constexpr std::uintmax_t kMaxTextFileBytes = 4u << 20;  // 4 MiB
 // rows, 4e6, at about 400 bytes a row). One byte short of 2 GiB, so that a file of nothing
 // but line breaks keeps a reader's int line numbers in range.
 inline constexpr std::uintmax_t kMaxTableFileBytes = (std::uintmax_t{2} << 30) - 1;
+// The longest line of a table read a line at a time (base/line_reader.h): a row of a
+// study's cases.csv holds a field per swept or sampled input and per result, a few KB even
+// for hundreds of columns.
+inline constexpr std::size_t kMaxTableLineBytes = std::size_t{1} << 20;
 
 // Throws InputError naming the file unless it is a regular file (after links) of at most
 // max_bytes: "PATH: the WHAT is a FIFO, not a regular file", "... is N bytes; vtolsim reads

@@ -3,13 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <fstream>
 #include <map>
-#include <memory>
+#include <string_view>
 
 #include "base/checked_file.h"
 #include "base/input_error.h"
+#include "base/input_file.h"
+#include "base/line_reader.h"
 
 namespace vtol::study {
 namespace {
@@ -34,19 +34,18 @@ std::string Difference(const StudyRecord& a, const StudyRecord& b) {
 // i mod N, and must say so.
 void Interleave(const std::vector<fs::path>& by_shard, const std::string& file, std::uint64_t cases,
                 const fs::path& out_path) {
-  std::vector<std::unique_ptr<std::ifstream>> in;
-  std::vector<int> line_numbers(by_shard.size(), 1);
-  std::string header, line;
+  // Every shard's file is open at once (many shards may meet the open-file limit: "Too many
+  // open files"), each opened, then checked, and read a line at a time.
+  std::vector<base::InputFile> files;
+  std::vector<base::LineReader> in;
+  files.reserve(by_shard.size());
+  in.reserve(by_shard.size());
+  std::string header;
+  std::string_view line;
   for (const fs::path& dir : by_shard) {
-    base::CheckInputFile(dir / file, "shard's file", base::kMaxTableFileBytes);
-    errno = 0;
-    in.push_back(std::make_unique<std::ifstream>(dir / file, std::ios::binary));
-    if (!*in.back() || !std::getline(*in.back(), line)) {
-      // Every shard's file is open at once: many shards may meet the open-file limit.
-      throw InputError(
-          dir / file, 0,
-          "cannot read it" + (errno ? " (" + base::SystemMessage(errno) + "; ulimit -n?)" : ""));
-    }
+    files.push_back(base::OpenInputFile(dir / file, "shard's file", base::kMaxTableFileBytes));
+    in.emplace_back(files.back().get(), dir / file, "shard's file", base::kMaxTableLineBytes);
+    if (!in.back().Next(&line)) throw InputError(dir / file, 0, "empty: no header");
     if (header.empty()) header = line;
     if (line != header) throw InputError(dir / file, 1, "another header than the other shards'");
   }
@@ -56,26 +55,26 @@ void Interleave(const std::vector<fs::path>& by_shard, const std::string& file, 
   for (std::uint64_t i = 0; i < cases; ++i) {
     const std::size_t s = i % by_shard.size();
     const fs::path path = by_shard[s] / file;
-    if (!std::getline(*in[s], line)) {
+    if (!in[s].Next(&line)) {
       throw InputError(path, 0, fmt::format("ends before case {}: an unfinished shard?", i));
     }
-    ++line_numbers[s];
     const std::string id = fmt::format("{},", i);
     if (line.compare(0, id.size(), id) != 0) {
-      throw InputError(path, line_numbers[s], fmt::format("expected case {} here", i));
+      throw InputError(path, in[s].number(), fmt::format("expected case {} here", i));
     }
     if (static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) != fields) {
-      throw InputError(path, line_numbers[s], "another field count than the header's");
+      throw InputError(path, in[s].number(), "another field count than the header's");
     }
-    block += line + "\n";
+    block.append(line);
+    block += '\n';
     if (block.size() >= (1 << 16)) {
       out.Write(block);
       block.clear();
     }
   }
   for (std::size_t s = 0; s < by_shard.size(); ++s) {
-    if (std::getline(*in[s], line) && !line.empty()) {
-      throw InputError(by_shard[s] / file, line_numbers[s] + 1, "rows beyond the study's cases");
+    if (in[s].Next(&line) && !line.empty()) {
+      throw InputError(by_shard[s] / file, in[s].number(), "rows beyond the study's cases");
     }
   }
   out.Write(block);
