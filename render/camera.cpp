@@ -12,11 +12,10 @@ constexpr float kNear_m = 0.3f;
 // The control tower cab (see the airfield generator), and the height of the eye in it.
 const Vec3f kTowerEye_m(597.0f, 22.5f, -296.0f);
 // The approach camera: on a 3 m mast 5 m short of the threshold (x = -90 m, see the
-// airfield generator) and 45 m to starboard, 15 m beyond the shoulder, mirroring the
-// windsock on the port side. Off the centreline the aircraft never passes over it: it
-// flies by 45 m abeam and the camera pans round after it (no flip, never looking up
-// through the vertical). Starboard, the sun's side (frame_renderer's Lighting), lights the
-// side of the aircraft it sees.
+// airfield generator) and 45 m to starboard, 15 m beyond the shoulder. Off the centreline
+// the aircraft never passes over it: it flies by 45 m abeam and the camera pans round after
+// it (no flip, never looking up through the vertical). Starboard, the sun's side
+// (frame_renderer's Lighting), lights the side of the aircraft it sees.
 const Vec3f kApproachEye_m(-95.0f, 3.0f, 45.0f);
 // Pilot's eye in the body frame relative to the c.g.: right seat, 1.2 m above the cabin
 // floor, behind the windscreen (see the helicopter generator).
