@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "model_geometry.h"
 #include "render/asset_model.h"
 #include "render/gl_context.h"
 #include "render/gpu_model.h"
@@ -41,7 +42,7 @@ TEST(LevelsOfDetail, ExactlyOneLevelIsDrawnAtEverySize) {
 }
 
 struct Extent {
-  Vec3f min = Vec3f::Constant(1e30f), max = Vec3f::Constant(-1e30f);
+  testing::Box box;  // in the node's own frame
   size_t triangles = 0;
   std::set<std::string> materials;
 };
@@ -51,9 +52,7 @@ Extent ExtentOf(const ModelData& model, const NodeData& node) {
   for (const unsigned m : node.meshes) {
     const MeshData& mesh = model.meshes[m];
     for (size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
-      const Vec3f p(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]);
-      e.min = e.min.cwiseMin(p);
-      e.max = e.max.cwiseMax(p);
+      e.box.Add(Vec3f(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]));
     }
     e.triangles += mesh.indices.size() / 3;
     e.materials.insert(model.materials[mesh.material].name);
@@ -87,8 +86,8 @@ TEST(LevelsOfDetail, EveryAirfieldTreeHasAFarMeshOfTheSameOutline) {
     crown.erase("bark");
     EXPECT_EQ(f.materials, crown) << "tree " << i;
     // The same height and spread, to a tenth of the near mesh's.
-    const Vec3f n_size = n.max - n.min, f_size = f.max - f.min;
-    EXPECT_NEAR(f.max.y(), n.max.y(), 0.1f * n_size.y()) << "tree " << i;
+    const Vec3f n_size = n.box.hi - n.box.lo, f_size = f.box.hi - f.box.lo;
+    EXPECT_NEAR(f.box.hi.y(), n.box.hi.y(), 0.1f * n_size.y()) << "tree " << i;
     EXPECT_NEAR(std::max(f_size.x(), f_size.z()), std::max(n_size.x(), n_size.z()),
                 0.1f * std::max(n_size.x(), n_size.z()))
         << "tree " << i;
