@@ -153,7 +153,6 @@ GpuModel::GpuModel(const ModelData& model, const std::vector<std::string>& anima
       batch.box_max = batch.box_max.cwiseMax(p);
     }
     batch.index_count = static_cast<GLsizei>(geometry.indices.size());
-    triangle_count_ += geometry.indices.size() / 3;
     glBindVertexArray(batch.vao.get());
     glBindBuffer(GL_ARRAY_BUFFER, batch.vertices.get());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(geometry.vertices.size() * sizeof(float)),

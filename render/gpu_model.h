@@ -63,7 +63,6 @@ class GpuModel {
               const std::vector<Mat4f>& animated, DrawPass pass,
               const DrawView* view = nullptr) const;
 
-  size_t triangle_count() const { return triangle_count_; }  // of every level of detail
   // The SceneFeatures of the materials the batches use: the scene variants to compile.
   std::set<unsigned> scene_variants() const;
 
@@ -85,7 +84,6 @@ class GpuModel {
   std::vector<MaterialData> materials_;
   std::vector<unsigned> features_;    // per material: its SceneFeatures
   std::vector<Mat4f> animated_base_;  // model-space frame of each animated node
-  size_t triangle_count_ = 0;
 };
 
 }  // namespace vtol::render
