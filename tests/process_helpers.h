@@ -76,6 +76,25 @@ inline std::map<std::string, std::string> Tree(const std::filesystem::path& root
   return tree;
 }
 
+// What differs from `before` to `after`, one "added", "removed" or "changed" path a line;
+// empty when nothing does (for EXPECT_EQ(..., ""), which then names what changed).
+inline std::string TreeChanges(const std::map<std::string, std::string>& before,
+                               const std::map<std::string, std::string>& after) {
+  std::string changes;
+  for (const auto& [path, content] : before) {
+    const auto now = after.find(path);
+    if (now == after.end()) {
+      changes += "removed " + path + "\n";
+    } else if (now->second != content) {
+      changes += "changed " + path + "\n";
+    }
+  }
+  for (const auto& entry : after) {
+    if (!before.count(entry.first)) changes += "added " + entry.first + "\n";
+  }
+  return changes;
+}
+
 // `exe args...` in the background, in `dir`, output to /dev/null; returns its PID.
 inline pid_t Start(const std::string& exe, const std::vector<std::string>& args,
                    const std::filesystem::path& dir) {

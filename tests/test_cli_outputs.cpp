@@ -12,6 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing_support::Tree;
+using testing_support::TreeChanges;
 
 std::string Scene(const std::string& name) {
   return (DataDir() / "scenes" / name).string();
@@ -83,7 +84,7 @@ TEST(CliOutputs, ProtectedForeignAndFilePathsAreRefusedAndChangeNothing) {
     // Even with --force, a protected directory stays refused.
     EXPECT_EQ(RunIn(work, With(command, ".") + " --force", tmp.path() / "home").exit_code, 2);
   }
-  EXPECT_TRUE(Tree(tmp.path()) == before);
+  EXPECT_EQ(TreeChanges(before, Tree(tmp.path())), "");
 }
 
 TEST(CliOutputs, ForceWritesIntoAForeignDirectoryAndDeletesNothing) {
@@ -111,7 +112,7 @@ TEST(CliOutputs, FileOutputsRefuseAForeignFileOrADirectoryAndReplaceTheirOwn) {
       EXPECT_EQ(r.exit_code, 2) << command << " " << file << "\n" << r.output;
     }
   }
-  EXPECT_TRUE(Tree(tmp.path()) == before);
+  EXPECT_EQ(TreeChanges(before, Tree(tmp.path())), "");
   for (int i = 0; i < 2; ++i) {  // written, then replaced
     const auto r = RunIn(tmp.path(), "gains --json g.json");
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -127,7 +128,7 @@ TEST(CliOutputs, PlotIntoARunDirectoryRefusesAForeignFigure) {
   const auto r = RunIn(tmp.path(), "plot r");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("altitude.png"), std::string::npos) << r.output;
-  EXPECT_TRUE(Tree(tmp.path()) == before);
+  EXPECT_EQ(TreeChanges(before, Tree(tmp.path())), "");
   ASSERT_EQ(RunIn(tmp.path(), "plot r --force").exit_code, 0);
   EXPECT_NE(ReadFile(tmp.path() / "r/altitude.png"), "my own drawing");
   EXPECT_EQ(RunIn(tmp.path(), "plot r").exit_code, 0);  // now vtolsim's: redrawn
@@ -184,7 +185,7 @@ TEST(CliOutputs, SignalsMidRunLeaveThePreviousOutputsAndNoTemporaries) {
     ASSERT_TRUE(WIFSIGNALED(status)) << sig;
     EXPECT_EQ(WTERMSIG(status), sig);
     if (sig != SIGKILL) {
-      EXPECT_TRUE(Tree(tmp.path()) == before) << "signal " << sig;
+      EXPECT_EQ(TreeChanges(before, Tree(tmp.path())), "") << "signal " << sig;
     } else {
       EXPECT_TRUE(fs::exists(staging));  // nobody could clean up: the next run here does
       EXPECT_EQ(RunIn(tmp.path(), "run " + Scene("run10-nominal.toml") + kQuickRun + " --out r")
@@ -263,7 +264,7 @@ TEST_F(CliOutputsOnTmpfs, AFullFileSystemIsExitOneWithThePreviousOutputsIntact) 
     const auto r = RunIn(fs_root, command);
     EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
     EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
-    EXPECT_TRUE(Tree(fs_root) == before) << command;
+    EXPECT_EQ(TreeChanges(before, Tree(fs_root)), "") << command;
   }
 }
 
@@ -280,7 +281,7 @@ TEST_F(CliOutputsOnTmpfs, AReadOnlyFileSystemIsRefusedWithExitTwoAndChangesNothi
     EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
     EXPECT_NE(r.output.find("Read-only file system"), std::string::npos) << r.output;
   }
-  EXPECT_TRUE(Tree(root) == before);
+  EXPECT_EQ(TreeChanges(before, Tree(root)), "");
 }
 
 }  // namespace

@@ -140,7 +140,10 @@ int CreateLockedTemporary(const fs::path& dir) {
   // A sweeper in another process may lock (and remove) the new directory before we do; then
   // the lock we get is on a removed directory, and we make it again.
   for (int attempt = 0; attempt < 100; ++attempt) {
-    if (::mkdir(dir.c_str(), 0777) != 0 && errno != ENOENT) {
+    // Made under the registry's lock, as MakeDirectories does: a signal's cleanup that
+    // removed the directory between this mkdir and the lock below must not see it made again.
+    if (std::lock_guard lock(TheRegistry().mutex);
+        ::mkdir(dir.c_str(), 0777) != 0 && errno != ENOENT) {
       const int error = errno;
       Unregister(dir);
       throw std::system_error(error, std::generic_category());

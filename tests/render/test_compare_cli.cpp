@@ -14,6 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::ScratchDir;
 using testing_support::Tree;
+using testing_support::TreeChanges;
 
 struct Result {
   int exit_code = -1;
@@ -89,7 +90,7 @@ TEST_F(CompareCli, RefusesRunsItCannotShowTogether) {
     const Result r = Vtolsim(dir_.path(), c.args + kSmall);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
-    EXPECT_TRUE(Tree(dir_.path()) == before) << c.args;
+    EXPECT_EQ(TreeChanges(before, Tree(dir_.path())), "") << c.args;
   }
   // The clock message names both logs.
   const Result late = Vtolsim(dir_.path(), "render rigid late --compare --frames f" + kSmall);

@@ -15,6 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::ScratchDir;
 using testing_support::Tree;
+using testing_support::TreeChanges;
 
 int Vtolsim(const fs::path& dir, const std::string& args) {
   const std::string command =
@@ -52,7 +53,7 @@ TEST_F(RenderOutputs, ForeignOutputsAreRefusedAndItsOwnReplaced) {
                            "--frames .", "--frames log.csv", "--frames /"}) {
     EXPECT_EQ(Vtolsim(dir_.path(), "render log.csv " + std::string(args) + kSmall), 2) << args;
   }
-  EXPECT_TRUE(Tree(dir_.path()) == before);
+  EXPECT_EQ(TreeChanges(before, Tree(dir_.path())), "");
   for (int i = 0; i < 2; ++i) {
     ASSERT_EQ(Vtolsim(dir_.path(), "render log.csv --video v.mp4 --frames f" + kSmall), 0);
   }
@@ -93,7 +94,7 @@ TEST_F(RenderOutputs, SignalsMidRenderLeaveThePreviousOutputsAndNoTemporaries) {
     ASSERT_TRUE(WIFSIGNALED(status));
     EXPECT_EQ(WTERMSIG(status), sig);
     if (sig != SIGKILL) {
-      EXPECT_TRUE(Tree(dir_.path()) == before) << "signal " << sig;
+      EXPECT_EQ(TreeChanges(before, Tree(dir_.path())), "") << "signal " << sig;
     } else {
       EXPECT_FALSE(testing_support::Temporaries(dir_.path()).empty());
       EXPECT_TRUE(Tree(dir_.path()).at("v.mp4") == before.at("v.mp4"));
@@ -134,7 +135,7 @@ TEST_F(RenderOutputs, AFullDiskIsExitOneAndLeavesNothingPartial) {
        {"--frames f --width 640 --height 360", "--frames g --width 640 --height 360",
         "--video v.mp4 --width 1280 --height 720 --crf 0"}) {
     EXPECT_EQ(Vtolsim(root, "render ../log.csv -q --fps 60 " + std::string(args)), 1) << args;
-    EXPECT_TRUE(Tree(root) == before) << args;
+    EXPECT_EQ(TreeChanges(before, Tree(root)), "") << args;
   }
 }
 
@@ -186,7 +187,7 @@ TEST_F(RenderOutputs, ASegmentByRangeAndByTimeAtOnceIsRefused) {
   const std::string outside =
       Output(dir_.path(), "render log.csv --frames f -q --width 64 --height 36 --start-t 500");
   EXPECT_NE(outside.find("lies outside the flight"), std::string::npos) << outside;
-  EXPECT_TRUE(Tree(dir_.path()) == before);
+  EXPECT_EQ(TreeChanges(before, Tree(dir_.path())), "");
 }
 
 }  // namespace
