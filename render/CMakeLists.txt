@@ -8,6 +8,8 @@ set(VTOL_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEP
     "TrueType font for the overlay text")
 
 add_library(vtolsim_render STATIC
+  asset_model.cpp
+  background_priority.cpp
   camera.cpp
   edge_smoothing.cpp
   flight_log.cpp
@@ -23,7 +25,6 @@ add_library(vtolsim_render STATIC
   ground_textures.cpp
   image.cpp
   math.cpp
-  asset_model.cpp
   overlay.cpp
   overlay_painter.cpp
   png_sequence.cpp

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "render/background_priority.h"
+
 namespace vtol::render {
 
 FrameWriter::FrameWriter(std::vector<FrameSink*> sinks, size_t queue_depth)
@@ -38,6 +40,7 @@ void FrameWriter::Drain() {
 }
 
 void FrameWriter::Run() {
+  RunInBackground();  // behind the renderers: the queue lets it fall behind a little
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     changed_.wait(lock, [&] { return stop_ || !queue_.empty(); });

@@ -1,6 +1,7 @@
 // FrameWriter: hands finished frames to a writer thread, so the next frame is rendered
 // while the last is encoded (ffmpeg) or compressed (PNG). A small bounded queue recycles
-// the image buffers; Submit blocks when the writers fall behind.
+// the image buffers; Submit blocks when the writers fall behind. The thread runs at a lower
+// priority than the renderers (background_priority.h).
 #pragma once
 
 #include <condition_variable>

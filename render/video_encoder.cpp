@@ -17,6 +17,7 @@
 
 #include "base/output_errors.h"
 #include "base/temporaries.h"
+#include "render/background_priority.h"
 #include "render/error.h"
 #include "render/ycbcr.h"
 
@@ -86,6 +87,9 @@ VideoEncoder::VideoEncoder(const EncoderOptions& options, const std::filesystem:
   }
   socket_fd_ = sockets[0];
   base::RegisterChild(pid_);
+  // Behind the renderers. ffmpeg is just past exec here and starts x264's threads later,
+  // from its main thread: they inherit the lower priority.
+  RunInBackground(pid_);
 }
 
 VideoEncoder::~VideoEncoder() {

@@ -26,7 +26,8 @@ constexpr int kCrB = Fixed(-kKb / (2 * (1 - kKr)) * kChroma);
 
 }  // namespace
 
-void ToYcbcr420Bt709(const Image& frame, std::vector<uint8_t>* planes) {
+__attribute__((target_clones("avx2", "default"))) void ToYcbcr420Bt709(
+    const Image& frame, std::vector<uint8_t>* planes) {
   const int w = frame.width_px, h = frame.height_px;
   if (w % 2 != 0 || h % 2 != 0) {
     throw Error("YCbCr 4:2:0 needs an even width and height, got " + std::to_string(w) + "x" +

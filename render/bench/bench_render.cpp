@@ -3,14 +3,17 @@
 // BM_RenderFrame: one 1280x720 frame per iteration (render, read back, FXAA with one
 // sample), by camera (chase, side, tower, approach, cockpit: CameraKind's order) and
 // samples. BM_RenderAndEncode: the end-to-end rate of RenderVideo (render, writer thread, ffmpeg
-// H.264) over 4 s of the synthetic approach.
+// H.264) over 4 s of the synthetic approach. BM_SmoothEdges and BM_Ycbcr: the renderer
+// thread's two passes over a read-back chase frame.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <filesystem>
 
+#include "render/edge_smoothing.h"
 #include "render/frame_renderer.h"
 #include "render/video.h"
+#include "render/ycbcr.h"
 #include "synthetic_log.h"
 
 namespace {
@@ -44,6 +47,46 @@ BENCHMARK(BM_RenderFrame)
     ->Args({0, 4})  // 4x MSAA, for comparison
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The chase frame at t = 40 s, rendered once without FXAA, for the per-frame CPU passes.
+const vtol::render::Image& UnsmoothedChaseFrame() {
+  static const vtol::render::Image frame = [] {
+    vtol::render::RendererConfig config;
+    config.smooth_edges = false;
+    vtol::render::FrameRenderer renderer(config);
+    const vtol::render::FlightLog log = vtol::render::MakeSyntheticApproach(-600.0, 0.05);
+    const vtol::render::StripChart chart(log);
+    vtol::render::Image image;
+    renderer.Render(vtol::render::SampleAt(log, 40.0), CameraKind::kChase, &chart, &image);
+    return image;
+  }();
+  return frame;
+}
+
+// FXAA (edge_smoothing.h) on the renderer's thread, the overlay not skipped.
+void BM_SmoothEdges(benchmark::State& state) {
+  vtol::render::Image image = UnsmoothedChaseFrame();
+  std::vector<float> luma;
+  std::vector<uint8_t> rows;
+  for (auto _ : state) {
+    state.PauseTiming();
+    image.rgba = UnsmoothedChaseFrame().rgba;
+    state.ResumeTiming();
+    vtol::render::SmoothEdges(&image, {}, &luma, &rows);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+}
+BENCHMARK(BM_SmoothEdges)->Unit(benchmark::kMillisecond);
+
+// RGBA -> YCbCr 4:2:0 (ycbcr.h), the renderer's last pass before the frame goes to ffmpeg.
+void BM_Ycbcr(benchmark::State& state) {
+  std::vector<uint8_t> planes;
+  for (auto _ : state) {
+    vtol::render::ToYcbcr420Bt709(UnsmoothedChaseFrame(), &planes);
+    benchmark::DoNotOptimize(planes.data());
+  }
+}
+BENCHMARK(BM_Ycbcr)->Unit(benchmark::kMillisecond);
 
 void BM_RenderAndEncode(benchmark::State& state) {
   const vtol::render::FlightLog log = vtol::render::MakeSyntheticApproach(-600.0, 0.05);

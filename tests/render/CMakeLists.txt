@@ -2,8 +2,10 @@
 # (pixels checked where the camera projection puts them), video and error handling.
 add_executable(render_tests
   test_assets.cpp
+  test_background_priority.cpp
   test_camera.cpp
   test_compare_cli.cpp
+  test_edge_smoothing.cpp
   test_flight_log.cpp
   test_frame.cpp
   test_frame_times.cpp
