@@ -2,7 +2,9 @@
 // (and so its own OSMesa context), and hands them out in order. One llvmpipe frame keeps
 // little more than one core busy (the render thread's vertex work and the rasterizer
 // threads wait on each other at the read-back), so two renderers on alternate frames fill
-// a 2-core machine. Frames do not depend on which renderer drew them.
+// a 2-core machine: llvmpipe rasterizes their scenes in turn (one rasterizer per process),
+// while the other renderer transforms, bins, reads back or smooths. Frames do not depend
+// on which renderer drew them.
 #pragma once
 
 #include <condition_variable>
