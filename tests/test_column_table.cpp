@@ -7,6 +7,7 @@
 #include <string>
 
 #include "base/column_table.h"
+#include "base/input_file.h"
 #include "helpers.h"
 
 namespace vtol::test {
@@ -48,7 +49,7 @@ TEST(ColumnTable, ErrorsNameTheFileAndTheLine) {
 // A line is refused once it passes 1 MiB, before it is held whole; one just under is read.
 TEST(ColumnTable, ALineLongerThanAMebibyteIsRefused) {
   TempDir tmp;
-  const std::size_t kMax = std::size_t{1} << 20;
+  const std::size_t kMax = base::kMaxTableLineBytes;
   WriteFile(tmp.path() / "long.csv", "case,x_m\n0,1\n1," + std::string(kMax, '1') + "\n");
   EXPECT_NE(ReadError(tmp.path() / "long.csv")
                 .find("long.csv:3: a line longer than 1048576 bytes: not a table vtolsim wrote"),

@@ -3,8 +3,8 @@
 // BM_RenderFrame: one 1280x720 frame per iteration (render, read back, FXAA with one
 // sample), by camera (chase, side, tower, approach, cockpit: CameraKind's order) and
 // samples. BM_RenderAndEncode: the end-to-end rate of RenderVideo (render, writer thread, ffmpeg
-// H.264) over 4 s of the synthetic approach. BM_SmoothEdges and BM_Ycbcr: the renderer
-// thread's two passes over a read-back chase frame.
+// H.264) over 4 s of the synthetic approach. BM_SmoothEdges and BM_Ycbcr: the passes over a
+// read-back chase frame, FXAA on the renderer's thread and YCbCr on the writer's.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -78,7 +78,7 @@ void BM_SmoothEdges(benchmark::State& state) {
 }
 BENCHMARK(BM_SmoothEdges)->Unit(benchmark::kMillisecond);
 
-// RGBA -> YCbCr 4:2:0 (ycbcr.h), the renderer's last pass before the frame goes to ffmpeg.
+// RGBA -> YCbCr 4:2:0 (ycbcr.h), on the writer's thread before the frame goes to ffmpeg.
 void BM_Ycbcr(benchmark::State& state) {
   std::vector<uint8_t> planes;
   for (auto _ : state) {

@@ -206,14 +206,10 @@ void OutputSet::Prepare() {
     for (fs::path p = target_.parent_path(); p != existing; p = p.parent_path()) {
       missing.push_back(p);
     }
-    // Made with signals held off: a cleanup that began meanwhile must not see one made
-    // after it removed what was registered.
-    const auto hold = HoldOffSignalCleanup();
     for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-      RegisterCreatedDirectory(*it);
       created_dirs_.push_back(*it);
-      if (::mkdir(it->c_str(), 0777) != 0) {
-        Refuse("cannot create " + Quoted(*it) + ": " + SystemMessage(errno));
+      if (const int failed = MakeCreatedDirectory(*it); failed != 0) {
+        Refuse("cannot create " + Quoted(*it) + ": " + SystemMessage(failed));
       }
     }
   }

@@ -181,9 +181,10 @@ void MakeDirectories(const fs::path& dir) {
   fs::create_directories(dir);
 }
 
-void RegisterCreatedDirectory(const fs::path& dir) {
+int MakeCreatedDirectory(const fs::path& dir) {
   std::lock_guard lock(TheRegistry().mutex);
   TheRegistry().created_dirs.push_back(dir);
+  return ::mkdir(dir.c_str(), 0777) == 0 ? 0 : errno;
 }
 
 void Unregister(const fs::path& path) {

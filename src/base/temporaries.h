@@ -45,9 +45,11 @@ void RemoveStaleTemporaries(const std::filesystem::path& dir);
 // thread can make a temporary's directories again (the call blocks until the process ends).
 void MakeDirectories(const std::filesystem::path& dir);
 
-// What the signal thread removes besides the temporaries: a directory that vtolsim created
-// on the way to an output (removed only if still empty).
-void RegisterCreatedDirectory(const std::filesystem::path& dir);
+// Makes one directory on the way to an output (mkdir, its parent existing) and registers it
+// for what the signal thread removes besides the temporaries (only if still empty), both
+// under the registry's lock: once a cleanup has begun, none is made after it. 0, or the
+// mkdir's errno (the directory stays registered: the caller's cleanup unregisters it).
+int MakeCreatedDirectory(const std::filesystem::path& dir);
 void Unregister(const std::filesystem::path& path);
 // Helper processes, stopped (SIGTERM) before the temporaries they write into are removed.
 void RegisterChild(pid_t pid);
